@@ -1,0 +1,488 @@
+"""Typed run configuration: dataclasses, TOML loading, dotted overrides and validation.
+
+A run config has one section per pipeline stage. Every field carries its allowed range in
+its metadata; :func:`validate` checks them all and raises :class:`ConfigError` naming the
+field, the value and what is allowed, before anything is compiled.
+
+From a validated :class:`Config`, :func:`static_of` gives the hashable shape-determining
+part (never traced) and :func:`params_of` the dynamic pytree of floats that can be traced
+and vmapped for sweeps.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, get_type_hints
+
+import jax
+import jax.numpy as jnp
+
+METHODS = ("NOSAL", "PRIOR", "BU", "TD", "BU+TD", "BU+BU*TD")
+"""Search methods. ``BU+BU*TD`` is the paper's BU+BU⊙TD."""
+
+DEVICE_METHODS = ("NOSAL", "PRIOR")
+"""Methods that this build runs (entirely on device)."""
+
+
+class ConfigError(ValueError):
+    """A configuration value, key or file that is not allowed."""
+
+
+def _f(default: Any, **rules: Any) -> Any:
+    """A dataclass field with validation rules (gt, ge, lt, le, choices, min_len)."""
+    return field(default=default, metadata=rules)
+
+
+@dataclass(frozen=True)
+class GridConfig:
+    """The belief grid over the square map."""
+
+    size_m: float = _f(20.0, gt=0.0)
+    cell_m: float = _f(1.0, gt=0.0)
+
+
+@dataclass(frozen=True)
+class SensorConfig:
+    """Non-detection model P(D̄|s,τ) = 1 - p_dmax · D · A (DESIGN §4)."""
+
+    sigma: float = _f(0.4, ge=0.0)
+    d_max_m: float = _f(3.0, gt=0.0)
+    d_min_m: float = _f(0.4, ge=0.0)
+    alpha_rad: float = _f(1.0, gt=0.0)
+    beta: float = _f(100.0, gt=0.0)
+    p_dmax: float = _f(0.9, ge=0.0, le=1.0)
+    angle_peak_one: bool = _f(False)
+
+
+@dataclass(frozen=True)
+class CameraConfig:
+    """The robot's ray-cast camera."""
+
+    width: int = _f(160, ge=4, le=4096)
+    height: int = _f(120, ge=4, le=4096)
+    fov_deg: float = _f(110.0, gt=0.0, lt=180.0)
+    max_range_m: float = _f(30.0, gt=0.0)
+
+
+@dataclass(frozen=True)
+class DetectionConfig:
+    """Ground-truth detection: visible pixels, range and a Bernoulli draw."""
+
+    min_target_pixels: int = _f(20, ge=1)
+    stochastic: bool = _f(True)
+
+
+@dataclass(frozen=True)
+class BeliefConfig:
+    """Belief fusion and priors."""
+
+    epsilon: float = _f(0.3, ge=0.0, le=1.0)
+    prior_sigma_m: float = _f(3.5, gt=0.0)
+    occlusion_aware: bool = _f(False)
+    found_clear_radius_m: float = _f(1.0, ge=0.0)
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """The n-step planner: J, its heuristic and the optax multi-start optimiser."""
+
+    horizon: int = _f(3, ge=1, le=16)
+    execute: int = _f(2, ge=1, le=16)
+    restarts: int = _f(16, ge=1, le=4096)
+    iterations: int = _f(100, ge=1, le=100000)
+    optimizer: str = _f("adam", choices=("adam", "sgd"))
+    learning_rate: float = _f(0.05, gt=0.0)
+    heuristic_lambda: float = _f(0.9, ge=0.0, le=1.0)
+    heuristic_speed_mps: float = _f(0.7, gt=0.0)
+    turn_max_deg: float = _f(180.0, gt=0.0, le=180.0)
+    step_max_m: float = _f(1.0, gt=0.0)
+    obstacle_penalty: float = _f(1.0, ge=0.0)
+    bounds_penalty: float = _f(1.0, ge=0.0)
+    margin_m: float = _f(0.4, ge=0.0)
+    beta_plan: float = _f(0.0, ge=0.0)
+
+
+@dataclass(frozen=True)
+class RobotConfig:
+    """Pioneer-3-like base: limits of the controller and the MJX physics."""
+
+    v_min_mps: float = _f(0.1, ge=0.0)
+    v_max_mps: float = _f(0.7, gt=0.0)
+    omega_max_dps: float = _f(45.0, gt=0.0)
+    accel_max_mps2: float = _f(2.5, gt=0.0)
+    timestep_s: float = _f(0.05, gt=0.0, le=0.2)
+    action_timeout_s: float = _f(10.0, gt=0.0)
+    radius_m: float = _f(0.3, gt=0.0)
+    camera_height_m: float = _f(0.9, gt=0.0)
+
+
+@dataclass(frozen=True)
+class SceneConfig:
+    """Scene family and its procedural layout parameters."""
+
+    family: str = _f("room", choices=("room",))
+    seed: int = _f(0, ge=0)
+    furniture: int = _f(8, ge=0, le=64)
+    target_size_m: float = _f(0.25, gt=0.0)
+    scene_file: str = _f("room.xml", min_len=1)
+    robot_file: str = _f("robot.xml", min_len=1)
+
+
+@dataclass(frozen=True)
+class TrialsConfig:
+    """The trial grid: layouts x targets x starts x methods x seeds."""
+
+    layouts: int = _f(3, ge=1)
+    targets: int = _f(1, ge=1)
+    starts: int = _f(3, ge=1)
+    methods: tuple[str, ...] = _f(("NOSAL", "PRIOR"), min_len=1, each=DEVICE_METHODS)
+    seeds: int = _f(1, ge=1)
+    seed: int = _f(0, ge=0)
+    max_actions: int = _f(100, ge=1)
+    chunk_size: int = _f(32, ge=1)
+
+
+@dataclass(frozen=True)
+class Config:
+    """The whole run configuration."""
+
+    grid: GridConfig = field(default_factory=GridConfig)
+    sensor: SensorConfig = field(default_factory=SensorConfig)
+    camera: CameraConfig = field(default_factory=CameraConfig)
+    detection: DetectionConfig = field(default_factory=DetectionConfig)
+    belief: BeliefConfig = field(default_factory=BeliefConfig)
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    robot: RobotConfig = field(default_factory=RobotConfig)
+    scene: SceneConfig = field(default_factory=SceneConfig)
+    trials: TrialsConfig = field(default_factory=TrialsConfig)
+
+
+SECTIONS: dict[str, type] = get_type_hints(Config)
+
+
+def package_dir(name: str) -> Path:
+    """The folder ``configs`` or ``scenes``, installed inside the package or beside it."""
+    here = Path(__file__).resolve().parent
+    for candidate in (here / name, here.parent / name):
+        if candidate.is_dir():
+            return candidate
+    raise FileNotFoundError(f"cannot find the '{name}' folder next to {here}")
+
+
+def resolve_config_path(path: str | Path) -> Path:
+    """A config path as given, else a file of that name in the shipped ``configs``."""
+    p = Path(path)
+    if p.is_file():
+        return p
+    shipped = package_dir("configs") / p.name
+    if shipped.is_file():
+        return shipped
+    raise ConfigError(f"config file '{path}' not found (nor '{p.name}' in {shipped.parent})")
+
+
+def _coerce(section: str, name: str, hint: Any, value: Any) -> Any:
+    where = f"{section}.{name}"
+    if hint is bool:
+        if not isinstance(value, bool):
+            raise ConfigError(f"{where} = {value!r}: expected true or false")
+        return value
+    if hint is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ConfigError(f"{where} = {value!r}: expected an integer")
+        return value
+    if hint is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(f"{where} = {value!r}: expected a number")
+        return float(value)
+    if hint is str:
+        if not isinstance(value, str):
+            raise ConfigError(f"{where} = {value!r}: expected a string")
+        return value
+    if hint == tuple[str, ...]:
+        if isinstance(value, str):
+            value = [value]
+        if not isinstance(value, (list, tuple)) or not all(isinstance(v, str) for v in value):
+            raise ConfigError(f"{where} = {value!r}: expected a list of strings")
+        return tuple(value)
+    raise TypeError(f"unsupported config type {hint} for {where}")
+
+
+def from_dict(data: dict[str, Any]) -> Config:
+    """Build and validate a :class:`Config` from nested dicts, rejecting unknown keys."""
+    sections = {}
+    for section, values in data.items():
+        if section not in SECTIONS:
+            raise ConfigError(
+                f"unknown config section '{section}'; allowed: {', '.join(SECTIONS)}"
+            )
+        if not isinstance(values, dict):
+            raise ConfigError(f"config section '{section}' must be a table, got {values!r}")
+        cls = SECTIONS[section]
+        hints = get_type_hints(cls)
+        known = {f.name for f in dataclasses.fields(cls)}
+        kwargs = {}
+        for name, value in values.items():
+            if name not in known:
+                raise ConfigError(
+                    f"unknown config key '{section}.{name}'; allowed in [{section}]: "
+                    f"{', '.join(sorted(known))}"
+                )
+            kwargs[name] = _coerce(section, name, hints[name], value)
+        sections[section] = cls(**kwargs)
+    config = Config(**sections)
+    validate(config)
+    return config
+
+
+def to_dict(config: Config) -> dict[str, dict[str, Any]]:
+    """The config as nested plain dicts (lists for tuples), ready for TOML."""
+    out = {}
+    for f in dataclasses.fields(config):
+        sec = dataclasses.asdict(getattr(config, f.name))
+        out[f.name] = {k: list(v) if isinstance(v, tuple) else v for k, v in sec.items()}
+    return out
+
+
+def _check_field(where: str, value: Any, rules: dict[str, Any]) -> None:
+    def fail(allowed: str) -> None:
+        raise ConfigError(f"{where} = {value!r} is not allowed: must be {allowed}")
+
+    if isinstance(value, float) and not math.isfinite(value):
+        fail("a finite number")
+    if "gt" in rules and not value > rules["gt"]:
+        fail(f"> {rules['gt']}")
+    if "ge" in rules and not value >= rules["ge"]:
+        fail(f">= {rules['ge']}" + (f" and <= {rules['le']}" if "le" in rules else ""))
+    if "lt" in rules and not value < rules["lt"]:
+        fail(f"< {rules['lt']}")
+    if "le" in rules and not value <= rules["le"]:
+        fail(f"<= {rules['le']}" + (f" and >= {rules['ge']}" if "ge" in rules else ""))
+    if "choices" in rules and value not in rules["choices"]:
+        fail(f"one of {', '.join(map(repr, rules['choices']))}")
+    if "min_len" in rules and len(value) < rules["min_len"]:
+        fail(f"of length >= {rules['min_len']}")
+    if "each" in rules:
+        for v in value:
+            if v not in rules["each"]:
+                known = "" if v not in METHODS else " (known, but not available in this build)"
+                raise ConfigError(
+                    f"{where} contains {v!r}{known}; allowed: {', '.join(rules['each'])}"
+                )
+
+
+def validate(config: Config) -> None:
+    """Check every field's range and the cross-field constraints; raise ConfigError."""
+    for section in dataclasses.fields(config):
+        sec = getattr(config, section.name)
+        for f in dataclasses.fields(sec):
+            _check_field(f"{section.name}.{f.name}", getattr(sec, f.name), dict(f.metadata))
+    s, p, r, g = config.sensor, config.planner, config.robot, config.grid
+    if s.d_min_m >= s.d_max_m:
+        raise ConfigError(
+            f"sensor.d_min_m = {s.d_min_m} must be < sensor.d_max_m = {s.d_max_m}"
+        )
+    if p.execute > p.horizon:
+        raise ConfigError(
+            f"planner.execute = {p.execute} must be <= planner.horizon = {p.horizon}"
+        )
+    if r.v_min_mps > r.v_max_mps:
+        raise ConfigError(
+            f"robot.v_min_mps = {r.v_min_mps} must be <= robot.v_max_mps = {r.v_max_mps}"
+        )
+    cells = g.size_m / g.cell_m
+    if abs(cells - round(cells)) > 1e-6 or round(cells) < 2:
+        raise ConfigError(
+            f"grid.size_m / grid.cell_m = {cells:g} must be a whole number >= 2"
+        )
+
+
+def parse_override(text: str) -> tuple[str, str, Any]:
+    """Parse ``section.key=value`` (value in TOML syntax, bare words taken as strings)."""
+    if "=" not in text:
+        raise ConfigError(f"override '{text}' must look like section.key=value")
+    key, raw = text.split("=", 1)
+    parts = key.strip().split(".")
+    if len(parts) != 2 or not all(parts):
+        raise ConfigError(f"override key '{key}' must look like section.key")
+    try:
+        value = tomllib.loads(f"v = {raw.strip()}")["v"]
+    except tomllib.TOMLDecodeError:
+        value = raw.strip()
+    return parts[0], parts[1], value
+
+
+def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
+    out = {k: dict(v) if isinstance(v, dict) else v for k, v in base.items()}
+    for k, v in over.items():
+        if isinstance(v, dict) and isinstance(out.get(k), dict):
+            out[k] = {**out[k], **v}
+        else:
+            out[k] = v
+    return out
+
+
+def load_toml(path: str | Path) -> dict[str, Any]:
+    """Read a config TOML, following its optional top-level ``base = "other.toml"``."""
+    p = resolve_config_path(path)
+    try:
+        data = tomllib.loads(p.read_text())
+    except tomllib.TOMLDecodeError as e:
+        raise ConfigError(f"config file '{p}' is not valid TOML: {e}") from e
+    base = data.pop("base", None)
+    if base is not None:
+        data = _merge(load_toml(p.parent / base), data)
+    return data
+
+
+def load_config(path: str | Path | None = None, overrides: list[str] | tuple = ()) -> Config:
+    """Load a TOML config (or the defaults) and apply ``section.key=value`` overrides."""
+    data = load_toml(path) if path is not None else {}
+    for text in overrides:
+        section, key, value = parse_override(text)
+        data.setdefault(section, {})
+        if not isinstance(data[section], dict):
+            raise ConfigError(f"config section '{section}' must be a table")
+        data[section][key] = value
+    return from_dict(data)
+
+
+def dump_toml(config: Config) -> str:
+    """The resolved config as TOML text."""
+
+    def fmt(v: Any) -> str:
+        if isinstance(v, bool):
+            return "true" if v else "false"
+        if isinstance(v, str):
+            return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+        if isinstance(v, list):
+            return "[" + ", ".join(fmt(x) for x in v) + "]"
+        return repr(v)
+
+    lines = []
+    for section, values in to_dict(config).items():
+        lines.append(f"[{section}]")
+        lines += [f"{k} = {fmt(v)}" for k, v in values.items()]
+        lines.append("")
+    return "\n".join(lines)
+
+
+@dataclass(frozen=True)
+class Static:
+    """Hashable, shape-determining settings: never traced, part of the jit cache key."""
+
+    grid_side: int
+    cell_m: float
+    size_m: float
+    image_width: int
+    image_height: int
+    fov_rad: float
+    max_range_m: float
+    horizon: int
+    execute: int
+    restarts: int
+    iterations: int
+    optimizer: str
+    learning_rate: float
+    max_actions: int
+    physics_steps_per_action: int
+    timestep_s: float
+    camera_height_m: float
+    stochastic_detection: bool
+    angle_peak_one: bool
+    occlusion_aware: bool
+
+    @property
+    def n_cells(self) -> int:
+        return self.grid_side * self.grid_side
+
+
+@jax.tree_util.register_dataclass
+@dataclass(frozen=True)
+class Params:
+    """Dynamic parameters (float32 scalars): traced, so one compile serves a sweep."""
+
+    sigma: jax.Array
+    d_max: jax.Array
+    d_min: jax.Array
+    alpha: jax.Array
+    beta: jax.Array
+    p_dmax: jax.Array
+    epsilon: jax.Array
+    prior_sigma: jax.Array
+    found_clear_radius: jax.Array
+    heuristic_lambda: jax.Array
+    heuristic_speed: jax.Array
+    turn_max: jax.Array
+    step_max: jax.Array
+    obstacle_penalty: jax.Array
+    bounds_penalty: jax.Array
+    margin: jax.Array
+    beta_plan: jax.Array
+    min_target_pixels: jax.Array
+    v_min: jax.Array
+    v_max: jax.Array
+    omega_max: jax.Array
+    accel_max: jax.Array
+    robot_radius: jax.Array
+
+
+def static_of(config: Config) -> Static:
+    """The static (shape) part of a config."""
+    c = config
+    return Static(
+        grid_side=round(c.grid.size_m / c.grid.cell_m),
+        cell_m=c.grid.cell_m,
+        size_m=c.grid.size_m,
+        image_width=c.camera.width,
+        image_height=c.camera.height,
+        fov_rad=math.radians(c.camera.fov_deg),
+        max_range_m=c.camera.max_range_m,
+        horizon=c.planner.horizon,
+        execute=c.planner.execute,
+        restarts=c.planner.restarts,
+        iterations=c.planner.iterations,
+        optimizer=c.planner.optimizer,
+        learning_rate=c.planner.learning_rate,
+        max_actions=c.trials.max_actions,
+        physics_steps_per_action=max(1, math.ceil(c.robot.action_timeout_s / c.robot.timestep_s)),
+        timestep_s=c.robot.timestep_s,
+        camera_height_m=c.robot.camera_height_m,
+        stochastic_detection=c.detection.stochastic,
+        angle_peak_one=c.sensor.angle_peak_one,
+        occlusion_aware=c.belief.occlusion_aware,
+    )
+
+
+def params_of(config: Config) -> Params:
+    """The dynamic parameters of a config as float32 scalars."""
+    c = config
+    values = dict(
+        sigma=c.sensor.sigma,
+        d_max=c.sensor.d_max_m,
+        d_min=c.sensor.d_min_m,
+        alpha=c.sensor.alpha_rad,
+        beta=c.sensor.beta,
+        p_dmax=c.sensor.p_dmax,
+        epsilon=c.belief.epsilon,
+        prior_sigma=c.belief.prior_sigma_m,
+        found_clear_radius=c.belief.found_clear_radius_m,
+        heuristic_lambda=c.planner.heuristic_lambda,
+        heuristic_speed=c.planner.heuristic_speed_mps,
+        turn_max=math.radians(c.planner.turn_max_deg),
+        step_max=c.planner.step_max_m,
+        obstacle_penalty=c.planner.obstacle_penalty,
+        bounds_penalty=c.planner.bounds_penalty,
+        margin=c.planner.margin_m,
+        beta_plan=c.planner.beta_plan,
+        min_target_pixels=c.detection.min_target_pixels,
+        v_min=c.robot.v_min_mps,
+        v_max=c.robot.v_max_mps,
+        omega_max=math.radians(c.robot.omega_max_dps),
+        accel_max=c.robot.accel_max_mps2,
+        robot_radius=c.robot.radius_m,
+    )
+    return Params(**{k: jnp.asarray(v, jnp.float32) for k, v in values.items()})

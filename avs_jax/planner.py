@@ -1,0 +1,274 @@
+"""The n-step trajectory planner: action model, utility J, and the optimisers.
+
+An action u_i = (Δφ_i, ℓ_i) turns by Δφ_i ∈ [-Δφ_max, Δφ_max], then moves ℓ_i ∈ [0, ℓ_max]
+forward. A plan is (N, 2) float32. The utility of a plan from pose s_0 (paper eq. 12):
+
+    J(u) = 1 - Σ_τ b(τ) Π_i P(D̄ | s_i, τ) · H(s_N, τ),   H = 1 - λ^(‖s_N - τ‖ / V)
+
+minus smooth penalties for poses in known-occupied cells and near or outside the map edge.
+
+Planners (all maximise the same J):
+- :func:`plan_optax`: autodiff gradients, optax, K restarts (one warm) in a vmap, M
+  iterations in a ``lax.scan``, best restart wins (the default).
+- :func:`plan_lattice`: exhaustive search over a discretised action lattice.
+- :func:`plan_greedy`: the best single action on the lattice (one-step look-ahead).
+- :func:`plan_scipy_fd`: interior point (``trust-constr``) with finite differences, the paper's.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+from typing import NamedTuple
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import optax
+
+from avs_jax.config import Params, Static
+from avs_jax.sensing.model import non_detection
+
+
+class PlanProblem(NamedTuple):
+    """One decision: the inputs of J other than the plan.
+
+    pose: (3,) float32 (x, y, φ); belief: (G,) float32; centres: (G, 2) float32;
+    occupancy: (n, n) float32 in [0, 1], row-major like the belief.
+    """
+
+    pose: jax.Array
+    belief: jax.Array
+    centres: jax.Array
+    occupancy: jax.Array
+
+
+class Plan(NamedTuple):
+    """A planner's answer: actions (N, 2) float32 and their utility J () float32."""
+
+    actions: jax.Array
+    utility: jax.Array
+
+
+def rollout(pose: jax.Array, actions: jax.Array) -> jax.Array:
+    """Poses after each action: (3,) pose, (N, 2) actions -> (N, 3) float32."""
+
+    def step(s, u):
+        phi = s[2] + u[0]
+        s = jnp.stack([s[0] + u[1] * jnp.cos(phi), s[1] + u[1] * jnp.sin(phi), phi])
+        return s, s
+
+    return jax.lax.scan(step, pose, actions)[1]
+
+
+def _bilinear(grid: jax.Array, xy: jax.Array, cell_m: float) -> jax.Array:
+    """Bilinear interpolation of a (n, n) cell grid at (..., 2) points, clamped at edges."""
+    n = grid.shape[0]
+    g = jnp.clip(xy / cell_m - 0.5, 0.0, n - 1.0)
+    i0 = jnp.clip(jnp.floor(g).astype(jnp.int32), 0, n - 2)
+    f = g - i0
+    x0, y0 = i0[..., 0], i0[..., 1]
+    fx, fy = f[..., 0], f[..., 1]
+    v00, v10 = grid[y0, x0], grid[y0, x0 + 1]
+    v01, v11 = grid[y0 + 1, x0], grid[y0 + 1, x0 + 1]
+    return (v00 * (1 - fx) + v10 * fx) * (1 - fy) + (v01 * (1 - fx) + v11 * fx) * fy
+
+
+def penalty(poses: jax.Array, start: jax.Array, occupancy: jax.Array, params: Params,
+            static: Static) -> jax.Array:
+    """Obstacle and map-bounds penalty of a trajectory: (N, 3) poses -> () float32.
+
+    Occupancy is sampled at every pose and at each segment's midpoint; the bounds term is
+    quadratic in the distance by which a pose comes closer than ``margin`` to the edge.
+    """
+    xy = poses[:, :2]
+    prev = jnp.concatenate([start[None, :2], xy[:-1]], axis=0)
+    samples = jnp.concatenate([xy, 0.5 * (xy + prev)], axis=0)
+    occ = jnp.sum(_bilinear(occupancy, samples, static.cell_m))
+    lo = jax.nn.relu(params.margin - xy)
+    hi = jax.nn.relu(xy - (static.size_m - params.margin))
+    return params.obstacle_penalty * occ + params.bounds_penalty * jnp.sum(lo**2 + hi**2)
+
+
+def utility(actions: jax.Array, problem: PlanProblem, params: Params, static: Static) -> jax.Array:
+    """J of a constrained (N, 2) plan, () float32 (higher is better)."""
+    beta = jnp.where(params.beta_plan > 0, params.beta_plan, params.beta)
+    poses = rollout(problem.pose, actions)
+    pnd = jax.vmap(lambda s: non_detection(s, problem.centres, params, static.angle_peak_one,
+                                           beta))(poses)
+    dist = jnp.sqrt(jnp.sum((problem.centres - poses[-1, :2]) ** 2, axis=-1) + 1e-12)
+    heuristic = 1.0 - jnp.power(params.heuristic_lambda, dist / params.heuristic_speed)
+    miss = jnp.sum(problem.belief * jnp.prod(pnd, axis=0) * heuristic)
+    return 1.0 - miss - penalty(poses, problem.pose, problem.occupancy, params, static)
+
+
+def to_actions(z: jax.Array, params: Params) -> jax.Array:
+    """Unconstrained (N, 2) parameters -> constrained actions (Δφ = Δφ_max tanh, ℓ = ℓ_max σ)."""
+    return jnp.stack(
+        [params.turn_max * jnp.tanh(z[:, 0]), params.step_max * jax.nn.sigmoid(z[:, 1])], axis=-1
+    )
+
+
+def from_actions(actions: jax.Array, params: Params) -> jax.Array:
+    """Inverse of :func:`to_actions`, clipped just inside the bounds."""
+    t = jnp.clip(actions[:, 0] / params.turn_max, -0.999, 0.999)
+    s = jnp.clip(actions[:, 1] / params.step_max, 1e-3, 1 - 1e-3)
+    return jnp.stack([jnp.arctanh(t), jnp.log(s) - jnp.log1p(-s)], axis=-1)
+
+
+def random_actions(key: jax.Array, shape: tuple[int, ...], params: Params) -> jax.Array:
+    """Uniform random constrained actions of shape (*shape, 2)."""
+    u = jax.random.uniform(key, (*shape, 2), jnp.float32)
+    return jnp.stack(
+        [params.turn_max * (2 * u[..., 0] - 1), params.step_max * u[..., 1]], axis=-1
+    )
+
+
+def make_optimizer(static: Static) -> optax.GradientTransformation:
+    """The optax transformation named by ``static.optimizer``."""
+    if static.optimizer == "adam":
+        return optax.adam(static.learning_rate)
+    if static.optimizer == "sgd":
+        return optax.sgd(static.learning_rate, momentum=0.9)
+    raise ValueError(f"planner.optimizer = {static.optimizer!r}: allowed 'adam', 'sgd'")
+
+
+def optimise_from(
+    z0: jax.Array,
+    problem: PlanProblem,
+    params: Params,
+    static: Static,
+    grad_fn=None,
+) -> tuple[jax.Array, jax.Array]:
+    """Run M optax iterations from unconstrained (N, 2) ``z0``; best iterate is returned.
+
+    ``grad_fn(z) -> (J, dJ/dz)`` defaults to autodiff; the study plugs in other sources.
+    Returns ((N, 2) best unconstrained z, () its J).
+    """
+    opt = make_optimizer(static)
+
+    def objective(z):
+        return utility(to_actions(z, params), problem, params, static)
+
+    value_and_grad = grad_fn or jax.value_and_grad(objective)
+
+    def body(carry, _):
+        z, state, best_z, best_j = carry
+        j, g = value_and_grad(z)
+        better = j > best_j
+        best_z = jnp.where(better, z, best_z)
+        best_j = jnp.where(better, j, best_j)
+        updates, state = opt.update(jax.tree.map(jnp.negative, g), state, z)
+        return (optax.apply_updates(z, updates), state, best_z, best_j), None
+
+    init = (z0, opt.init(z0), z0, jnp.asarray(-jnp.inf, jnp.float32))
+    z, _, best_z, best_j = jax.lax.scan(body, init, None, length=static.iterations)[0]
+    j_last = objective(z)
+    better = j_last > best_j
+    return jnp.where(better, z, best_z), jnp.where(better, j_last, best_j)
+
+
+def plan_optax(
+    key: jax.Array,
+    problem: PlanProblem,
+    warm_start: jax.Array,
+    params: Params,
+    static: Static,
+) -> Plan:
+    """The gradient planner: K restarts (restart 0 from ``warm_start``) vmapped, best wins.
+
+    Args:
+      key: PRNG key for the random restarts.
+      warm_start: (N, 2) constrained actions (e.g. the last plan's unexecuted tail).
+    Returns:
+      :class:`Plan` with (N, 2) actions and their J.
+    """
+    starts = random_actions(key, (static.restarts, static.horizon), params)
+    starts = starts.at[0].set(warm_start)
+    z0 = jax.vmap(lambda a: from_actions(a, params))(starts)
+    zs, js = jax.vmap(lambda z: optimise_from(z, problem, params, static))(z0)
+    best = jnp.argmax(js)
+    return Plan(to_actions(zs[best], params), js[best])
+
+
+def action_lattice(turn_max: float, step_max: float, turns: int, steps: int) -> np.ndarray:
+    """(turns · steps, 2) float32 single-action lattice.
+
+    Headings are evenly spaced over [-Δφ_max, Δφ_max] (over [-π, π) when Δφ_max = π, so
+    that ±π is not counted twice); lengths are evenly spaced over [0, ℓ_max].
+    """
+    if turn_max >= np.pi - 1e-6:
+        dphi = -np.pi + 2 * np.pi * np.arange(turns) / turns
+    else:
+        dphi = np.linspace(-turn_max, turn_max, turns)
+    lengths = np.linspace(0.0, step_max, steps)
+    return np.array(list(itertools.product(dphi, lengths)), np.float32)
+
+
+def lattice_plans(single: np.ndarray, horizon: int) -> np.ndarray:
+    """All (L^N, N, 2) sequences of N lattice actions."""
+    idx = np.array(list(itertools.product(range(len(single)), repeat=horizon)), np.int64)
+    return single[idx]
+
+
+def plan_lattice(problem: PlanProblem, plans: jax.Array, params: Params, static: Static,
+                 batch: int = 4096) -> Plan:
+    """Exhaustive search: the best of (P, N, 2) candidate ``plans`` by J, in batches."""
+    count = plans.shape[0]
+    pad = (-count) % batch
+    padded = jnp.concatenate([plans, jnp.repeat(plans[:1], pad, axis=0)], axis=0)
+    chunks = padded.reshape(-1, batch, *plans.shape[1:])
+    js = jax.lax.map(
+        lambda c: jax.vmap(lambda a: utility(a, problem, params, static))(c), chunks
+    ).reshape(-1)[:count]
+    best = jnp.argmax(js)
+    return Plan(plans[best], js[best])
+
+
+def plan_greedy(problem: PlanProblem, single: jax.Array, params: Params, static: Static) -> Plan:
+    """One-step look-ahead: the best single lattice action under J with N = 1."""
+    one = dataclasses.replace(static, horizon=1)
+    return plan_lattice(problem, single[:, None, :], params, one, batch=single.shape[0])
+
+
+def plan_scipy_fd(
+    problem: PlanProblem,
+    starts: np.ndarray,
+    params: Params,
+    static: Static,
+    rel_step: float = 1e-3,
+    maxiter: int = 100,
+) -> tuple[Plan, int]:
+    """The paper's method: interior point (``trust-constr``) with finite-difference gradients.
+
+    J is evaluated by the same jitted float32 function; the finite-difference step is
+    relative ``rel_step`` (the default 1.5e-8 vanishes in float32). One run per start.
+
+    Args:
+      starts: (K, N, 2) constrained initial plans.
+    Returns:
+      (best :class:`Plan` as numpy-backed arrays, total number of J evaluations).
+    """
+    from scipy.optimize import Bounds, minimize
+
+    n = static.horizon
+    j_fn = jax.jit(lambda a: utility(a, problem, params, static))
+    evals = 0
+
+    def neg_j(x):
+        nonlocal evals
+        evals += 1
+        return -float(j_fn(jnp.asarray(x.reshape(n, 2), jnp.float32)))
+
+    tm, sm = float(params.turn_max), float(params.step_max)
+    bounds = Bounds(np.tile([-tm, 0.0], n), np.tile([tm, sm], n))
+    best_x, best_j = None, -np.inf
+    for x0 in np.asarray(starts, np.float64):
+        res = minimize(neg_j, x0.ravel(), method="trust-constr", jac="2-point",
+                       bounds=bounds, options={"maxiter": maxiter, "finite_diff_rel_step":
+                                               rel_step, "verbose": 0})
+        x = np.clip(res.x, bounds.lb, bounds.ub)
+        j = -neg_j(x)
+        if j > best_j:
+            best_x, best_j = x, j
+    return Plan(jnp.asarray(best_x.reshape(n, 2), jnp.float32), jnp.float32(best_j)), evals

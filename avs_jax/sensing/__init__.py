@@ -1,0 +1,1 @@
+"""Sensing: the ray-cast camera, the non-detection model and ground-truth detection."""

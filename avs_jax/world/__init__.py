@@ -1,0 +1,1 @@
+"""Worlds: scene templates (MJCF), procedural layouts, batched MJX models and physics."""

@@ -1,0 +1,146 @@
+"""The "room" scene family: a 20 x 20 m room with box furniture and one target.
+
+A layout is drawn from a seed: furniture kinds (tables, shelves, cabinets, crates) with
+sizes and colours, axis-aligned with clearance for the robot between them; each target slot
+is placed on a low piece of furniture's top (or the floor when there is none); starts are
+collision-free poses at least ``min_start_distance`` from the target.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from avs_jax.config import ConfigError
+
+# kind: (half-size x range, half-size y range, height range, colours)
+_KINDS = {
+    "table": ((0.55, 0.9), (0.3, 0.45), (0.72, 0.78),
+              [(0.55, 0.38, 0.22), (0.9, 0.9, 0.88), (0.5, 0.5, 0.52), (0.2, 0.3, 0.6)]),
+    "shelf": ((0.4, 0.6), (0.15, 0.2), (1.6, 2.0), [(0.45, 0.3, 0.18), (0.7, 0.7, 0.7)]),
+    "cabinet": ((0.25, 0.45), (0.25, 0.45), (0.8, 1.1), [(0.6, 0.6, 0.62), (0.35, 0.25, 0.2)]),
+    "crate": ((0.2, 0.4), (0.2, 0.4), (0.3, 0.7), [(0.7, 0.55, 0.35), (0.3, 0.45, 0.3)]),
+}
+_TARGET_RGBA = (0.85, 0.08, 0.06, 1.0)
+SIZE_M = 20.0
+WALL_CLEARANCE = 1.0
+GAP = 0.9
+
+
+@dataclass(frozen=True)
+class Layout:
+    """One world's layout (numpy, float32).
+
+    furniture_pos, furniture_size: (F, 3) centres and half-sizes; furniture_rgba: (F, 4);
+    target_pos, target_size: (T, 3); target_rgba: (T, 4); start: (S, 3) poses (x, y, φ).
+    """
+
+    furniture_pos: np.ndarray
+    furniture_size: np.ndarray
+    furniture_rgba: np.ndarray
+    target_pos: np.ndarray
+    target_size: np.ndarray
+    target_rgba: np.ndarray
+    start: np.ndarray
+
+
+def _rng(*ids: int) -> np.random.Generator:
+    return np.random.default_rng(np.random.SeedSequence([int(i) for i in ids]))
+
+
+def check_seed(seed: object, field: str = "seed") -> int:
+    """A non-negative integer seed, else ConfigError naming the field."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ConfigError(f"{field} = {seed!r}: must be a non-negative integer")
+    return int(seed)
+
+
+def _free(xy: np.ndarray, pos: np.ndarray, size: np.ndarray, clearance: float) -> bool:
+    if not (clearance <= xy[0] <= SIZE_M - clearance and clearance <= xy[1] <= SIZE_M - clearance):
+        return False
+    if len(pos) == 0:
+        return True
+    d = np.abs(xy[None] - pos[:, :2]) - size[:, :2]
+    return bool(np.all(np.max(d, axis=1) > clearance))
+
+
+def furniture(seed: int, layout: int, count: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(F, 3) centres, (F, 3) half-sizes and (F, 4) colours of one layout's furniture."""
+    rng = _rng(seed, layout, 1)
+    kinds = list(_KINDS)
+    pos, size, rgba = [], [], []
+    tries = 0
+    while len(pos) < count:
+        tries += 1
+        if tries > 20000:
+            raise ConfigError(f"scene.furniture = {count}: cannot place that many in the room")
+        kind = kinds[rng.integers(len(kinds))]
+        (ax, ay, h, colours) = _KINDS[kind]
+        half = np.array([rng.uniform(*ax), rng.uniform(*ay), rng.uniform(*h) / 2])
+        if rng.random() < 0.5:
+            half[[0, 1]] = half[[1, 0]]
+        lo = WALL_CLEARANCE + half[:2]
+        xy = rng.uniform(lo, SIZE_M - lo)
+        p_arr, s_arr = np.array(pos).reshape(-1, 3), np.array(size).reshape(-1, 3)
+        if len(pos):
+            gap = np.abs(xy[None] - p_arr[:, :2]) - s_arr[:, :2] - half[None, :2]
+            if not np.all(np.max(gap, axis=1) > GAP):
+                continue
+        pos.append([xy[0], xy[1], half[2]])
+        size.append(half)
+        c = np.array(colours[rng.integers(len(colours))]) * rng.uniform(0.9, 1.1)
+        rgba.append([*np.clip(c, 0, 1), 1.0])
+    f32 = np.float32
+    return (np.array(pos, f32).reshape(-1, 3), np.array(size, f32).reshape(-1, 3),
+            np.array(rgba, f32).reshape(-1, 4))
+
+
+def place_target(seed: int, layout: int, target: int, pos: np.ndarray, size: np.ndarray,
+                 half: float) -> np.ndarray:
+    """(3,) centre of a target cube of half-size ``half`` on a low furniture top or the floor."""
+    rng = _rng(seed, layout, 2, target)
+    low = np.nonzero(2 * size[:, 2] <= 1.2)[0]
+    if len(low) == 0:
+        while True:
+            xy = rng.uniform(WALL_CLEARANCE, SIZE_M - WALL_CLEARANCE, 2)
+            if _free(xy, pos, size, 0.3):
+                return np.array([xy[0], xy[1], half], np.float32)
+    k = low[rng.integers(len(low))]
+    inset = np.maximum(size[k, :2] - half - 0.02, 0.0)
+    xy = pos[k, :2] + rng.uniform(-inset, inset)
+    return np.array([xy[0], xy[1], 2 * size[k, 2] + half], np.float32)
+
+
+def start_pose(seed: int, layout: int, start: int, pos: np.ndarray, size: np.ndarray,
+               target_xy: np.ndarray, clearance: float, min_distance: float) -> np.ndarray:
+    """(3,) collision-free start pose at least ``min_distance`` from every target."""
+    rng = _rng(seed, layout, 3, start)
+    for _ in range(20000):
+        xy = rng.uniform(clearance, SIZE_M - clearance, 2)
+        far = np.all(np.linalg.norm(target_xy - xy, axis=1) >= min_distance)
+        if far and _free(xy, pos, size, clearance):
+            return np.array([xy[0], xy[1], rng.uniform(-np.pi, np.pi)], np.float32)
+    raise ConfigError("cannot find a free start pose in this layout")
+
+
+def make_layout(seed: int, layout: int, target: int, starts: int, n_furniture: int,
+                target_size: float, robot_radius: float, min_start_distance: float = 4.0
+                ) -> Layout:
+    """One world's layout from (seed, layout index, target placement index), with S starts."""
+    seed = check_seed(seed, "scene.seed")
+    pos, size, rgba = furniture(seed, layout, n_furniture)
+    half = target_size / 2
+    tpos = place_target(seed, layout, target, pos, size, half)[None]
+    clearance = robot_radius + 0.25
+    start = np.stack([start_pose(seed, layout, s, pos, size, tpos[:, :2], clearance,
+                                 min_start_distance) for s in range(starts)])
+    return Layout(
+        furniture_pos=pos,
+        furniture_size=size,
+        furniture_rgba=rgba,
+        target_pos=tpos,
+        target_size=np.full((1, 3), half, np.float32),
+        target_rgba=np.array([_TARGET_RGBA], np.float32),
+        start=start,
+    )

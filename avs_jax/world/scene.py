@@ -1,0 +1,112 @@
+"""Scene templates: one MJCF structure per family, with slots that layouts fill.
+
+A template is the family's fixed MJCF (floor, walls, lights, materials) plus ``F`` furniture
+slots (boxes that collide with the robot) and ``T`` target slots (visual boxes), with the
+robot attached. Every world of a batch shares this structure; per-world layouts only change
+the slots' positions, orientations, sizes and colours.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from avs_jax.config import ConfigError, package_dir
+
+ROBOT_BODY = "robot"
+FLOOR_GEOM = "floor"
+
+
+def resolve_scene_path(name: str, field: str) -> Path:
+    """A scene file as given, else one of that name in the shipped ``scenes`` folder."""
+    p = Path(name)
+    if p.is_file():
+        return p
+    shipped = package_dir("scenes") / p.name
+    if shipped.is_file():
+        return shipped
+    raise ConfigError(f"{field} = '{name}': scene file not found (nor in {shipped.parent})")
+
+
+def load_spec(name: str, field: str) -> mujoco.MjSpec:
+    """Parse an MJCF file into an MjSpec; a malformed file raises ConfigError naming it."""
+    path = resolve_scene_path(name, field)
+    try:
+        return mujoco.MjSpec.from_file(str(path))
+    except ValueError as e:
+        raise ConfigError(f"{field} = '{path}': malformed MJCF: {e}") from e
+
+
+@dataclass(frozen=True)
+class SceneTemplate:
+    """A compiled template and the geom ids that layouts address.
+
+    furniture_ids: (F,) int; target_ids: (T,) int; geom_target: (ngeom,) int32, the target
+    slot a geom belongs to or -1; floor_id, robot_body: ints.
+    """
+
+    model: mujoco.MjModel
+    furniture_ids: np.ndarray
+    target_ids: np.ndarray
+    geom_target: np.ndarray
+    floor_id: int
+    robot_body: int
+
+
+def build_template(
+    scene_file: str, robot_file: str, n_furniture: int, n_targets: int, timestep: float,
+    robot_radius: float,
+) -> SceneTemplate:
+    """Compile the family MJCF with furniture and target slots and the robot attached."""
+    spec = load_spec(scene_file, "scene.scene_file")
+    robot = load_spec(robot_file, "scene.robot_file")
+    if not any(True for _ in spec.materials):
+        spec.add_material(name="default", rgba=[1, 1, 1, 1])  # mjx.ray needs one material
+    spec.option.timestep = timestep
+    body = robot.body(ROBOT_BODY)
+    if body is None:
+        raise ConfigError(f"scene.robot_file = '{robot_file}': has no body named '{ROBOT_BODY}'")
+    spec.worldbody.add_frame().attach_body(body, "", "")
+    box = mujoco.mjtGeom.mjGEOM_BOX
+    for i in range(n_furniture):
+        spec.worldbody.add_geom(
+            name=f"furniture_{i}", type=box, size=[0.1, 0.1, 0.1], pos=[-5.0 - i, -5.0, 0.1],
+            contype=1, conaffinity=2,
+        )
+    for i in range(n_targets):
+        spec.worldbody.add_geom(
+            name=f"target_{i}", type=box, size=[0.05, 0.05, 0.05], pos=[-5.0 - i, -6.0, 0.05],
+            contype=0, conaffinity=0,
+        )
+    try:
+        with warnings.catch_warnings():
+            warnings.filterwarnings("ignore", message="Attaching a spec with an empty prefix")
+            model = spec.compile()
+    except ValueError as e:
+        raise ConfigError(f"scene.scene_file = '{scene_file}': does not compile: {e}") from e
+    for g in range(model.ngeom):
+        if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_CYLINDER:
+            raise ConfigError(
+                f"scene.scene_file = '{scene_file}': geom '{model.geom(g).name}' is a "
+                "cylinder, which mjx.ray cannot see; use a capsule, box or ellipsoid"
+            )
+    robot_geoms = np.nonzero(model.geom_bodyid == model.body(ROBOT_BODY).id)[0]
+    colliding = [g for g in robot_geoms if model.geom_contype[g] or model.geom_conaffinity[g]]
+    if len(colliding) != 1 or model.geom_type[colliding[0]] != mujoco.mjtGeom.mjGEOM_SPHERE:
+        raise ConfigError(f"scene.robot_file = '{robot_file}': the robot needs exactly one "
+                          "colliding geom, a sphere")
+    model.geom_size[colliding[0], 0] = robot_radius
+    model.geom_pos[colliding[0], 2] = robot_radius
+    name_id = {model.geom(i).name: i for i in range(model.ngeom)}
+    if FLOOR_GEOM not in name_id:
+        raise ConfigError(f"scene.scene_file = '{scene_file}': has no geom named '{FLOOR_GEOM}'")
+    furniture = np.array([name_id[f"furniture_{i}"] for i in range(n_furniture)], np.int32)
+    targets = np.array([name_id[f"target_{i}"] for i in range(n_targets)], np.int32)
+    geom_target = np.full(model.ngeom, -1, np.int32)
+    geom_target[targets] = np.arange(n_targets)
+    return SceneTemplate(model, furniture, targets, geom_target, name_id[FLOOR_GEOM],
+                         model.body(ROBOT_BODY).id)
