@@ -93,6 +93,9 @@ class PlannerConfig:
     horizon: int = _f(3, ge=1, le=16)
     execute: int = _f(2, ge=1, le=16)
     restarts: int = _f(16, ge=1, le=4096)
+    seed_plans: int = _f(4096, ge=0, le=1_000_000)
+    seed_turns: int = _f(8, ge=1, le=360)
+    seed_steps: int = _f(2, ge=1, le=100)
     iterations: int = _f(100, ge=1, le=100000)
     optimizer: str = _f("adam", choices=("adam", "sgd"))
     learning_rate: float = _f(0.05, gt=0.0)
@@ -103,7 +106,7 @@ class PlannerConfig:
     obstacle_penalty: float = _f(1.0, ge=0.0)
     bounds_penalty: float = _f(1.0, ge=0.0)
     margin_m: float = _f(0.4, ge=0.0)
-    beta_plan: float = _f(0.0, ge=0.0)
+    beta_anneal_from: float = _f(0.0, ge=0.0)
 
 
 @dataclass(frozen=True)
@@ -384,6 +387,9 @@ class Static:
     horizon: int
     execute: int
     restarts: int
+    seed_plans: int
+    seed_turns: int
+    seed_steps: int
     iterations: int
     optimizer: str
     learning_rate: float
@@ -421,7 +427,7 @@ class Params:
     obstacle_penalty: jax.Array
     bounds_penalty: jax.Array
     margin: jax.Array
-    beta_plan: jax.Array
+    beta_anneal_from: jax.Array
     min_target_pixels: jax.Array
     v_min: jax.Array
     v_max: jax.Array
@@ -444,6 +450,9 @@ def static_of(config: Config) -> Static:
         horizon=c.planner.horizon,
         execute=c.planner.execute,
         restarts=c.planner.restarts,
+        seed_plans=c.planner.seed_plans,
+        seed_turns=c.planner.seed_turns,
+        seed_steps=c.planner.seed_steps,
         iterations=c.planner.iterations,
         optimizer=c.planner.optimizer,
         learning_rate=c.planner.learning_rate,
@@ -477,7 +486,7 @@ def params_of(config: Config) -> Params:
         obstacle_penalty=c.planner.obstacle_penalty,
         bounds_penalty=c.planner.bounds_penalty,
         margin=c.planner.margin_m,
-        beta_plan=c.planner.beta_plan,
+        beta_anneal_from=c.planner.beta_anneal_from,
         min_target_pixels=c.detection.min_target_pixels,
         v_min=c.robot.v_min_mps,
         v_max=c.robot.v_max_mps,

@@ -90,9 +90,13 @@ def penalty(poses: jax.Array, start: jax.Array, occupancy: jax.Array, params: Pa
     return params.obstacle_penalty * occ + params.bounds_penalty * jnp.sum(lo**2 + hi**2)
 
 
-def utility(actions: jax.Array, problem: PlanProblem, params: Params, static: Static) -> jax.Array:
-    """J of a constrained (N, 2) plan, () float32 (higher is better)."""
-    beta = jnp.where(params.beta_plan > 0, params.beta_plan, params.beta)
+def utility(actions: jax.Array, problem: PlanProblem, params: Params, static: Static,
+            beta: jax.Array | None = None) -> jax.Array:
+    """J of a constrained (N, 2) plan, () float32 (higher is better).
+
+    ``beta`` overrides the angle model's β (the annealed planner's smoothed model).
+    """
+    beta = params.beta if beta is None else beta
     poses = rollout(problem.pose, actions)
     pnd = jax.vmap(lambda s: non_detection(s, problem.centres, params, static.angle_peak_one,
                                            beta))(poses)
@@ -124,6 +128,18 @@ def random_actions(key: jax.Array, shape: tuple[int, ...], params: Params) -> ja
     )
 
 
+def stratified_starts(key: jax.Array, count: int, horizon: int, params: Params) -> jax.Array:
+    """(count, N, 2) random plans whose first headings are stratified over [-Δφ_max, Δφ_max].
+
+    Spreading the first turn evenly (with jitter) over the restarts makes it unlikely that
+    no restart starts in the basin of the best direction.
+    """
+    k_plan, k_jitter = jax.random.split(key)
+    plans = random_actions(k_plan, (count, horizon), params)
+    u = (jnp.arange(count) + jax.random.uniform(k_jitter, (count,))) / count
+    return plans.at[:, 0, 0].set(params.turn_max * (2 * u - 1))
+
+
 def make_optimizer(static: Static) -> optax.GradientTransformation:
     """The optax transformation named by ``static.optimizer``."""
     if static.optimizer == "adam":
@@ -147,14 +163,25 @@ def optimise_from(
     """
     opt = make_optimizer(static)
 
-    def objective(z):
-        return utility(to_actions(z, params), problem, params, static)
+    def objective(z, beta=None):
+        return utility(to_actions(z, params), problem, params, static, beta)
 
     value_and_grad = grad_fn or jax.value_and_grad(objective)
+    # annealing: β rises geometrically from beta_anneal_from to β over the first 80 % of
+    # the iterations; J is always judged with the true β.
+    anneal = params.beta_anneal_from > 0
+    start = jnp.where(anneal, params.beta_anneal_from, params.beta)
+    ramp = max(1, int(0.8 * static.iterations))
+    fraction = jnp.minimum(jnp.arange(static.iterations) / ramp, 1.0)
+    betas = start * (params.beta / start) ** fraction
 
-    def body(carry, _):
+    def body(carry, beta):
         z, state, best_z, best_j = carry
-        j, g = value_and_grad(z)
+        if grad_fn is None:
+            _, g = jax.value_and_grad(objective)(z, beta)
+            j = jnp.where(anneal, objective(z), _)
+        else:
+            j, g = value_and_grad(z)
         better = j > best_j
         best_z = jnp.where(better, z, best_z)
         best_j = jnp.where(better, j, best_j)
@@ -162,10 +189,41 @@ def optimise_from(
         return (optax.apply_updates(z, updates), state, best_z, best_j), None
 
     init = (z0, opt.init(z0), z0, jnp.asarray(-jnp.inf, jnp.float32))
-    z, _, best_z, best_j = jax.lax.scan(body, init, None, length=static.iterations)[0]
+    z, _, best_z, best_j = jax.lax.scan(body, init, betas)[0]
     j_last = objective(z)
     better = j_last > best_j
     return jnp.where(better, z, best_z), jnp.where(better, j_last, best_j)
+
+
+def seed_plans(key: jax.Array, problem: PlanProblem, params: Params, static: Static
+               ) -> jax.Array:
+    """(K - 1, N, 2) restart plans: the best of a coarse plan lattice by J.
+
+    The single-action lattice has ``seed_turns`` headings over [-Δφ_max, Δφ_max) and
+    ``seed_steps`` lengths over (0, ℓ_max]. All its N-step sequences are scored when there
+    are at most ``seed_plans`` of them, else ``seed_plans`` sequences drawn at random; the
+    top K - 1 seed the gradient restarts. With ``seed_plans = 0`` the restarts are random
+    with stratified first headings instead.
+    """
+    k = static.restarts - 1
+    if static.seed_plans == 0:
+        return stratified_starts(key, k, static.horizon, params)
+    turns = -1.0 + 2.0 * np.arange(static.seed_turns) / static.seed_turns
+    steps = (np.arange(static.seed_steps) + 1.0) / static.seed_steps
+    unit = np.array(list(itertools.product(turns, steps)), np.float32)
+    scale = jnp.stack([params.turn_max, params.step_max])
+    if len(unit) ** static.horizon <= static.seed_plans:
+        candidates = jnp.asarray(lattice_plans(unit, static.horizon)) * scale
+    else:
+        idx = jax.random.randint(key, (static.seed_plans, static.horizon), 0, len(unit))
+        candidates = jnp.asarray(unit)[idx] * scale
+    js = jax.vmap(lambda a: utility(a, problem, params, static))(candidates)
+    count = min(k, candidates.shape[0])
+    best = candidates[jax.lax.top_k(js, count)[1]]
+    if count < k:
+        extra = stratified_starts(key, k - count, static.horizon, params)
+        best = jnp.concatenate([best, extra])
+    return best
 
 
 def plan_optax(
@@ -175,16 +233,18 @@ def plan_optax(
     params: Params,
     static: Static,
 ) -> Plan:
-    """The gradient planner: K restarts (restart 0 from ``warm_start``) vmapped, best wins.
+    """The gradient planner: K restarts vmapped, best wins.
+
+    Restart 0 starts from ``warm_start``, the others from :func:`seed_plans`; each runs M
+    optax iterations on autodiff gradients of J (:func:`optimise_from`).
 
     Args:
-      key: PRNG key for the random restarts.
+      key: PRNG key for the restarts.
       warm_start: (N, 2) constrained actions (e.g. the last plan's unexecuted tail).
     Returns:
       :class:`Plan` with (N, 2) actions and their J.
     """
-    starts = random_actions(key, (static.restarts, static.horizon), params)
-    starts = starts.at[0].set(warm_start)
+    starts = jnp.concatenate([warm_start[None], seed_plans(key, problem, params, static)])
     z0 = jax.vmap(lambda a: from_actions(a, params))(starts)
     zs, js = jax.vmap(lambda z: optimise_from(z, problem, params, static))(z0)
     best = jnp.argmax(js)

@@ -8,7 +8,6 @@ the slots' positions, orientations, sizes and colours.
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -18,6 +17,7 @@ import numpy as np
 from avs_jax.config import ConfigError, package_dir
 
 ROBOT_BODY = "robot"
+ROBOT_PREFIX = "robot/"
 FLOOR_GEOM = "floor"
 
 
@@ -70,7 +70,7 @@ def build_template(
     body = robot.body(ROBOT_BODY)
     if body is None:
         raise ConfigError(f"scene.robot_file = '{robot_file}': has no body named '{ROBOT_BODY}'")
-    spec.worldbody.add_frame().attach_body(body, "", "")
+    spec.worldbody.add_frame().attach_body(body, ROBOT_PREFIX, "")
     box = mujoco.mjtGeom.mjGEOM_BOX
     for i in range(n_furniture):
         spec.worldbody.add_geom(
@@ -83,9 +83,7 @@ def build_template(
             contype=0, conaffinity=0,
         )
     try:
-        with warnings.catch_warnings():
-            warnings.filterwarnings("ignore", message="Attaching a spec with an empty prefix")
-            model = spec.compile()
+        model = spec.compile()
     except ValueError as e:
         raise ConfigError(f"scene.scene_file = '{scene_file}': does not compile: {e}") from e
     for g in range(model.ngeom):
@@ -94,13 +92,14 @@ def build_template(
                 f"scene.scene_file = '{scene_file}': geom '{model.geom(g).name}' is a "
                 "cylinder, which mjx.ray cannot see; use a capsule, box or ellipsoid"
             )
-    robot_geoms = np.nonzero(model.geom_bodyid == model.body(ROBOT_BODY).id)[0]
+    robot_geoms = np.nonzero(model.geom_bodyid == model.body(ROBOT_PREFIX + ROBOT_BODY).id)[0]
     colliding = [g for g in robot_geoms if model.geom_contype[g] or model.geom_conaffinity[g]]
     if len(colliding) != 1 or model.geom_type[colliding[0]] != mujoco.mjtGeom.mjGEOM_SPHERE:
         raise ConfigError(f"scene.robot_file = '{robot_file}': the robot needs exactly one "
                           "colliding geom, a sphere")
     model.geom_size[colliding[0], 0] = robot_radius
     model.geom_pos[colliding[0], 2] = robot_radius
+    model.geom_rbound[colliding[0]] = robot_radius
     name_id = {model.geom(i).name: i for i in range(model.ngeom)}
     if FLOOR_GEOM not in name_id:
         raise ConfigError(f"scene.scene_file = '{scene_file}': has no geom named '{FLOOR_GEOM}'")
@@ -109,4 +108,4 @@ def build_template(
     geom_target = np.full(model.ngeom, -1, np.int32)
     geom_target[targets] = np.arange(n_targets)
     return SceneTemplate(model, furniture, targets, geom_target, name_id[FLOOR_GEOM],
-                         model.body(ROBOT_BODY).id)
+                         model.body(ROBOT_PREFIX + ROBOT_BODY).id)

@@ -1,0 +1,54 @@
+"""The ``avs-jax`` command: ``run`` a search experiment, ``config`` to show a resolved one."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from avs_jax.config import ConfigError, dump_toml, load_config
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="avs-jax", description=__doc__)
+    sub = p.add_subparsers(dest="command", required=True)
+
+    run = sub.add_parser("run", help="run a batch of search trials from a TOML config")
+    run.add_argument("config", help="config file (or the name of a shipped one, e.g. smoke.toml)")
+    run.add_argument("--set", dest="overrides", action="append", default=[],
+                     metavar="SECTION.KEY=VALUE", help="override a config value (repeatable)")
+    run.add_argument("--out", default=None, help="output folder (default: runs/<config name>)")
+    run.add_argument("--resume", action="store_true", help="continue a run in --out")
+    run.add_argument("--quiet", action="store_true", help="no progress display")
+
+    show = sub.add_parser("config", help="print the resolved config as TOML")
+    show.add_argument("config")
+    show.add_argument("--set", dest="overrides", action="append", default=[])
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        config = load_config(args.config, args.overrides)
+        if args.command == "config":
+            print(dump_toml(config), end="")
+            return 0
+        from avs_jax.experiments import expected_trials, run_experiment, summarise
+
+        out = Path(args.out or Path("runs") / Path(args.config).stem)
+        print(f"avs-jax run: {expected_trials(config)} trials -> {out}", file=sys.stderr)
+        started = time.perf_counter()
+        rows = run_experiment(config, out, resume=args.resume, progress=not args.quiet)
+    except ConfigError as e:
+        print(f"avs-jax: error: {e}", file=sys.stderr)
+        return 2
+    print(summarise(rows))
+    print(f"\n{len(rows)} trials in {out / 'trials.csv'} "
+          f"({time.perf_counter() - started:.1f} s wall)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

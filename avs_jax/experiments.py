@@ -1,0 +1,269 @@
+"""Batch experiments: the trial grid, chunked and resumable runs, per-trial records.
+
+A run expands ``layouts x targets x starts x methods x seeds`` into trials, groups them
+by method into chunks of ``trials.chunk_size`` worlds, and runs each chunk as one batch.
+Every finished chunk is written atomically to ``OUT/chunks/`` and ``OUT/trials.csv`` is
+rebuilt from all finished chunks, so a killed run loses at most the chunk in flight;
+``resume=True`` skips the chunks already on disk. A trial's PRNG key depends only on the
+run seed and the trial's identity, so a trial gives the same record in any chunk, batch
+size or order.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Iterable
+
+import jax
+import numpy as np
+
+from avs_jax.config import Config, ConfigError, dump_toml, params_of, static_of
+from avs_jax.search import RECORD_FIELDS, Search, records, run_batch
+from avs_jax.world.batch import WorldBatch, make_batch
+from avs_jax.world.room import Layout, make_layout
+from avs_jax.world.scene import SceneTemplate, build_template
+
+ID_FIELDS = ("trial_id", "method", "layout", "target", "start", "seed")
+CSV_FIELDS = ID_FIELDS + RECORD_FIELDS
+
+
+@dataclass(frozen=True)
+class Trial:
+    """One search trial's identity."""
+
+    trial_id: int
+    method: str
+    layout: int
+    target: int
+    start: int
+    seed: int
+
+
+def trial_grid(config: Config) -> list[Trial]:
+    """All trials, method-major (so chunks hold one method), ids numbered in that order."""
+    t = config.trials
+    trials = []
+    for method in t.methods:
+        for layout in range(t.layouts):
+            for target in range(t.targets):
+                for start in range(t.starts):
+                    for seed in range(t.seeds):
+                        trials.append(Trial(len(trials), method, layout, target, start, seed))
+    return trials
+
+
+def trial_key(run_seed: int, trial: Trial) -> jax.Array:
+    """The trial's PRNG key: run seed folded with (layout, target, start, seed).
+
+    The method is not folded in, so methods are compared on common random numbers.
+    """
+    key = jax.random.key(run_seed)
+    for value in (trial.layout, trial.target, trial.start, trial.seed):
+        key = jax.random.fold_in(key, value)
+    return key
+
+
+def chunk_trials(trials: list[Trial], size: int) -> list[list[Trial]]:
+    """Consecutive chunks of at most ``size`` trials, never mixing methods."""
+    chunks: list[list[Trial]] = []
+    for trial in trials:
+        if not chunks or len(chunks[-1]) == size or chunks[-1][0].method != trial.method:
+            chunks.append([])
+        chunks[-1].append(trial)
+    return chunks
+
+
+class Runner:
+    """Builds worlds for trials and runs chunks; caches the template, layouts and compiles."""
+
+    def __init__(self, config: Config):
+        self.config = config
+        self.static = static_of(config)
+        self.params = params_of(config)
+        sc, rc = config.scene, config.robot
+        self.template: SceneTemplate = build_template(
+            sc.scene_file, sc.robot_file, sc.furniture, 1, rc.timestep_s, rc.radius_m)
+        self.search = Search(self.template, self.static)
+        self._layouts: dict[tuple[int, int], Layout] = {}
+
+    def layout(self, layout: int, target: int) -> Layout:
+        """The (cached) layout of a (layout, target placement) pair, with all its starts."""
+        key = (layout, target)
+        if key not in self._layouts:
+            sc = self.config.scene
+            self._layouts[key] = make_layout(sc.seed, layout, target, self.config.trials.starts,
+                                             sc.furniture, sc.target_size_m,
+                                             self.config.robot.radius_m)
+        return self._layouts[key]
+
+    def batch(self, trials: list[Trial]) -> WorldBatch:
+        """The batched worlds of these trials."""
+        return make_batch(self.template, [self.layout(t.layout, t.target) for t in trials],
+                          [t.start for t in trials])
+
+    def run_trials(self, trials: list[Trial], pad_to: int | None = None,
+                   on_cycle: Callable[[int, int], None] | None = None) -> list[dict]:
+        """Run trials of one method as one batch (padded by repeating the last trial)."""
+        methods = {t.method for t in trials}
+        if len(methods) != 1:
+            raise ValueError(f"a batch runs one method, got {sorted(methods)}")
+        padded = trials + [trials[-1]] * max(0, (pad_to or len(trials)) - len(trials))
+        batch = self.batch(padded)
+        keys = jax.numpy.stack([trial_key(self.config.trials.seed, t) for t in padded])
+        final = run_batch(self.search, batch, keys, self.params, trials[0].method, on_cycle)
+        rec = records(final, batch.info)
+        rows = []
+        for i, trial in enumerate(trials):
+            row = {f: getattr(trial, f) for f in ID_FIELDS}
+            row.update({f: _plain(rec[f][i]) for f in RECORD_FIELDS})
+            rows.append(row)
+        return rows
+
+
+def _plain(v):
+    if isinstance(v, np.generic):
+        return v.item()
+    return v
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def rows_to_csv(rows: Iterable[dict]) -> str:
+    """Trial rows as CSV text with the columns of :data:`CSV_FIELDS`."""
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=CSV_FIELDS, lineterminator="\n")
+    writer.writeheader()
+    for row in rows:
+        writer.writerow(row)
+    return buf.getvalue()
+
+
+def read_csv(path: Path) -> list[dict]:
+    """Rows of a trials CSV with numbers and booleans parsed back."""
+    ints = {"trial_id", "layout", "target", "start", "seed", "actions", "targets_found",
+            "error", "stalls"}
+    floats = {"sim_time_s", "path_length_m", "final_x", "final_y"}
+    bools = {"found", "truncated"}
+    rows = []
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            for k in ints & row.keys():
+                row[k] = int(row[k])
+            for k in floats & row.keys():
+                row[k] = float(row[k])
+            for k in bools & row.keys():
+                row[k] = row[k] == "True"
+            rows.append(row)
+    return rows
+
+
+def _chunk_path(out: Path, index: int) -> Path:
+    return out / "chunks" / f"chunk_{index:05d}.csv"
+
+
+def run_experiment(config: Config, out: str | Path, resume: bool = False,
+                   progress: bool = True, stop_after: int | None = None) -> list[dict]:
+    """Run (or resume) the config's whole trial grid into ``out``; returns all rows.
+
+    Args:
+      resume: continue a run in ``out`` made with the same config, skipping finished chunks.
+      stop_after: stop after this many newly run chunks (for tests of interrupted runs).
+    """
+    out = Path(out)
+    resolved = dump_toml(config)
+    config_file = out / "config.toml"
+    if config_file.exists():
+        if not resume:
+            raise ConfigError(f"--out {out} already holds a run; pass --resume or another --out")
+        if config_file.read_text() != resolved:
+            raise ConfigError(f"--resume: {config_file} was made with another config; "
+                              "use the same config and overrides, or another --out")
+    (out / "chunks").mkdir(parents=True, exist_ok=True)
+    _write_atomic(config_file, resolved)
+
+    runner = Runner(config)
+    chunks = chunk_trials(trial_grid(config), config.trials.chunk_size)
+    todo = [i for i in range(len(chunks)) if not _chunk_path(out, i).exists()]
+    done_trials = sum(len(chunks[i]) for i in range(len(chunks)) if i not in todo)
+    total = sum(len(c) for c in chunks)
+    started = time.perf_counter()
+    ran = 0
+    for i in todo:
+        if stop_after is not None and ran >= stop_after:
+            break
+        chunk = chunks[i]
+
+        def on_cycle(cycle: int, remaining: int, i=i, chunk=chunk) -> None:
+            if progress and sys.stderr.isatty():
+                print(f"\r  chunk {i + 1}/{len(chunks)} ({chunk[0].method}): cycle {cycle}, "
+                      f"{remaining} worlds searching   ", end="", file=sys.stderr, flush=True)
+
+        rows = runner.run_trials(chunk, pad_to=config.trials.chunk_size, on_cycle=on_cycle)
+        _write_atomic(_chunk_path(out, i), rows_to_csv(rows))
+        ran += 1
+        done_trials += len(chunk)
+        _write_atomic(out / "trials.csv", rows_to_csv(collect(out, len(chunks))))
+        if progress:
+            elapsed = time.perf_counter() - started
+            new = done_trials - (total - sum(len(chunks[j]) for j in todo))
+            eta = elapsed / max(new, 1) * (total - done_trials)
+            print(f"\r[{done_trials}/{total} trials] chunk {i + 1}/{len(chunks)} "
+                  f"({chunk[0].method}) done, {elapsed:.1f} s elapsed, ~{eta:.0f} s left   ",
+                  file=sys.stderr, flush=True)
+    rows = collect(out, len(chunks))
+    _write_atomic(out / "trials.csv", rows_to_csv(rows))
+    return rows
+
+
+def collect(out: Path, n_chunks: int) -> list[dict]:
+    """All rows of the finished chunks in ``out``, in trial-id order."""
+    rows = []
+    for i in range(n_chunks):
+        path = _chunk_path(out, i)
+        if path.exists():
+            rows += read_csv(path)
+    return sorted(rows, key=lambda r: r["trial_id"])
+
+
+def _stats(values: np.ndarray) -> str:
+    if len(values) == 0:
+        return "-"
+    return f"{np.mean(values):.2f} ± {np.std(values):.2f} \\ {np.median(values):.1f}"
+
+
+def summarise(rows: list[dict]) -> str:
+    """Per-method table: trials, found %, actions and simulated time as mean ± std \\ median."""
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    lines = ["| method | trials | found % | actions | sim time (s) |",
+             "| --- | --- | --- | --- | --- |"]
+    for m in methods:
+        sel = [r for r in rows if r["method"] == m]
+        actions = np.array([r["actions"] for r in sel], float)
+        times = np.array([r["sim_time_s"] for r in sel], float)
+        found = 100.0 * np.mean([r["found"] for r in sel])
+        lines.append(f"| {m} | {len(sel)} | {found:.0f} | {_stats(actions)} | {_stats(times)} |")
+    return "\n".join(lines)
+
+
+def expected_trials(config: Config) -> int:
+    """Number of trials in the config's grid."""
+    t = config.trials
+    return t.layouts * t.targets * t.starts * len(t.methods) * t.seeds
+
+
+def chunk_count(config: Config) -> int:
+    """Number of chunks the grid is split into."""
+    t = config.trials
+    per_method = t.layouts * t.targets * t.starts * t.seeds
+    return len(t.methods) * math.ceil(per_method / t.chunk_size)

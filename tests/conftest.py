@@ -1,0 +1,35 @@
+"""Shared fixtures: one tiny config and one runner per session, so that the MJX functions
+compile once and every test module reuses them."""
+
+from __future__ import annotations
+
+import pytest
+
+from avs_jax.config import load_config
+
+TINY = [
+    "camera.width=24",
+    "camera.height=18",
+    "detection.min_target_pixels=2",
+    "planner.restarts=4",
+    "planner.iterations=20",
+    "scene.furniture=4",
+    "scene.target_size_m=0.35",
+    "trials.layouts=5",
+    "trials.starts=4",
+    "trials.seeds=3",
+    "trials.max_actions=40",
+    "trials.chunk_size=10",
+]
+
+
+@pytest.fixture(scope="session")
+def tiny_config():
+    return load_config("paper.toml", TINY)
+
+
+@pytest.fixture(scope="session")
+def runner(tiny_config):
+    from avs_jax.experiments import Runner
+
+    return Runner(tiny_config)

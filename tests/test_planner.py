@@ -1,0 +1,145 @@
+"""The planner: autodiff gradient vs finite differences, optax vs the exhaustive lattice,
+and the reference planners' contracts."""
+
+import dataclasses
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from avs_jax import belief as bel
+from avs_jax import planner as pl
+from avs_jax.config import Config, load_config, params_of, static_of
+
+CONFIG = load_config("paper.toml", ["planner.restarts=16", "planner.iterations=100"])
+STATIC = static_of(CONFIG)
+PARAMS = params_of(CONFIG)
+CENTRES = bel.cell_centres(20, 1.0)
+
+
+def random_problem(seed: int, blobs: int = 3) -> pl.PlanProblem:
+    rng = np.random.default_rng(seed)
+    means = rng.uniform(0, 20, (blobs, 2))
+    widths = rng.uniform(1.0, 4.0, blobs)
+    c = np.asarray(CENTRES)
+    w = sum(np.exp(-0.5 * np.sum((c - m) ** 2, 1) / s**2) for m, s in zip(means, widths))
+    w = w + 1e-3
+    occupancy = (rng.random((20, 20)) < 0.08).astype(np.float32)
+    pose = np.array([*rng.uniform(2, 18, 2), rng.uniform(-np.pi, np.pi)], np.float32)
+    occupancy[int(pose[1]), int(pose[0])] = 0.0
+    return pl.PlanProblem(jnp.asarray(pose), jnp.asarray(w / w.sum(), jnp.float32), CENTRES,
+                          jnp.asarray(occupancy))
+
+
+@pytest.mark.parametrize("beta", [100.0, 8.0])
+def test_autodiff_gradient_matches_central_differences(beta):
+    with jax.enable_x64(True):
+        params = jax.tree.map(lambda x: jnp.asarray(x, jnp.float64), PARAMS)
+        params = dataclasses.replace(params, beta=jnp.float64(beta))
+        for seed in range(4):
+            prob = jax.tree.map(lambda x: jnp.asarray(x, jnp.float64), random_problem(seed))
+            z = jnp.asarray(np.random.default_rng(seed).normal(0, 0.7, (3, 2)))
+
+            def j(z, prob=prob):
+                return pl.utility(pl.to_actions(z, params), prob, params, STATIC)
+
+            g = np.asarray(jax.grad(j)(z))
+            h = 1e-6
+            fd = np.zeros_like(g)
+            for i in range(3):
+                for k in range(2):
+                    e = np.zeros((3, 2))
+                    e[i, k] = h
+                    fd[i, k] = (float(j(z + e)) - float(j(z - e))) / (2 * h)
+            np.testing.assert_allclose(g, fd, rtol=1e-4, atol=1e-7)
+
+
+@pytest.fixture(scope="module")
+def lattice_gaps():
+    single = pl.action_lattice(float(PARAMS.turn_max), float(PARAMS.step_max), 16, 3)
+    plans = jnp.asarray(pl.lattice_plans(single, STATIC.horizon))
+    opt = jax.jit(lambda k, p: pl.plan_optax(k, p, jnp.zeros((3, 2)), PARAMS, STATIC))
+    lat = jax.jit(lambda p: pl.plan_lattice(p, plans, PARAMS, STATIC))
+    rows = []
+    for seed in range(8):
+        prob = random_problem(100 + seed)
+        a, b = opt(jax.random.key(seed), prob), lat(prob)
+        j_again = float(pl.utility(a.actions, prob, PARAMS, STATIC))
+        rows.append((float(a.utility), float(b.utility), j_again, np.asarray(a.actions)))
+    return rows
+
+
+def test_optax_is_within_two_percent_of_the_lattice_optimum(lattice_gaps):
+    gaps = np.array([(lat - opt) / abs(lat) for opt, lat, _, _ in lattice_gaps])
+    print("\nrelative gap to the 48^3 lattice optimum (negative: optax better):",
+          f"median {np.median(gaps):+.4f}, p95 {np.quantile(gaps, 0.95):+.4f}, "
+          f"worst {gaps.max():+.4f}")
+    assert np.all(gaps <= 0.02)
+
+
+def test_reported_utility_is_the_utility_of_the_returned_actions(lattice_gaps):
+    for opt, _, again, actions in lattice_gaps:
+        assert abs(opt - again) < 1e-5
+        assert np.all(np.abs(actions[:, 0]) <= float(PARAMS.turn_max) + 1e-6)
+        assert np.all((actions[:, 1] >= 0) & (actions[:, 1] <= float(PARAMS.step_max) + 1e-6))
+
+
+def test_lattice_search_is_exhaustive_on_a_tiny_lattice():
+    single = pl.action_lattice(float(PARAMS.turn_max), float(PARAMS.step_max), 4, 2)
+    plans = pl.lattice_plans(single, 2)
+    assert plans.shape == (64, 2, 2)
+    static2 = dataclasses.replace(STATIC, horizon=2)
+    prob = random_problem(7)
+    best = pl.plan_lattice(prob, jnp.asarray(plans), PARAMS, static2, batch=7)
+    brute = [float(pl.utility(jnp.asarray(p), prob, PARAMS, static2)) for p in plans]
+    assert abs(float(best.utility) - max(brute)) < 1e-6
+    assert np.allclose(np.asarray(best.actions), plans[int(np.argmax(brute))])
+
+
+def test_greedy_picks_the_best_single_action():
+    single = jnp.asarray(pl.action_lattice(float(PARAMS.turn_max), float(PARAMS.step_max), 8, 3))
+    prob = random_problem(3)
+    g = pl.plan_greedy(prob, single, PARAMS, STATIC)
+    one = dataclasses.replace(STATIC, horizon=1)
+    brute = [float(pl.utility(a[None], prob, PARAMS, one)) for a in single]
+    assert g.actions.shape == (1, 2) and abs(float(g.utility) - max(brute)) < 1e-6
+
+
+def test_scipy_finite_difference_planner_improves_and_respects_bounds():
+    prob = random_problem(5)
+    starts = np.asarray(pl.random_actions(jax.random.key(0), (2, 3), PARAMS))
+    j0 = max(float(pl.utility(jnp.asarray(s), prob, PARAMS, STATIC)) for s in starts)
+    plan, evals = pl.plan_scipy_fd(prob, starts, PARAMS, STATIC, maxiter=30)
+    assert evals > 2 and float(plan.utility) >= j0 - 1e-6
+    a = np.asarray(plan.actions)
+    assert np.all(np.abs(a[:, 0]) <= np.pi + 1e-6) and np.all((a[:, 1] >= 0) & (a[:, 1] <= 1))
+    again = float(pl.utility(plan.actions, prob, PARAMS, STATIC))
+    assert abs(again - float(plan.utility)) < 1e-6
+
+
+def test_rollout_follows_the_action_model():
+    poses = np.asarray(pl.rollout(jnp.array([1.0, 2.0, 0.0]),
+                                  jnp.array([[np.pi / 2, 1.0], [-np.pi / 2, 0.5]])))
+    np.testing.assert_allclose(poses, [[1.0, 3.0, np.pi / 2], [1.5, 3.0, 0.0]], atol=1e-6)
+
+
+def test_warm_start_round_trip():
+    a = pl.random_actions(jax.random.key(1), (3,), PARAMS) * 0.99
+    back = pl.to_actions(pl.from_actions(a, PARAMS), PARAMS)
+    np.testing.assert_allclose(np.asarray(back), np.asarray(a), atol=2e-3)
+
+
+def test_occupied_and_outside_poses_are_penalised():
+    prob = random_problem(2)
+    free = prob._replace(occupancy=jnp.zeros((20, 20)))
+    full = prob._replace(occupancy=jnp.ones((20, 20)))
+    a = jnp.array([[0.0, 1.0]] * 3)
+    assert float(pl.utility(a, full, PARAMS, STATIC)) < float(pl.utility(a, free, PARAMS, STATIC))
+    edge = free._replace(pose=jnp.array([0.5, 10.0, np.pi]))
+    inside = free._replace(pose=jnp.array([10.0, 10.0, np.pi]))
+    p_edge = float(pl.penalty(pl.rollout(edge.pose, a), edge.pose, edge.occupancy, PARAMS,
+                              STATIC))
+    p_in = float(pl.penalty(pl.rollout(inside.pose, a), inside.pose, inside.occupancy, PARAMS,
+                            STATIC))
+    assert p_edge > 0 and p_in == 0

@@ -1,0 +1,105 @@
+"""The sensor model, priors and belief updates against numpy float64 references."""
+
+import math
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from avs_jax import belief as bel
+from avs_jax.config import Config, params_of
+from avs_jax.sensing.model import angle_model, non_detection
+
+P = params_of(Config())
+CENTRES = np.asarray(bel.cell_centres(20, 1.0), np.float64)
+
+
+def reference_non_detection(pose, pts, peak_one=False, sigma=0.4, d_max=3.0, d_min=0.4,
+                            alpha=1.0, beta=100.0, p_dmax=0.9):
+    d = np.hypot(pts[:, 0] - pose[0], pts[:, 1] - pose[1])
+    theta = np.arctan2(pts[:, 1] - pose[1], pts[:, 0] - pose[0]) - pose[2]
+    theta = (theta + np.pi) % (2 * np.pi) - np.pi
+    D = np.exp(-sigma * d**2 / d_max**2)
+    with np.errstate(over="ignore"):
+        shape = np.exp(-((np.abs(theta) / alpha) ** beta))
+    A = shape if peak_one else beta / (2 * alpha * math.gamma(1 / beta)) * shape
+    return np.where(d < d_min, 1.0, 1.0 - p_dmax * D * A)
+
+
+@pytest.mark.parametrize("peak_one", [False, True])
+def test_non_detection_matches_numpy(peak_one):
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        pose = np.array([*rng.uniform(0, 20, 2), rng.uniform(-np.pi, np.pi)])
+        got = np.asarray(non_detection(jnp.asarray(pose, jnp.float32),
+                                       jnp.asarray(CENTRES, jnp.float32), P, peak_one))
+        want = reference_non_detection(pose, CENTRES, peak_one)
+        # float32 bearings near the FOV edge, raised to β = 100, cost a few 1e-6
+        np.testing.assert_allclose(got, want, atol=1e-5)
+        assert np.all((got >= 0) & (got <= 1))
+
+
+def test_angle_model_peak_as_written():
+    peak = float(angle_model(jnp.float32(0.0), P.alpha, P.beta))
+    assert abs(peak - 100 / (2 * math.gamma(0.01))) < 1e-5 and 0.50 < peak < 0.51
+    assert float(angle_model(jnp.float32(0.0), P.alpha, P.beta, peak_one=True)) == 1.0
+
+
+def test_angle_model_gradient_is_finite_everywhere():
+    thetas = jnp.linspace(-jnp.pi, jnp.pi, 1001)
+    g = jax.vmap(jax.grad(lambda t: angle_model(t, P.alpha, P.beta)))(thetas)
+    assert bool(jnp.all(jnp.isfinite(g)))
+
+
+def test_priors_match_numpy():
+    u = np.asarray(bel.uniform_prior(20))
+    np.testing.assert_allclose(u, np.full(400, 1 / 400), rtol=1e-6)
+    mean = np.array([6.3, 12.1])
+    g = np.asarray(bel.gaussian_prior(jnp.asarray(CENTRES, jnp.float32), jnp.asarray(mean),
+                                      jnp.float32(3.5)))
+    w = np.exp(-0.5 * np.sum((CENTRES - mean) ** 2, axis=1) / 3.5**2)
+    np.testing.assert_allclose(g, w / w.sum(), rtol=1e-5)
+
+
+def test_negative_update_matches_numpy_and_stays_normalised():
+    rng = np.random.default_rng(1)
+    b = rng.random(400)
+    b /= b.sum()
+    b32 = jnp.asarray(b, jnp.float32)
+    for _ in range(30):
+        pose = np.array([*rng.uniform(0, 20, 2), rng.uniform(-np.pi, np.pi)])
+        b32, ok = bel.negative_update(b32, jnp.asarray(pose, jnp.float32),
+                                      jnp.asarray(CENTRES, jnp.float32), P)
+        assert bool(ok)
+        b = reference_non_detection(pose, CENTRES) * b
+        b /= b.sum()
+        got = np.asarray(b32)
+        assert np.all(np.isfinite(got)) and abs(got.sum() - 1) < 1e-5
+    np.testing.assert_allclose(np.asarray(b32), b, rtol=1e-4, atol=1e-9)
+
+
+def test_occlusion_aware_update_keeps_hidden_cells():
+    pose = jnp.array([10.0, 10.0, 0.0])
+    hidden = jnp.zeros(400, bool).at[10 * 20 + 11].set(True)
+    b0 = bel.uniform_prior(20)
+    b1, _ = bel.negative_update(b0, pose, jnp.asarray(CENTRES, jnp.float32), P, hidden=hidden)
+    b2, _ = bel.negative_update(b0, pose, jnp.asarray(CENTRES, jnp.float32), P)
+    assert float(b1[10 * 20 + 11]) > float(b2[10 * 20 + 11])
+
+
+def test_guards_flag_an_empty_or_non_finite_belief():
+    zero, ok = bel.normalise(jnp.zeros(400))
+    assert not bool(ok) and not bool(jnp.any(jnp.isnan(zero)))
+    _, ok = bel.normalise(jnp.full(400, jnp.nan))
+    assert not bool(ok)
+    cleared, ok = bel.clear_around(bel.uniform_prior(20), jnp.asarray(CENTRES, jnp.float32),
+                                   jnp.array([10.0, 10.0]), jnp.float32(100.0))
+    assert not bool(ok)
+
+
+def test_cell_index_round_trip():
+    idx, inside = bel.cell_index(jnp.asarray(CENTRES, jnp.float32), 20, 1.0)
+    assert bool(jnp.all(inside)) and np.array_equal(np.asarray(idx), np.arange(400))
+    _, inside = bel.cell_index(jnp.array([[-0.1, 3.0], [20.5, 1.0]]), 20, 1.0)
+    assert not bool(jnp.any(inside))
