@@ -16,8 +16,14 @@ def _parser() -> argparse.ArgumentParser:
 
     run = sub.add_parser("run", help="run a batch of search trials from a TOML config")
     run.add_argument("config", help="config file (or the name of a shipped one, e.g. smoke.toml)")
-    run.add_argument("--set", dest="overrides", action="append", default=[],
-                     metavar="SECTION.KEY=VALUE", help="override a config value (repeatable)")
+    run.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="SECTION.KEY=VALUE",
+        help="override a config value (repeatable)",
+    )
     run.add_argument("--out", default=None, help="output folder (default: runs/<config name>)")
     run.add_argument("--resume", action="store_true", help="continue a run in --out")
     run.add_argument("--quiet", action="store_true", help="no progress display")
@@ -45,8 +51,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"avs-jax: error: {e}", file=sys.stderr)
         return 2
     print(summarise(rows))
-    print(f"\n{len(rows)} trials in {out / 'trials.csv'} "
-          f"({time.perf_counter() - started:.1f} s wall)")
+    print(
+        f"\n{len(rows)} trials in {out / 'trials.csv'} ({time.perf_counter() - started:.1f} s wall)"
+    )
     return 0
 
 

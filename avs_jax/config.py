@@ -13,13 +13,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, get_type_hints
 
 import jax
 import jax.numpy as jnp
+import tomllib
 
 METHODS = ("NOSAL", "PRIOR", "BU", "TD", "BU+TD", "BU+BU*TD")
 """Search methods. ``BU+BU*TD`` is the paper's BU+BU⊙TD."""
@@ -93,9 +93,9 @@ class PlannerConfig:
     horizon: int = _f(3, ge=1, le=16)
     execute: int = _f(2, ge=1, le=16)
     restarts: int = _f(16, ge=1, le=4096)
-    seed_plans: int = _f(4096, ge=0, le=1_000_000)
+    seed_plans: int = _f(512, ge=0, le=1_000_000)
     seed_turns: int = _f(8, ge=1, le=360)
-    seed_steps: int = _f(2, ge=1, le=100)
+    seed_steps: int = _f(1, ge=1, le=100)
     iterations: int = _f(100, ge=1, le=100000)
     optimizer: str = _f("adam", choices=("adam", "sgd"))
     learning_rate: float = _f(0.05, gt=0.0)
@@ -219,9 +219,7 @@ def from_dict(data: dict[str, Any]) -> Config:
     sections = {}
     for section, values in data.items():
         if section not in SECTIONS:
-            raise ConfigError(
-                f"unknown config section '{section}'; allowed: {', '.join(SECTIONS)}"
-            )
+            raise ConfigError(f"unknown config section '{section}'; allowed: {', '.join(SECTIONS)}")
         if not isinstance(values, dict):
             raise ConfigError(f"config section '{section}' must be a table, got {values!r}")
         cls = SECTIONS[section]
@@ -285,22 +283,16 @@ def validate(config: Config) -> None:
             _check_field(f"{section.name}.{f.name}", getattr(sec, f.name), dict(f.metadata))
     s, p, r, g = config.sensor, config.planner, config.robot, config.grid
     if s.d_min_m >= s.d_max_m:
-        raise ConfigError(
-            f"sensor.d_min_m = {s.d_min_m} must be < sensor.d_max_m = {s.d_max_m}"
-        )
+        raise ConfigError(f"sensor.d_min_m = {s.d_min_m} must be < sensor.d_max_m = {s.d_max_m}")
     if p.execute > p.horizon:
-        raise ConfigError(
-            f"planner.execute = {p.execute} must be <= planner.horizon = {p.horizon}"
-        )
+        raise ConfigError(f"planner.execute = {p.execute} must be <= planner.horizon = {p.horizon}")
     if r.v_min_mps > r.v_max_mps:
         raise ConfigError(
             f"robot.v_min_mps = {r.v_min_mps} must be <= robot.v_max_mps = {r.v_max_mps}"
         )
     cells = g.size_m / g.cell_m
     if abs(cells - round(cells)) > 1e-6 or round(cells) < 2:
-        raise ConfigError(
-            f"grid.size_m / grid.cell_m = {cells:g} must be a whole number >= 2"
-        )
+        raise ConfigError(f"grid.size_m / grid.cell_m = {cells:g} must be a whole number >= 2")
 
 
 def parse_override(text: str) -> tuple[str, str, Any]:

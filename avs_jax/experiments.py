@@ -17,9 +17,9 @@ import math
 import os
 import sys
 import time
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Iterable
 
 import jax
 import numpy as np
@@ -89,7 +89,8 @@ class Runner:
         self.params = params_of(config)
         sc, rc = config.scene, config.robot
         self.template: SceneTemplate = build_template(
-            sc.scene_file, sc.robot_file, sc.furniture, 1, rc.timestep_s, rc.radius_m)
+            sc.scene_file, sc.robot_file, sc.furniture, 1, rc.timestep_s, rc.radius_m
+        )
         self.search = Search(self.template, self.static)
         self._layouts: dict[tuple[int, int], Layout] = {}
 
@@ -98,23 +99,39 @@ class Runner:
         key = (layout, target)
         if key not in self._layouts:
             sc = self.config.scene
-            self._layouts[key] = make_layout(sc.seed, layout, target, self.config.trials.starts,
-                                             sc.furniture, sc.target_size_m,
-                                             self.config.robot.radius_m)
+            self._layouts[key] = make_layout(
+                sc.seed,
+                layout,
+                target,
+                self.config.trials.starts,
+                sc.furniture,
+                sc.target_size_m,
+                self.config.robot.radius_m,
+            )
         return self._layouts[key]
 
     def batch(self, trials: list[Trial]) -> WorldBatch:
         """The batched worlds of these trials."""
-        return make_batch(self.template, [self.layout(t.layout, t.target) for t in trials],
-                          [t.start for t in trials])
+        return make_batch(
+            self.template,
+            [self.layout(t.layout, t.target) for t in trials],
+            [t.start for t in trials],
+        )
 
-    def run_trials(self, trials: list[Trial], pad_to: int | None = None,
-                   on_cycle: Callable[[int, int], None] | None = None) -> list[dict]:
-        """Run trials of one method as one batch (padded by repeating the last trial)."""
+    def run_trials(
+        self,
+        trials: list[Trial],
+        pad_to: int | None = None,
+        on_cycle: Callable[[int, int], None] | None = None,
+    ) -> list[dict]:
+        """Run trials of one method as one batch, padded to ``pad_to`` (default: the chunk
+        size) by repeating the last trial, so that every run of a trial uses the same
+        compiled batch shape and so gives the same record."""
+        pad_to = pad_to or self.config.trials.chunk_size
         methods = {t.method for t in trials}
         if len(methods) != 1:
             raise ValueError(f"a batch runs one method, got {sorted(methods)}")
-        padded = trials + [trials[-1]] * max(0, (pad_to or len(trials)) - len(trials))
+        padded = trials + [trials[-1]] * max(0, pad_to - len(trials))
         batch = self.batch(padded)
         keys = jax.numpy.stack([trial_key(self.config.trials.seed, t) for t in padded])
         final = run_batch(self.search, batch, keys, self.params, trials[0].method, on_cycle)
@@ -151,9 +168,18 @@ def rows_to_csv(rows: Iterable[dict]) -> str:
 
 def read_csv(path: Path) -> list[dict]:
     """Rows of a trials CSV with numbers and booleans parsed back."""
-    ints = {"trial_id", "layout", "target", "start", "seed", "actions", "targets_found",
-            "error", "stalls"}
-    floats = {"sim_time_s", "path_length_m", "final_x", "final_y"}
+    ints = {
+        "trial_id",
+        "layout",
+        "target",
+        "start",
+        "seed",
+        "actions",
+        "targets_found",
+        "error",
+        "stalls",
+    }
+    floats = {"sim_time_s", "path_length_m", "final_x", "final_y", "final_phi"}
     bools = {"found", "truncated"}
     rows = []
     with open(path, newline="") as f:
@@ -172,8 +198,13 @@ def _chunk_path(out: Path, index: int) -> Path:
     return out / "chunks" / f"chunk_{index:05d}.csv"
 
 
-def run_experiment(config: Config, out: str | Path, resume: bool = False,
-                   progress: bool = True, stop_after: int | None = None) -> list[dict]:
+def run_experiment(
+    config: Config,
+    out: str | Path,
+    resume: bool = False,
+    progress: bool = True,
+    stop_after: int | None = None,
+) -> list[dict]:
     """Run (or resume) the config's whole trial grid into ``out``; returns all rows.
 
     Args:
@@ -187,8 +218,10 @@ def run_experiment(config: Config, out: str | Path, resume: bool = False,
         if not resume:
             raise ConfigError(f"--out {out} already holds a run; pass --resume or another --out")
         if config_file.read_text() != resolved:
-            raise ConfigError(f"--resume: {config_file} was made with another config; "
-                              "use the same config and overrides, or another --out")
+            raise ConfigError(
+                f"--resume: {config_file} was made with another config; "
+                "use the same config and overrides, or another --out"
+            )
     (out / "chunks").mkdir(parents=True, exist_ok=True)
     _write_atomic(config_file, resolved)
 
@@ -206,8 +239,13 @@ def run_experiment(config: Config, out: str | Path, resume: bool = False,
 
         def on_cycle(cycle: int, remaining: int, i=i, chunk=chunk) -> None:
             if progress and sys.stderr.isatty():
-                print(f"\r  chunk {i + 1}/{len(chunks)} ({chunk[0].method}): cycle {cycle}, "
-                      f"{remaining} worlds searching   ", end="", file=sys.stderr, flush=True)
+                print(
+                    f"\r  chunk {i + 1}/{len(chunks)} ({chunk[0].method}): cycle {cycle}, "
+                    f"{remaining} worlds searching   ",
+                    end="",
+                    file=sys.stderr,
+                    flush=True,
+                )
 
         rows = runner.run_trials(chunk, pad_to=config.trials.chunk_size, on_cycle=on_cycle)
         _write_atomic(_chunk_path(out, i), rows_to_csv(rows))
@@ -218,9 +256,12 @@ def run_experiment(config: Config, out: str | Path, resume: bool = False,
             elapsed = time.perf_counter() - started
             new = done_trials - (total - sum(len(chunks[j]) for j in todo))
             eta = elapsed / max(new, 1) * (total - done_trials)
-            print(f"\r[{done_trials}/{total} trials] chunk {i + 1}/{len(chunks)} "
-                  f"({chunk[0].method}) done, {elapsed:.1f} s elapsed, ~{eta:.0f} s left   ",
-                  file=sys.stderr, flush=True)
+            print(
+                f"\r[{done_trials}/{total} trials] chunk {i + 1}/{len(chunks)} "
+                f"({chunk[0].method}) done, {elapsed:.1f} s elapsed, ~{eta:.0f} s left   ",
+                file=sys.stderr,
+                flush=True,
+            )
     rows = collect(out, len(chunks))
     _write_atomic(out / "trials.csv", rows_to_csv(rows))
     return rows
@@ -245,8 +286,10 @@ def _stats(values: np.ndarray) -> str:
 def summarise(rows: list[dict]) -> str:
     """Per-method table: trials, found %, actions and simulated time as mean ± std \\ median."""
     methods = list(dict.fromkeys(r["method"] for r in rows))
-    lines = ["| method | trials | found % | actions | sim time (s) |",
-             "| --- | --- | --- | --- | --- |"]
+    lines = [
+        "| method | trials | found % | actions | sim time (s) |",
+        "| --- | --- | --- | --- | --- |",
+    ]
     for m in methods:
         sel = [r for r in rows if r["method"] == m]
         actions = np.array([r["actions"] for r in sel], float)

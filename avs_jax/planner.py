@@ -74,8 +74,9 @@ def _bilinear(grid: jax.Array, xy: jax.Array, cell_m: float) -> jax.Array:
     return (v00 * (1 - fx) + v10 * fx) * (1 - fy) + (v01 * (1 - fx) + v11 * fx) * fy
 
 
-def penalty(poses: jax.Array, start: jax.Array, occupancy: jax.Array, params: Params,
-            static: Static) -> jax.Array:
+def penalty(
+    poses: jax.Array, start: jax.Array, occupancy: jax.Array, params: Params, static: Static
+) -> jax.Array:
     """Obstacle and map-bounds penalty of a trajectory: (N, 3) poses -> () float32.
 
     Occupancy is sampled at every pose and at each segment's midpoint; the bounds term is
@@ -90,16 +91,22 @@ def penalty(poses: jax.Array, start: jax.Array, occupancy: jax.Array, params: Pa
     return params.obstacle_penalty * occ + params.bounds_penalty * jnp.sum(lo**2 + hi**2)
 
 
-def utility(actions: jax.Array, problem: PlanProblem, params: Params, static: Static,
-            beta: jax.Array | None = None) -> jax.Array:
+def utility(
+    actions: jax.Array,
+    problem: PlanProblem,
+    params: Params,
+    static: Static,
+    beta: jax.Array | None = None,
+) -> jax.Array:
     """J of a constrained (N, 2) plan, () float32 (higher is better).
 
     ``beta`` overrides the angle model's β (the annealed planner's smoothed model).
     """
     beta = params.beta if beta is None else beta
     poses = rollout(problem.pose, actions)
-    pnd = jax.vmap(lambda s: non_detection(s, problem.centres, params, static.angle_peak_one,
-                                           beta))(poses)
+    pnd = jax.vmap(
+        lambda s: non_detection(s, problem.centres, params, static.angle_peak_one, beta)
+    )(poses)
     dist = jnp.sqrt(jnp.sum((problem.centres - poses[-1, :2]) ** 2, axis=-1) + 1e-12)
     heuristic = 1.0 - jnp.power(params.heuristic_lambda, dist / params.heuristic_speed)
     miss = jnp.sum(problem.belief * jnp.prod(pnd, axis=0) * heuristic)
@@ -123,9 +130,7 @@ def from_actions(actions: jax.Array, params: Params) -> jax.Array:
 def random_actions(key: jax.Array, shape: tuple[int, ...], params: Params) -> jax.Array:
     """Uniform random constrained actions of shape (*shape, 2)."""
     u = jax.random.uniform(key, (*shape, 2), jnp.float32)
-    return jnp.stack(
-        [params.turn_max * (2 * u[..., 0] - 1), params.step_max * u[..., 1]], axis=-1
-    )
+    return jnp.stack([params.turn_max * (2 * u[..., 0] - 1), params.step_max * u[..., 1]], axis=-1)
 
 
 def stratified_starts(key: jax.Array, count: int, horizon: int, params: Params) -> jax.Array:
@@ -143,7 +148,7 @@ def stratified_starts(key: jax.Array, count: int, horizon: int, params: Params) 
 def make_optimizer(static: Static) -> optax.GradientTransformation:
     """The optax transformation named by ``static.optimizer``."""
     if static.optimizer == "adam":
-        return optax.adam(static.learning_rate)
+        return optax.adam(static.learning_rate, eps=1e-6)
     if static.optimizer == "sgd":
         return optax.sgd(static.learning_rate, momentum=0.9)
     raise ValueError(f"planner.optimizer = {static.optimizer!r}: allowed 'adam', 'sgd'")
@@ -195,8 +200,7 @@ def optimise_from(
     return jnp.where(better, z, best_z), jnp.where(better, j_last, best_j)
 
 
-def seed_plans(key: jax.Array, problem: PlanProblem, params: Params, static: Static
-               ) -> jax.Array:
+def seed_plans(key: jax.Array, problem: PlanProblem, params: Params, static: Static) -> jax.Array:
     """(K - 1, N, 2) restart plans: the best of a coarse plan lattice by J.
 
     The single-action lattice has ``seed_turns`` headings over [-Δφ_max, Δφ_max) and
@@ -271,8 +275,9 @@ def lattice_plans(single: np.ndarray, horizon: int) -> np.ndarray:
     return single[idx]
 
 
-def plan_lattice(problem: PlanProblem, plans: jax.Array, params: Params, static: Static,
-                 batch: int = 4096) -> Plan:
+def plan_lattice(
+    problem: PlanProblem, plans: jax.Array, params: Params, static: Static, batch: int = 4096
+) -> Plan:
     """Exhaustive search: the best of (P, N, 2) candidate ``plans`` by J, in batches."""
     count = plans.shape[0]
     pad = (-count) % batch
@@ -324,9 +329,14 @@ def plan_scipy_fd(
     bounds = Bounds(np.tile([-tm, 0.0], n), np.tile([tm, sm], n))
     best_x, best_j = None, -np.inf
     for x0 in np.asarray(starts, np.float64):
-        res = minimize(neg_j, x0.ravel(), method="trust-constr", jac="2-point",
-                       bounds=bounds, options={"maxiter": maxiter, "finite_diff_rel_step":
-                                               rel_step, "verbose": 0})
+        res = minimize(
+            neg_j,
+            x0.ravel(),
+            method="trust-constr",
+            jac="2-point",
+            bounds=bounds,
+            options={"maxiter": maxiter, "finite_diff_rel_step": rel_step, "verbose": 0},
+        )
         x = np.clip(res.x, bounds.lb, bounds.ub)
         j = -neg_j(x)
         if j > best_j:

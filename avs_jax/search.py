@@ -9,9 +9,10 @@ the first E of them. NOSAL and PRIOR run entirely on device.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import jax
 import jax.numpy as jnp
@@ -81,8 +82,9 @@ def _where(cond: jax.Array, new, old):
     return jax.tree.map(lambda a, b: jnp.where(cond, a, b), new, old)
 
 
-def occupancy_update(occupancy: jax.Array, obs: Observation, floor_id: int, static: Static
-                     ) -> jax.Array:
+def occupancy_update(
+    occupancy: jax.Array, obs: Observation, floor_id: int, static: Static
+) -> jax.Array:
     """Mark (n, n) cells where the image hit a non-floor surface below robot height."""
     pts = obs.points.reshape(-1, 3)
     g = obs.geom.reshape(-1)
@@ -131,15 +133,22 @@ class Search:
 
     # --- one world -------------------------------------------------------------------------
 
-    def _observe(self, model, info: WorldInfo, state: SearchState, params: Params
-                 ) -> SearchState:
+    def _observe(self, model, info: WorldInfo, state: SearchState, params: Params) -> SearchState:
         """Render, detect, and update found flags, belief and occupancy."""
         s = self.static
         key, k_detect = jax.random.split(state.key)
         pose = pose_of(state.data)
         obs = render(model, state.data, pose, s, self.template.floor_id, self.template.robot_body)
-        detected, pixels = detect(k_detect, pose, obs.geom, self._geom_target, info.target_xyz,
-                                  info.target_active, params, s)
+        detected, pixels = detect(
+            k_detect,
+            pose,
+            obs.geom,
+            self._geom_target,
+            info.target_xyz,
+            info.target_active,
+            params,
+            s,
+        )
         new = detected & ~state.found
         found = state.found | detected
         found_at = jnp.where(new, state.actions, state.found_at)
@@ -147,8 +156,9 @@ class Search:
 
         b, ok_clear = state.belief, jnp.asarray(True)
         for t in range(info.target_xyz.shape[0]):
-            cleared, ok = bel.clear_around(b, self._centres, info.target_xyz[t, :2],
-                                           params.found_clear_radius)
+            cleared, ok = bel.clear_around(
+                b, self._centres, info.target_xyz[t, :2], params.found_clear_radius
+            )
             b = jnp.where(new[t], cleared, b)
             ok_clear &= ~new[t] | ok | all_found
         updated, ok_neg = bel.negative_update(b, pose, self._centres, params, s.angle_peak_one)
@@ -157,15 +167,27 @@ class Search:
         error = jnp.where(ok, state.error, ERROR_BELIEF)
         occupancy = occupancy_update(state.occupancy, obs, self.template.floor_id, s)
         return SearchState(
-            data=state.data, belief=b, occupancy=occupancy, warm_start=state.warm_start,
-            found=found, found_at=found_at, done=state.done | all_found | ~ok,
-            truncated=state.truncated, error=error, actions=state.actions,
-            sim_time_s=state.sim_time_s, path_length_m=state.path_length_m, stalls=state.stalls,
-            key=key, obs=obs, pixels=pixels,
+            data=state.data,
+            belief=b,
+            occupancy=occupancy,
+            warm_start=state.warm_start,
+            found=found,
+            found_at=found_at,
+            done=state.done | all_found | ~ok,
+            truncated=state.truncated,
+            error=error,
+            actions=state.actions,
+            sim_time_s=state.sim_time_s,
+            path_length_m=state.path_length_m,
+            stalls=state.stalls,
+            key=key,
+            obs=obs,
+            pixels=pixels,
         )
 
-    def _reset_one(self, model, info: WorldInfo, key: jax.Array, params: Params,
-                   belief: jax.Array) -> SearchState:
+    def _reset_one(
+        self, model, info: WorldInfo, key: jax.Array, params: Params, belief: jax.Array
+    ) -> SearchState:
         """Place the robot at the start, take the first observation; ``belief`` (G,) prior."""
         s = self.static
         data = place_robot(model, mjx.make_data(model), info.start)
@@ -177,35 +199,53 @@ class Search:
             points=jnp.zeros((s.image_height, s.image_width, 3), jnp.float32),
         )
         state = SearchState(
-            data=data, belief=belief,
+            data=data,
+            belief=belief,
             occupancy=jnp.zeros((s.grid_side, s.grid_side), jnp.float32),
             warm_start=jnp.zeros((s.horizon, 2), jnp.float32),
-            found=jnp.zeros(n_targets, bool), found_at=jnp.full(n_targets, -1, jnp.int32),
-            done=jnp.asarray(False), truncated=jnp.asarray(False),
-            error=jnp.int32(ERROR_NONE), actions=jnp.int32(0),
-            sim_time_s=jnp.float32(0), path_length_m=jnp.float32(0), stalls=jnp.int32(0),
-            key=key, obs=blank, pixels=jnp.zeros(n_targets, jnp.int32),
+            found=jnp.zeros(n_targets, bool),
+            found_at=jnp.full(n_targets, -1, jnp.int32),
+            done=jnp.asarray(False),
+            truncated=jnp.asarray(False),
+            error=jnp.int32(ERROR_NONE),
+            actions=jnp.int32(0),
+            sim_time_s=jnp.float32(0),
+            path_length_m=jnp.float32(0),
+            stalls=jnp.int32(0),
+            key=key,
+            obs=blank,
+            pixels=jnp.zeros(n_targets, jnp.int32),
         )
         return self._observe(model, info, state, params)
 
-    def _step_one(self, model, info: WorldInfo, state: SearchState, params: Params,
-                  action: jax.Array) -> SearchState:
+    def _step_one(
+        self, model, info: WorldInfo, state: SearchState, params: Params, action: jax.Array
+    ) -> SearchState:
         """Execute one (2,) action and observe; a finished world is left unchanged."""
         active = ~state.done
         data, motion = execute_action(model, state.data, action, active, params, self.static)
         moved = dataclasses.replace(
-            state, **{"data": data, "actions": state.actions + 1,
-               "sim_time_s": state.sim_time_s + motion.elapsed_s,
-               "path_length_m": state.path_length_m + motion.path_m,
-               "stalls": state.stalls + motion.stalled.astype(jnp.int32)})
+            state,
+            **{
+                "data": data,
+                "actions": state.actions + 1,
+                "sim_time_s": state.sim_time_s + motion.elapsed_s,
+                "path_length_m": state.path_length_m + motion.path_m,
+                "stalls": state.stalls + motion.stalled.astype(jnp.int32),
+            },
+        )
         observed = self._observe(model, info, moved, params)
         out_of_actions = (observed.actions >= self.static.max_actions) & ~observed.done
-        observed = dataclasses.replace(observed, **{"done": observed.done | out_of_actions,
-                                  "truncated": observed.truncated | out_of_actions})
+        observed = dataclasses.replace(
+            observed,
+            **{
+                "done": observed.done | out_of_actions,
+                "truncated": observed.truncated | out_of_actions,
+            },
+        )
         return _where(active, observed, state)
 
-    def _cycle_one(self, model, info: WorldInfo, state: SearchState, params: Params
-                   ) -> SearchState:
+    def _cycle_one(self, model, info: WorldInfo, state: SearchState, params: Params) -> SearchState:
         """Plan N actions from the current belief, execute the first E (observing after each)."""
         s = self.static
         key, k_plan = jax.random.split(state.key)
@@ -217,8 +257,9 @@ class Search:
             return self._step_one(model, info, st, params, action), None
 
         state = jax.lax.scan(body, state, plan.actions[: s.execute])[0]
-        tail = jnp.concatenate([plan.actions[s.execute:],
-                                jnp.zeros((s.execute, 2), jnp.float32)])[: s.horizon]
+        tail = jnp.concatenate([plan.actions[s.execute :], jnp.zeros((s.execute, 2), jnp.float32)])[
+            : s.horizon
+        ]
         return dataclasses.replace(state, **{"warm_start": tail})
 
 
@@ -227,6 +268,7 @@ def max_cycles(static: Static) -> int:
     return math.ceil(static.max_actions / static.execute)
 
 
+@functools.partial(jax.jit, static_argnums=(0, 2))
 def prior_beliefs(method: str, info: WorldInfo, static: Static, params: Params) -> jax.Array:
     """(B, G) float32 initial beliefs: uniform, or for PRIOR a Gaussian (σ = prior_sigma) on
     the true target positions (a mixture over the active targets)."""
@@ -237,16 +279,22 @@ def prior_beliefs(method: str, info: WorldInfo, static: Static, params: Params) 
 
     def one(target_xyz, active):
         mix = jax.vmap(lambda m: bel.gaussian_prior(centres, m, params.prior_sigma))(
-            target_xyz[:, :2])
+            target_xyz[:, :2]
+        )
         w = active.astype(jnp.float32)
         return jnp.sum(w[:, None] * mix, axis=0) / jnp.sum(w)
 
     return jax.vmap(one)(info.target_xyz, info.target_active)
 
 
-def run_batch(search: Search, batch: WorldBatch, keys: jax.Array, params: Params,
-              method: str = "NOSAL", on_cycle: Callable[[int, int], None] | None = None
-              ) -> SearchState:
+def run_batch(
+    search: Search,
+    batch: WorldBatch,
+    keys: jax.Array,
+    params: Params,
+    method: str = "NOSAL",
+    on_cycle: Callable[[int, int], None] | None = None,
+) -> SearchState:
     """Run B searches of one method to the end (all found, error, or max actions).
 
     Args:
@@ -254,8 +302,7 @@ def run_batch(search: Search, batch: WorldBatch, keys: jax.Array, params: Params
       keys: (B,) PRNG keys, one per trial.
       on_cycle: optional progress callback (cycle, worlds still searching).
     """
-    state = search.reset(batch, keys, params, prior_beliefs(method, batch.info, search.static,
-                                                            params))
+    state = SearchEnv(search, batch, params, method).reset(keys)
     for c in range(max_cycles(search.static)):
         remaining = int(np.sum(~np.asarray(state.done)))
         if on_cycle is not None:
@@ -266,8 +313,20 @@ def run_batch(search: Search, batch: WorldBatch, keys: jax.Array, params: Params
     return state
 
 
-RECORD_FIELDS = ("actions", "sim_time_s", "path_length_m", "found", "targets_found",
-                 "truncated", "error", "stalls", "found_at", "final_x", "final_y")
+RECORD_FIELDS = (
+    "actions",
+    "sim_time_s",
+    "path_length_m",
+    "found",
+    "targets_found",
+    "truncated",
+    "error",
+    "stalls",
+    "found_at",
+    "final_x",
+    "final_y",
+    "final_phi",
+)
 
 
 def records(state: SearchState, info: WorldInfo) -> dict[str, np.ndarray]:
@@ -288,4 +347,26 @@ def records(state: SearchState, info: WorldInfo) -> dict[str, np.ndarray]:
         "found_at": np.array([";".join(str(int(a)) for a in row) for row in found_at]),
         "final_x": pose[:, 0].astype(np.float64),
         "final_y": pose[:, 1].astype(np.float64),
+        "final_phi": pose[:, 2].astype(np.float64),
     }
+
+
+class SearchEnv:
+    """An environment view of a batch for users who bring their own planner.
+
+    ``reset(keys)`` takes the first observation; ``step(state, actions)`` executes one
+    (B, 2) action per world (Δφ, ℓ) and observes. The state's ``obs`` holds the last images,
+    ``terminated`` and ``truncated`` say which worlds have ended; ended worlds ignore actions.
+    """
+
+    def __init__(self, search: Search, batch: WorldBatch, params: Params, method: str = "NOSAL"):
+        self.search, self.batch, self.params, self.method = search, batch, params, method
+
+    def reset(self, keys: jax.Array) -> SearchState:
+        """(B,) keys -> the batched state after the first observation."""
+        prior = prior_beliefs(self.method, self.batch.info, self.search.static, self.params)
+        return self.search.reset(self.batch, keys, self.params, prior)
+
+    def step(self, state: SearchState, actions: jax.Array) -> SearchState:
+        """Execute (B, 2) float32 actions and observe."""
+        return self.search.step(self.batch, state, self.params, jnp.asarray(actions, jnp.float32))

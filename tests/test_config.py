@@ -89,8 +89,10 @@ def test_malformed_mjcf_fails_with_its_name(tmp_path):
 
 def test_cylinders_are_refused(tmp_path):
     xml = tmp_path / "cyl.xml"
-    xml.write_text("<mujoco><worldbody><geom name='floor' type='plane' size='5 5 .1'/>"
-                   "<geom name='pillar' type='cylinder' size='.2 1' pos='3 3 1'/>"
-                   "</worldbody></mujoco>")
+    xml.write_text(
+        "<mujoco><worldbody><geom name='floor' type='plane' size='5 5 .1'/>"
+        "<geom name='pillar' type='cylinder' size='.2 1' pos='3 3 1'/>"
+        "</worldbody></mujoco>"
+    )
     with pytest.raises(ConfigError, match="geom 'pillar' is a cylinder"):
         build_template(str(xml), "robot.xml", 2, 1, 0.05, 0.3)

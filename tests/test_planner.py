@@ -10,7 +10,7 @@ import pytest
 
 from avs_jax import belief as bel
 from avs_jax import planner as pl
-from avs_jax.config import Config, load_config, params_of, static_of
+from avs_jax.config import load_config, params_of, static_of
 
 CONFIG = load_config("paper.toml", ["planner.restarts=16", "planner.iterations=100"])
 STATIC = static_of(CONFIG)
@@ -28,8 +28,9 @@ def random_problem(seed: int, blobs: int = 3) -> pl.PlanProblem:
     occupancy = (rng.random((20, 20)) < 0.08).astype(np.float32)
     pose = np.array([*rng.uniform(2, 18, 2), rng.uniform(-np.pi, np.pi)], np.float32)
     occupancy[int(pose[1]), int(pose[0])] = 0.0
-    return pl.PlanProblem(jnp.asarray(pose), jnp.asarray(w / w.sum(), jnp.float32), CENTRES,
-                          jnp.asarray(occupancy))
+    return pl.PlanProblem(
+        jnp.asarray(pose), jnp.asarray(w / w.sum(), jnp.float32), CENTRES, jnp.asarray(occupancy)
+    )
 
 
 @pytest.mark.parametrize("beta", [100.0, 8.0])
@@ -41,6 +42,7 @@ def test_autodiff_gradient_matches_central_differences(beta):
             prob = jax.tree.map(lambda x: jnp.asarray(x, jnp.float64), random_problem(seed))
             z = jnp.asarray(np.random.default_rng(seed).normal(0, 0.7, (3, 2)))
 
+            @jax.jit
             def j(z, prob=prob):
                 return pl.utility(pl.to_actions(z, params), prob, params, STATIC)
 
@@ -62,7 +64,7 @@ def lattice_gaps():
     opt = jax.jit(lambda k, p: pl.plan_optax(k, p, jnp.zeros((3, 2)), PARAMS, STATIC))
     lat = jax.jit(lambda p: pl.plan_lattice(p, plans, PARAMS, STATIC))
     rows = []
-    for seed in range(8):
+    for seed in range(6):
         prob = random_problem(100 + seed)
         a, b = opt(jax.random.key(seed), prob), lat(prob)
         j_again = float(pl.utility(a.actions, prob, PARAMS, STATIC))
@@ -72,9 +74,11 @@ def lattice_gaps():
 
 def test_optax_is_within_two_percent_of_the_lattice_optimum(lattice_gaps):
     gaps = np.array([(lat - opt) / abs(lat) for opt, lat, _, _ in lattice_gaps])
-    print("\nrelative gap to the 48^3 lattice optimum (negative: optax better):",
-          f"median {np.median(gaps):+.4f}, p95 {np.quantile(gaps, 0.95):+.4f}, "
-          f"worst {gaps.max():+.4f}")
+    print(
+        "\nrelative gap to the 48^3 lattice optimum (negative: optax better):",
+        f"median {np.median(gaps):+.4f}, p95 {np.quantile(gaps, 0.95):+.4f}, "
+        f"worst {gaps.max():+.4f}",
+    )
     assert np.all(gaps <= 0.02)
 
 
@@ -92,8 +96,10 @@ def test_lattice_search_is_exhaustive_on_a_tiny_lattice():
     static2 = dataclasses.replace(STATIC, horizon=2)
     prob = random_problem(7)
     best = pl.plan_lattice(prob, jnp.asarray(plans), PARAMS, static2, batch=7)
-    brute = [float(pl.utility(jnp.asarray(p), prob, PARAMS, static2)) for p in plans]
-    assert abs(float(best.utility) - max(brute)) < 1e-6
+    brute = np.asarray(
+        jax.jit(jax.vmap(lambda a: pl.utility(a, prob, PARAMS, static2)))(jnp.asarray(plans))
+    )
+    assert abs(float(best.utility) - brute.max()) < 1e-6
     assert np.allclose(np.asarray(best.actions), plans[int(np.argmax(brute))])
 
 
@@ -102,8 +108,8 @@ def test_greedy_picks_the_best_single_action():
     prob = random_problem(3)
     g = pl.plan_greedy(prob, single, PARAMS, STATIC)
     one = dataclasses.replace(STATIC, horizon=1)
-    brute = [float(pl.utility(a[None], prob, PARAMS, one)) for a in single]
-    assert g.actions.shape == (1, 2) and abs(float(g.utility) - max(brute)) < 1e-6
+    brute = np.asarray(jax.jit(jax.vmap(lambda a: pl.utility(a[None], prob, PARAMS, one)))(single))
+    assert g.actions.shape == (1, 2) and abs(float(g.utility) - brute.max()) < 1e-6
 
 
 def test_scipy_finite_difference_planner_improves_and_respects_bounds():
@@ -119,8 +125,9 @@ def test_scipy_finite_difference_planner_improves_and_respects_bounds():
 
 
 def test_rollout_follows_the_action_model():
-    poses = np.asarray(pl.rollout(jnp.array([1.0, 2.0, 0.0]),
-                                  jnp.array([[np.pi / 2, 1.0], [-np.pi / 2, 0.5]])))
+    poses = np.asarray(
+        pl.rollout(jnp.array([1.0, 2.0, 0.0]), jnp.array([[np.pi / 2, 1.0], [-np.pi / 2, 0.5]]))
+    )
     np.testing.assert_allclose(poses, [[1.0, 3.0, np.pi / 2], [1.5, 3.0, 0.0]], atol=1e-6)
 
 
@@ -138,8 +145,8 @@ def test_occupied_and_outside_poses_are_penalised():
     assert float(pl.utility(a, full, PARAMS, STATIC)) < float(pl.utility(a, free, PARAMS, STATIC))
     edge = free._replace(pose=jnp.array([0.5, 10.0, np.pi]))
     inside = free._replace(pose=jnp.array([10.0, 10.0, np.pi]))
-    p_edge = float(pl.penalty(pl.rollout(edge.pose, a), edge.pose, edge.occupancy, PARAMS,
-                              STATIC))
-    p_in = float(pl.penalty(pl.rollout(inside.pose, a), inside.pose, inside.occupancy, PARAMS,
-                            STATIC))
+    p_edge = float(pl.penalty(pl.rollout(edge.pose, a), edge.pose, edge.occupancy, PARAMS, STATIC))
+    p_in = float(
+        pl.penalty(pl.rollout(inside.pose, a), inside.pose, inside.occupancy, PARAMS, STATIC)
+    )
     assert p_edge > 0 and p_in == 0

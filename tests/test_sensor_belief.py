@@ -15,8 +15,9 @@ P = params_of(Config())
 CENTRES = np.asarray(bel.cell_centres(20, 1.0), np.float64)
 
 
-def reference_non_detection(pose, pts, peak_one=False, sigma=0.4, d_max=3.0, d_min=0.4,
-                            alpha=1.0, beta=100.0, p_dmax=0.9):
+def reference_non_detection(
+    pose, pts, peak_one=False, sigma=0.4, d_max=3.0, d_min=0.4, alpha=1.0, beta=100.0, p_dmax=0.9
+):
     d = np.hypot(pts[:, 0] - pose[0], pts[:, 1] - pose[1])
     theta = np.arctan2(pts[:, 1] - pose[1], pts[:, 0] - pose[0]) - pose[2]
     theta = (theta + np.pi) % (2 * np.pi) - np.pi
@@ -32,8 +33,11 @@ def test_non_detection_matches_numpy(peak_one):
     rng = np.random.default_rng(0)
     for _ in range(5):
         pose = np.array([*rng.uniform(0, 20, 2), rng.uniform(-np.pi, np.pi)])
-        got = np.asarray(non_detection(jnp.asarray(pose, jnp.float32),
-                                       jnp.asarray(CENTRES, jnp.float32), P, peak_one))
+        got = np.asarray(
+            non_detection(
+                jnp.asarray(pose, jnp.float32), jnp.asarray(CENTRES, jnp.float32), P, peak_one
+            )
+        )
         want = reference_non_detection(pose, CENTRES, peak_one)
         # float32 bearings near the FOV edge, raised to β = 100, cost a few 1e-6
         np.testing.assert_allclose(got, want, atol=1e-5)
@@ -56,8 +60,9 @@ def test_priors_match_numpy():
     u = np.asarray(bel.uniform_prior(20))
     np.testing.assert_allclose(u, np.full(400, 1 / 400), rtol=1e-6)
     mean = np.array([6.3, 12.1])
-    g = np.asarray(bel.gaussian_prior(jnp.asarray(CENTRES, jnp.float32), jnp.asarray(mean),
-                                      jnp.float32(3.5)))
+    g = np.asarray(
+        bel.gaussian_prior(jnp.asarray(CENTRES, jnp.float32), jnp.asarray(mean), jnp.float32(3.5))
+    )
     w = np.exp(-0.5 * np.sum((CENTRES - mean) ** 2, axis=1) / 3.5**2)
     np.testing.assert_allclose(g, w / w.sum(), rtol=1e-5)
 
@@ -69,8 +74,9 @@ def test_negative_update_matches_numpy_and_stays_normalised():
     b32 = jnp.asarray(b, jnp.float32)
     for _ in range(30):
         pose = np.array([*rng.uniform(0, 20, 2), rng.uniform(-np.pi, np.pi)])
-        b32, ok = bel.negative_update(b32, jnp.asarray(pose, jnp.float32),
-                                      jnp.asarray(CENTRES, jnp.float32), P)
+        b32, ok = bel.negative_update(
+            b32, jnp.asarray(pose, jnp.float32), jnp.asarray(CENTRES, jnp.float32), P
+        )
         assert bool(ok)
         b = reference_non_detection(pose, CENTRES) * b
         b /= b.sum()
@@ -93,8 +99,12 @@ def test_guards_flag_an_empty_or_non_finite_belief():
     assert not bool(ok) and not bool(jnp.any(jnp.isnan(zero)))
     _, ok = bel.normalise(jnp.full(400, jnp.nan))
     assert not bool(ok)
-    cleared, ok = bel.clear_around(bel.uniform_prior(20), jnp.asarray(CENTRES, jnp.float32),
-                                   jnp.array([10.0, 10.0]), jnp.float32(100.0))
+    cleared, ok = bel.clear_around(
+        bel.uniform_prior(20),
+        jnp.asarray(CENTRES, jnp.float32),
+        jnp.array([10.0, 10.0]),
+        jnp.float32(100.0),
+    )
     assert not bool(ok)
 
 

@@ -56,12 +56,21 @@ def camera_frame(pose: jax.Array, height: float) -> tuple[jax.Array, jax.Array]:
 
 
 def _hash(ijk: jax.Array) -> jax.Array:
-    v = jnp.sin(jnp.sum(ijk * jnp.array([12.9898, 78.233, 37.719]), axis=-1)) * 43758.5453
-    return v - jnp.floor(v)
+    """A value in [0, 1) per integer lattice point (..., 3): exact uint32 bit mixing, so the
+    texture is the same on every backend and batch shape (a sin-based hash is not)."""
+    h = ijk.astype(jnp.int32).astype(jnp.uint32) * jnp.array(
+        [73856093, 19349663, 83492791], jnp.uint32
+    )
+    h = h[..., 0] ^ h[..., 1] ^ h[..., 2]
+    h = (h ^ (h >> 15)) * jnp.uint32(0x2C1B3C6D)
+    h = (h ^ (h >> 12)) * jnp.uint32(0x297A2D39)
+    h = h ^ (h >> 15)
+    return (h >> 8).astype(jnp.float32) / float(1 << 24)
 
 
-def surface_normals(model: mjx.Model, data: mjx.Data, geom: jax.Array, points: jax.Array
-                    ) -> jax.Array:
+def surface_normals(
+    model: mjx.Model, data: mjx.Data, geom: jax.Array, points: jax.Array
+) -> jax.Array:
     """World-frame unit normals (P, 3) at hit ``points`` (P, 3) on geoms ``geom`` (P,)."""
     g = jnp.maximum(geom, 0)
     rot = data.geom_xmat[g]
@@ -76,15 +85,28 @@ def surface_normals(model: mjx.Model, data: mjx.Data, geom: jax.Array, points: j
     plane = jnp.broadcast_to(jnp.array([0.0, 0.0, 1.0]), local.shape)
     t = mujoco.mjtGeom
     n = jnp.select(
-        [gtype[:, None] == int(t.mjGEOM_BOX), gtype[:, None] == int(t.mjGEOM_SPHERE),
-         gtype[:, None] == int(t.mjGEOM_CAPSULE), gtype[:, None] == int(t.mjGEOM_ELLIPSOID)],
-        [box, local, capsule, ellipsoid], plane)
+        [
+            gtype[:, None] == int(t.mjGEOM_BOX),
+            gtype[:, None] == int(t.mjGEOM_SPHERE),
+            gtype[:, None] == int(t.mjGEOM_CAPSULE),
+            gtype[:, None] == int(t.mjGEOM_ELLIPSOID),
+        ],
+        [box, local, capsule, ellipsoid],
+        plane,
+    )
     n = n / jnp.maximum(jnp.linalg.norm(n, axis=-1, keepdims=True), 1e-9)
     return jnp.einsum("pij,pj->pi", rot, n)
 
 
-def shade(model: mjx.Model, data: mjx.Data, geom: jax.Array, points: jax.Array,
-          dirs: jax.Array, dist: jax.Array, floor_id: int) -> jax.Array:
+def shade(
+    model: mjx.Model,
+    data: mjx.Data,
+    geom: jax.Array,
+    points: jax.Array,
+    dirs: jax.Array,
+    dist: jax.Array,
+    floor_id: int,
+) -> jax.Array:
     """(P, 3) float32 RGB in [0, 1] for hits; the sky colour on misses."""
     normal = surface_normals(model, data, geom, points)
     base = model.geom_rgba[jnp.maximum(geom, 0), :3]
@@ -100,13 +122,18 @@ def shade(model: mjx.Model, data: mjx.Data, geom: jax.Array, points: jax.Array,
     return jnp.where((geom >= 0)[:, None], jnp.clip(rgb, 0.0, 1.0), _SKY)
 
 
-def render(model: mjx.Model, data: mjx.Data, pose: jax.Array, static: Static, floor_id: int,
-           robot_body: int) -> Observation:
+def render(
+    model: mjx.Model,
+    data: mjx.Data,
+    pose: jax.Array,
+    static: Static,
+    floor_id: int,
+    robot_body: int,
+) -> Observation:
     """Ray-cast one image of one world from (3,) ``pose``. Vmap it over worlds."""
     origin, rot = camera_frame(pose, static.camera_height_m)
     dirs = jnp.asarray(pixel_directions(static)) @ rot.T
-    dist, geom = jax.vmap(lambda v: mjx.ray(model, data, origin, v, bodyexclude=robot_body))(
-        dirs)
+    dist, geom = jax.vmap(lambda v: mjx.ray(model, data, origin, v, bodyexclude=robot_body))(dirs)
     hit = (geom >= 0) & (dist <= static.max_range_m)
     geom = jnp.where(hit, geom, -1).astype(jnp.int32)
     dist = jnp.where(hit, dist, jnp.inf)

@@ -45,9 +45,17 @@ def detect(
     in_range = (d >= params.d_min) & (d <= params.d_max)
     visible = pixels >= params.min_target_pixels
     if static.stochastic_detection:
-        p = detection_probability(pose, target_xyz[:, :2], params.sigma, params.d_max,
-                                  params.d_min, params.alpha, params.beta, params.p_dmax,
-                                  static.angle_peak_one)
+        p = detection_probability(
+            pose,
+            target_xyz[:, :2],
+            params.sigma,
+            params.d_max,
+            params.d_min,
+            params.alpha,
+            params.beta,
+            params.p_dmax,
+            static.angle_peak_one,
+        )
         draw = jax.random.uniform(key, (n_targets,)) < p
     else:
         draw = jnp.ones((n_targets,), bool)

@@ -67,8 +67,13 @@ def detection_probability(
     return jnp.where(d < d_min, 0.0, p)
 
 
-def non_detection(pose: jax.Array, points: jax.Array, params, peak_one: bool = False,
-                  beta: jax.Array | None = None) -> jax.Array:
+def non_detection(
+    pose: jax.Array,
+    points: jax.Array,
+    params,
+    peak_one: bool = False,
+    beta: jax.Array | None = None,
+) -> jax.Array:
     """P(D̄ | s, τ) for each point; ``params`` is a :class:`avs_jax.config.Params`.
 
     Args:

@@ -6,10 +6,12 @@ worlds; they carry a leading world axis and :attr:`WorldBatch.in_axes` says so t
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import jax
 import jax.numpy as jnp
+import mujoco
 import numpy as np
 from mujoco import mjx
 
@@ -61,8 +63,13 @@ def layout_geoms(template: SceneTemplate, layout: Layout) -> dict[str, np.ndarra
     slots = np.concatenate([f, t])
     rbound[slots] = np.linalg.norm(size[slots], axis=1)
     aabb[slots] = np.concatenate([np.zeros_like(size[slots]), size[slots]], axis=1)
-    return {"geom_pos": pos, "geom_size": size, "geom_rgba": rgba, "geom_rbound": rbound,
-            "geom_aabb": aabb}
+    return {
+        "geom_pos": pos,
+        "geom_size": size,
+        "geom_rgba": rgba,
+        "geom_rbound": rbound,
+        "geom_aabb": aabb,
+    }
 
 
 def make_batch(template: SceneTemplate, layouts: list[Layout], starts: list[int]) -> WorldBatch:
@@ -88,3 +95,16 @@ def select(batch: WorldBatch, index: np.ndarray) -> WorldBatch:
     fields = {k: getattr(batch.model, k)[idx] for k in BATCHED_FIELDS}
     info = jax.tree.map(lambda x: x[idx], batch.info)
     return WorldBatch(batch.template, batch.model.tree_replace(fields), batch.in_axes, info)
+
+
+def world_model(batch: WorldBatch, index: int) -> mjx.Model:
+    """The unbatched mjx.Model of one world of the batch."""
+    return batch.model.tree_replace({k: getattr(batch.model, k)[index] for k in BATCHED_FIELDS})
+
+
+def world_mj_model(template: SceneTemplate, layout: Layout) -> mujoco.MjModel:
+    """A C MuJoCo model of one world (for the viewer, mj_ray cross-checks and figures)."""
+    model = copy.copy(template.model)
+    for k, v in layout_geoms(template, layout).items():
+        getattr(model, k)[:] = v
+    return model

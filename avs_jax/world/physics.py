@@ -37,13 +37,20 @@ def pose_of(data: mjx.Data) -> jax.Array:
 
 def place_robot(model: mjx.Model, data: mjx.Data, pose: jax.Array) -> mjx.Data:
     """Data with the robot at (3,) ``pose``, at rest, kinematics up to date."""
-    data = data.replace(qpos=data.qpos.at[:3].set(pose), qvel=jnp.zeros_like(data.qvel),
-                        ctrl=jnp.zeros_like(data.ctrl))
+    data = data.replace(
+        qpos=data.qpos.at[:3].set(pose),
+        qvel=jnp.zeros_like(data.qvel),
+        ctrl=jnp.zeros_like(data.ctrl),
+    )
     return mjx.forward(model, data)
 
 
 def execute_action(
-    model: mjx.Model, data: mjx.Data, action: jax.Array, active: jax.Array, params: Params,
+    model: mjx.Model,
+    data: mjx.Data,
+    action: jax.Array,
+    active: jax.Array,
+    params: Params,
     static: Static,
 ) -> tuple[mjx.Data, Motion]:
     """Execute one (2,) action (Δφ, ℓ) in physics; an inactive world takes no step.
@@ -60,8 +67,9 @@ def execute_action(
         turned = turned | (jnp.abs(err) < TURN_TOLERANCE_RAD)
         omega = jnp.clip(TURN_GAIN * err, -params.omega_max, params.omega_max)
         remaining = length - jnp.linalg.norm(d.qpos[:2] - start_xy)
-        v_goal = jnp.clip(jnp.sqrt(2 * params.accel_max * jnp.maximum(remaining, 0.0)),
-                          params.v_min, params.v_max)
+        v_goal = jnp.clip(
+            jnp.sqrt(2 * params.accel_max * jnp.maximum(remaining, 0.0)), params.v_min, params.v_max
+        )
         v_goal = jnp.where(turned & (remaining > POSITION_TOLERANCE_M), v_goal, 0.0)
         dv = params.accel_max * dt
         v_cmd = jnp.clip(v_goal, v_cmd - dv, v_cmd + dv)

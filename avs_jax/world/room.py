@@ -16,8 +16,12 @@ from avs_jax.config import ConfigError
 
 # kind: (half-size x range, half-size y range, height range, colours)
 _KINDS = {
-    "table": ((0.55, 0.9), (0.3, 0.45), (0.72, 0.78),
-              [(0.55, 0.38, 0.22), (0.9, 0.9, 0.88), (0.5, 0.5, 0.52), (0.2, 0.3, 0.6)]),
+    "table": (
+        (0.55, 0.9),
+        (0.3, 0.45),
+        (0.72, 0.78),
+        [(0.55, 0.38, 0.22), (0.9, 0.9, 0.88), (0.5, 0.5, 0.52), (0.2, 0.3, 0.6)],
+    ),
     "shelf": ((0.4, 0.6), (0.15, 0.2), (1.6, 2.0), [(0.45, 0.3, 0.18), (0.7, 0.7, 0.7)]),
     "cabinet": ((0.25, 0.45), (0.25, 0.45), (0.8, 1.1), [(0.6, 0.6, 0.62), (0.35, 0.25, 0.2)]),
     "crate": ((0.2, 0.4), (0.2, 0.4), (0.3, 0.7), [(0.7, 0.55, 0.35), (0.3, 0.45, 0.3)]),
@@ -92,12 +96,16 @@ def furniture(seed: int, layout: int, count: int) -> tuple[np.ndarray, np.ndarra
         c = np.array(colours[rng.integers(len(colours))]) * rng.uniform(0.9, 1.1)
         rgba.append([*np.clip(c, 0, 1), 1.0])
     f32 = np.float32
-    return (np.array(pos, f32).reshape(-1, 3), np.array(size, f32).reshape(-1, 3),
-            np.array(rgba, f32).reshape(-1, 4))
+    return (
+        np.array(pos, f32).reshape(-1, 3),
+        np.array(size, f32).reshape(-1, 3),
+        np.array(rgba, f32).reshape(-1, 4),
+    )
 
 
-def place_target(seed: int, layout: int, target: int, pos: np.ndarray, size: np.ndarray,
-                 half: float) -> np.ndarray:
+def place_target(
+    seed: int, layout: int, target: int, pos: np.ndarray, size: np.ndarray, half: float
+) -> np.ndarray:
     """(3,) centre of a target cube of half-size ``half`` on a low furniture top or the floor."""
     rng = _rng(seed, layout, 2, target)
     low = np.nonzero(2 * size[:, 2] <= 1.2)[0]
@@ -112,8 +120,16 @@ def place_target(seed: int, layout: int, target: int, pos: np.ndarray, size: np.
     return np.array([xy[0], xy[1], 2 * size[k, 2] + half], np.float32)
 
 
-def start_pose(seed: int, layout: int, start: int, pos: np.ndarray, size: np.ndarray,
-               target_xy: np.ndarray, clearance: float, min_distance: float) -> np.ndarray:
+def start_pose(
+    seed: int,
+    layout: int,
+    start: int,
+    pos: np.ndarray,
+    size: np.ndarray,
+    target_xy: np.ndarray,
+    clearance: float,
+    min_distance: float,
+) -> np.ndarray:
     """(3,) collision-free start pose at least ``min_distance`` from every target."""
     rng = _rng(seed, layout, 3, start)
     for _ in range(20000):
@@ -124,17 +140,28 @@ def start_pose(seed: int, layout: int, start: int, pos: np.ndarray, size: np.nda
     raise ConfigError("cannot find a free start pose in this layout")
 
 
-def make_layout(seed: int, layout: int, target: int, starts: int, n_furniture: int,
-                target_size: float, robot_radius: float, min_start_distance: float = 4.0
-                ) -> Layout:
+def make_layout(
+    seed: int,
+    layout: int,
+    target: int,
+    starts: int,
+    n_furniture: int,
+    target_size: float,
+    robot_radius: float,
+    min_start_distance: float = 4.0,
+) -> Layout:
     """One world's layout from (seed, layout index, target placement index), with S starts."""
     seed = check_seed(seed, "scene.seed")
     pos, size, rgba = furniture(seed, layout, n_furniture)
     half = target_size / 2
     tpos = place_target(seed, layout, target, pos, size, half)[None]
     clearance = robot_radius + 0.25
-    start = np.stack([start_pose(seed, layout, s, pos, size, tpos[:, :2], clearance,
-                                 min_start_distance) for s in range(starts)])
+    start = np.stack(
+        [
+            start_pose(seed, layout, s, pos, size, tpos[:, :2], clearance, min_start_distance)
+            for s in range(starts)
+        ]
+    )
     return Layout(
         furniture_pos=pos,
         furniture_size=size,

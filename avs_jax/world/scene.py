@@ -58,7 +58,11 @@ class SceneTemplate:
 
 
 def build_template(
-    scene_file: str, robot_file: str, n_furniture: int, n_targets: int, timestep: float,
+    scene_file: str,
+    robot_file: str,
+    n_furniture: int,
+    n_targets: int,
+    timestep: float,
     robot_radius: float,
 ) -> SceneTemplate:
     """Compile the family MJCF with furniture and target slots and the robot attached."""
@@ -74,13 +78,21 @@ def build_template(
     box = mujoco.mjtGeom.mjGEOM_BOX
     for i in range(n_furniture):
         spec.worldbody.add_geom(
-            name=f"furniture_{i}", type=box, size=[0.1, 0.1, 0.1], pos=[-5.0 - i, -5.0, 0.1],
-            contype=1, conaffinity=2,
+            name=f"furniture_{i}",
+            type=box,
+            size=[0.1, 0.1, 0.1],
+            pos=[-5.0 - i, -5.0, 0.1],
+            contype=1,
+            conaffinity=2,
         )
     for i in range(n_targets):
         spec.worldbody.add_geom(
-            name=f"target_{i}", type=box, size=[0.05, 0.05, 0.05], pos=[-5.0 - i, -6.0, 0.05],
-            contype=0, conaffinity=0,
+            name=f"target_{i}",
+            type=box,
+            size=[0.05, 0.05, 0.05],
+            pos=[-5.0 - i, -6.0, 0.05],
+            contype=0,
+            conaffinity=0,
         )
     try:
         model = spec.compile()
@@ -95,8 +107,10 @@ def build_template(
     robot_geoms = np.nonzero(model.geom_bodyid == model.body(ROBOT_PREFIX + ROBOT_BODY).id)[0]
     colliding = [g for g in robot_geoms if model.geom_contype[g] or model.geom_conaffinity[g]]
     if len(colliding) != 1 or model.geom_type[colliding[0]] != mujoco.mjtGeom.mjGEOM_SPHERE:
-        raise ConfigError(f"scene.robot_file = '{robot_file}': the robot needs exactly one "
-                          "colliding geom, a sphere")
+        raise ConfigError(
+            f"scene.robot_file = '{robot_file}': the robot needs exactly one "
+            "colliding geom, a sphere"
+        )
     model.geom_size[colliding[0], 0] = robot_radius
     model.geom_pos[colliding[0], 2] = robot_radius
     model.geom_rbound[colliding[0]] = robot_radius
@@ -107,5 +121,11 @@ def build_template(
     targets = np.array([name_id[f"target_{i}"] for i in range(n_targets)], np.int32)
     geom_target = np.full(model.ngeom, -1, np.int32)
     geom_target[targets] = np.arange(n_targets)
-    return SceneTemplate(model, furniture, targets, geom_target, name_id[FLOOR_GEOM],
-                         model.body(ROBOT_PREFIX + ROBOT_BODY).id)
+    return SceneTemplate(
+        model,
+        furniture,
+        targets,
+        geom_target,
+        name_id[FLOOR_GEOM],
+        model.body(ROBOT_PREFIX + ROBOT_BODY).id,
+    )

@@ -1,0 +1,57 @@
+"""Chunked runs: an interrupted run resumed ends with every trial exactly once."""
+
+import pytest
+
+from avs_jax import experiments
+from avs_jax.config import ConfigError, load_config
+from avs_jax.experiments import expected_trials, read_csv, run_experiment
+
+from .conftest import TINY
+
+
+def small_config(*extra):
+    return load_config(
+        "paper.toml", TINY + ["trials.layouts=2", "trials.starts=2", "trials.seeds=4", *extra]
+    )
+
+
+def test_killed_run_resumes_with_every_trial_exactly_once(tmp_path, monkeypatch, runner):
+    config = small_config()
+    monkeypatch.setattr(experiments, "Runner", lambda c: runner)  # reuse compiled functions
+    calls = {"n": 0}
+    original = runner.run_trials
+
+    def dies_in_the_third_chunk(trials, **kw):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            raise KeyboardInterrupt
+        return original(trials, **kw)
+
+    monkeypatch.setattr(runner, "run_trials", dies_in_the_third_chunk)
+    with pytest.raises(KeyboardInterrupt):
+        run_experiment(config, tmp_path, progress=False)
+    partial = read_csv(tmp_path / "trials.csv")
+    assert len(partial) == 2 * config.trials.chunk_size
+    (tmp_path / "chunks" / ".chunk_00002.csv.tmp123").write_text("torn write")
+
+    with pytest.raises(ConfigError, match="already holds a run; pass --resume"):
+        run_experiment(config, tmp_path, progress=False)
+    with pytest.raises(ConfigError, match="made with another config"):
+        run_experiment(small_config("sensor.sigma=0.5"), tmp_path, resume=True, progress=False)
+
+    rows = run_experiment(config, tmp_path, resume=True, progress=False)
+    ids = [r["trial_id"] for r in rows]
+    assert len(rows) == expected_trials(config) == 32
+    assert sorted(ids) == list(range(32)) and len(set(ids)) == 32
+    assert read_csv(tmp_path / "trials.csv") == rows
+    assert rows[: len(partial)] == partial
+    assert (tmp_path / "config.toml").read_text().startswith("[grid]")
+
+
+def test_cli_rejects_bad_input_before_compiling(capsys):
+    from avs_jax.cli import main
+
+    assert main(["run", "smoke.toml", "--set", "sensor.p_dmax=2"]) == 2
+    assert "sensor.p_dmax = 2.0 is not allowed: must be <= 1.0" in capsys.readouterr().err
+    assert main(["run", "smoke.toml", "--set", "scene.scene_file=nope.xml"]) == 2
+    assert "scene.scene_file = 'nope.xml': scene file not found" in capsys.readouterr().err

@@ -1,0 +1,125 @@
+"""The search loop: behaviour over many trials, batch == single, determinism, no retrace,
+and the environment API."""
+
+import jax
+import jax.numpy as jnp
+import mujoco
+import numpy as np
+import pytest
+
+from avs_jax.experiments import chunk_trials, trial_grid, trial_key
+from avs_jax.search import SearchEnv, run_batch
+from avs_jax.sensing.camera import camera_frame, pixel_directions
+from avs_jax.world.batch import world_mj_model
+
+
+@pytest.fixture(scope="module")
+def all_rows(runner, tiny_config):
+    """Every trial of the tiny grid (60 per method), run in chunks of 10 worlds."""
+    rows = []
+    for chunk in chunk_trials(trial_grid(tiny_config), tiny_config.trials.chunk_size):
+        rows += runner.run_trials(chunk)
+    return rows
+
+
+def test_prior_needs_fewer_actions_than_nosal(all_rows):
+    nosal = np.array([r["actions"] for r in all_rows if r["method"] == "NOSAL"])
+    prior = np.array([r["actions"] for r in all_rows if r["method"] == "PRIOR"])
+    assert len(nosal) >= 50 and len(prior) >= 50
+    print(
+        f"\nmean actions over {len(nosal)} trials: NOSAL {nosal.mean():.2f}, "
+        f"PRIOR {prior.mean():.2f}"
+    )
+    assert prior.mean() < nosal.mean()
+
+
+def test_every_finished_nosal_trial_ended_with_the_target_truly_visible(
+    all_rows, runner, tiny_config
+):
+    """Re-check each find independently with C MuJoCo's ray caster at the final pose."""
+    static, params = runner.static, runner.params
+    finished = [r for r in all_rows if r["method"] == "NOSAL" and not r["truncated"]]
+    assert finished and all(r["found"] and r["error"] == 0 for r in finished)
+    dirs = pixel_directions(static).astype(np.float64)
+    for r in finished:
+        layout = runner.layout(r["layout"], r["target"])
+        model = world_mj_model(runner.template, layout)
+        data = mujoco.MjData(model)
+        pose = np.array([r["final_x"], r["final_y"], r["final_phi"]])
+        data.qpos[:3] = pose
+        mujoco.mj_forward(model, data)
+        origin, rot = camera_frame(jnp.asarray(pose, jnp.float32), static.camera_height_m)
+        origin = np.asarray(origin, np.float64)
+        gid = np.zeros(1, np.int32)
+        pixels = 0
+        for v in dirs @ np.asarray(rot, np.float64).T:
+            mujoco.mj_ray(model, data, origin, v, None, True, runner.template.robot_body, gid)
+            pixels += int(gid[0] == runner.template.target_ids[0])
+        distance = np.hypot(*(layout.target_pos[0, :2] - pose[:2]))
+        assert pixels >= tiny_config.detection.min_target_pixels, r
+        assert float(params.d_min) <= distance <= float(params.d_max), r
+
+
+def test_batch_equals_single_runs_and_same_seed_same_records(runner, tiny_config, all_rows):
+    """Each single run is the trial alone in a batch (padded with copies of itself to the
+    chunk size, as every run is): its record equals the record it got among other trials."""
+    chunk = chunk_trials(trial_grid(tiny_config), tiny_config.trials.chunk_size)[1][:4]
+    batched = runner.run_trials(chunk)
+    singles = [runner.run_trials([t])[0] for t in chunk]
+    by_id = {r["trial_id"]: r for r in all_rows}
+    for b, s in zip(batched, singles):
+        assert b == s
+        assert b == by_id[b["trial_id"]]  # same seed, other chunk position: same record
+
+
+def test_one_world_compiled_alone_starts_exactly_like_in_a_batch(runner, tiny_config):
+    """A batch of one (its own compile) gives the same first observation, and the same belief
+    up to float32 rounding (XLA may fuse differently for another batch shape; such last-bit
+    differences can grow over a search, which is why every run pads to the chunk size)."""
+    trials = chunk_trials(trial_grid(tiny_config), tiny_config.trials.chunk_size)[0]
+    keys = jnp.stack([trial_key(0, t) for t in trials])
+    many = SearchEnv(runner.search, runner.batch(trials), runner.params).reset(keys)
+    one = SearchEnv(runner.search, runner.batch(trials[3:4]), runner.params).reset(keys[3:4])
+    for a, b in zip(jax.tree.leaves(jax.tree.map(lambda x: x[3:4], many)), jax.tree.leaves(one)):
+        if jnp.issubdtype(a.dtype, jax.dtypes.prng_key):
+            a, b = jax.random.key_data(a), jax.random.key_data(b)
+        if jnp.issubdtype(a.dtype, jnp.floating):
+            np.testing.assert_allclose(np.asarray(a), np.asarray(b), rtol=1e-6, atol=1e-9)
+        else:
+            np.testing.assert_array_equal(np.asarray(a), np.asarray(b))
+
+
+def test_jitted_functions_do_not_retrace(runner, tiny_config, all_rows):
+    fns = [runner.search.reset.jitted, runner.search.cycle.jitted]
+    sizes = [f._cache_size() for f in fns]
+    chunk = chunk_trials(trial_grid(tiny_config), tiny_config.trials.chunk_size)[2]
+    runner.run_trials(chunk)
+    assert [f._cache_size() for f in fns] == sizes
+
+
+def test_belief_stays_normalised_and_finite(runner, tiny_config, all_rows):
+    trials = chunk_trials(trial_grid(tiny_config), tiny_config.trials.chunk_size)[0]
+    batch = runner.batch(trials)
+    keys = jnp.stack([trial_key(0, t) for t in trials])
+    final = run_batch(runner.search, batch, keys, runner.params, "NOSAL")
+    b = np.asarray(final.belief)
+    assert np.all(np.isfinite(b)) and np.allclose(b.sum(axis=1), 1.0, atol=1e-4)
+    assert np.all(np.asarray(final.error) == 0)
+
+
+def test_environment_api(runner, tiny_config, all_rows):
+    trials = chunk_trials(trial_grid(tiny_config), tiny_config.trials.chunk_size)[0]
+    env = SearchEnv(runner.search, runner.batch(trials), runner.params)
+    state = env.reset(jnp.stack([trial_key(0, t) for t in trials]))
+    assert state.obs.rgb.shape == (10, 18, 24, 3) and state.obs.rgb.dtype == jnp.uint8
+    start = np.asarray(state.pose)
+    state = env.step(state, jnp.tile(jnp.array([[0.5, 0.0]]), (10, 1)))
+    turned = np.asarray(state.pose)
+    active = ~np.asarray(state.terminated)
+    assert np.all(np.asarray(state.actions)[active] == 1)
+    np.testing.assert_allclose((turned - start)[active, 2], 0.5, atol=0.03)
+    np.testing.assert_allclose((turned - start)[active, :2], 0.0, atol=0.02)
+    for _ in range(3):
+        state = env.step(state, jnp.tile(jnp.array([[0.0, 1.0]]), (10, 1)))
+    assert np.asarray(state.truncated).dtype == bool
+    assert np.all(np.asarray(state.sim_time_s)[active] > 0)
