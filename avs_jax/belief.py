@@ -76,3 +76,61 @@ def clear_around(
     """Zero the belief within ``radius`` of a found target's (2,) position, renormalise."""
     far = jnp.sum((centres - point) ** 2, axis=-1) > radius**2
     return normalise(jnp.where(far, belief, 0.0))
+
+
+def project_saliency(
+    saliency: jax.Array,
+    points: jax.Array,
+    geom: jax.Array,
+    floor_id: int,
+    n: int,
+    cell_m: float,
+) -> jax.Array:
+    """P(τ | f) before normalisation: saliency summed into the cell under each 3-D hit.
+
+    Pixels with f > 0 are back-projected through their depth; floor hits and misses are
+    dropped ("summing the columns" of the 3-D occupancy).
+
+    Args:
+      saliency: (H, W) float32 f >= 0; points: (H, W, 3) float32 world hits;
+      geom: (H, W) int32 hit geom (-1 on a miss).
+    Returns:
+      (n·n,) float32 stimulus mass per cell.
+    """
+    keep = (saliency > 0) & (geom >= 0) & (geom != floor_id)
+    idx, inside = cell_index(points[..., :2].reshape(-1, 2), n, cell_m)
+    weight = jnp.where(keep.reshape(-1) & inside, saliency.reshape(-1), 0.0)
+    return jnp.zeros(n * n, jnp.float32).at[idx].add(weight)
+
+
+def inhibit(
+    inhibition: jax.Array,
+    stimulus: jax.Array,
+    pose: jax.Array,
+    centres: jax.Array,
+    d_max: jax.Array,
+    d_min: jax.Array,
+) -> jax.Array:
+    """I ← I · clip(½ ‖s − τ‖ / (d_max − d_min), 0, 1) on cells with stimulus (paper eq. 11).
+
+    Args:
+      inhibition, stimulus: (G,) float32; pose: (3,); centres: (G, 2).
+    """
+    d = jnp.linalg.norm(centres - pose[:2], axis=-1)
+    factor = jnp.clip(0.5 * d / (d_max - d_min), 0.0, 1.0)
+    return jnp.where(stimulus > 0, inhibition * factor, inhibition)
+
+
+def fuse_stimulus(
+    belief: jax.Array, stimulus: jax.Array, inhibition: jax.Array, epsilon: jax.Array
+) -> tuple[jax.Array, jax.Array]:
+    """b ← η((1 − ε) b + ε η(P(τ|f) · I)); the belief is unchanged when P(τ|f) · I is empty.
+
+    Returns ((G,) float32 belief, () bool ok).
+    """
+    weighted = stimulus * inhibition
+    mass = jnp.sum(weighted)
+    has = mass > 0
+    b_stim = weighted / jnp.where(has, mass, 1.0)
+    fused, ok = normalise((1.0 - epsilon) * belief + epsilon * b_stim)
+    return jnp.where(has, fused, belief), ok | ~has

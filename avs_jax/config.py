@@ -24,8 +24,8 @@ import tomllib
 METHODS = ("NOSAL", "PRIOR", "BU", "TD", "BU+TD", "BU+BU*TD")
 """Search methods. ``BU+BU*TD`` is the paper's BU+BU⊙TD."""
 
-DEVICE_METHODS = ("NOSAL", "PRIOR")
-"""Methods that this build runs (entirely on device)."""
+DEVICE_METHODS = ("NOSAL", "PRIOR", "TD")
+"""Methods that run entirely on device (no host round trip)."""
 
 
 class ConfigError(ValueError):
@@ -87,6 +87,21 @@ class BeliefConfig:
 
 
 @dataclass(frozen=True)
+class AttentionConfig:
+    """Bottom-up AIM (host), top-down backprojection (device) and their fusion."""
+
+    basis: str = _f("builtin", min_len=1)
+    aim_bins: int = _f(1000, ge=2, le=100000)
+    th_aim: float = _f(0.95, ge=0.0, lt=1.0)
+    omega_a: float = _f(0.2, ge=0.0, le=1.0)
+    omega_b: float = _f(0.8, ge=0.0, le=1.0)
+    bp_bins: int = _f(64, ge=1, le=256)
+    bp_chromaticity: bool = _f(False)
+    bp_binarize: bool = _f(False)
+    workers: int = _f(0, ge=0, le=1024)
+
+
+@dataclass(frozen=True)
 class PlannerConfig:
     """The n-step planner: J, its heuristic and the optax multi-start optimiser."""
 
@@ -131,6 +146,7 @@ class SceneConfig:
     seed: int = _f(0, ge=0)
     furniture: int = _f(8, ge=0, le=64)
     target_size_m: float = _f(0.25, gt=0.0)
+    distractors: int = _f(0, ge=0, le=64)
     scene_file: str = _f("room.xml", min_len=1)
     robot_file: str = _f("robot.xml", min_len=1)
 
@@ -142,7 +158,7 @@ class TrialsConfig:
     layouts: int = _f(3, ge=1)
     targets: int = _f(1, ge=1)
     starts: int = _f(3, ge=1)
-    methods: tuple[str, ...] = _f(("NOSAL", "PRIOR"), min_len=1, each=DEVICE_METHODS)
+    methods: tuple[str, ...] = _f(("NOSAL", "PRIOR"), min_len=1, each=METHODS)
     seeds: int = _f(1, ge=1)
     seed: int = _f(0, ge=0)
     max_actions: int = _f(100, ge=1)
@@ -158,6 +174,7 @@ class Config:
     camera: CameraConfig = field(default_factory=CameraConfig)
     detection: DetectionConfig = field(default_factory=DetectionConfig)
     belief: BeliefConfig = field(default_factory=BeliefConfig)
+    attention: AttentionConfig = field(default_factory=AttentionConfig)
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     robot: RobotConfig = field(default_factory=RobotConfig)
     scene: SceneConfig = field(default_factory=SceneConfig)
@@ -269,10 +286,7 @@ def _check_field(where: str, value: Any, rules: dict[str, Any]) -> None:
     if "each" in rules:
         for v in value:
             if v not in rules["each"]:
-                known = "" if v not in METHODS else " (known, but not available in this build)"
-                raise ConfigError(
-                    f"{where} contains {v!r}{known}; allowed: {', '.join(rules['each'])}"
-                )
+                raise ConfigError(f"{where} contains {v!r}; allowed: {', '.join(rules['each'])}")
 
 
 def validate(config: Config) -> None:
@@ -392,6 +406,9 @@ class Static:
     stochastic_detection: bool
     angle_peak_one: bool
     occlusion_aware: bool
+    bp_bins: int
+    bp_chromaticity: bool
+    bp_binarize: bool
 
     @property
     def n_cells(self) -> int:
@@ -410,6 +427,8 @@ class Params:
     beta: jax.Array
     p_dmax: jax.Array
     epsilon: jax.Array
+    omega_a: jax.Array
+    omega_b: jax.Array
     prior_sigma: jax.Array
     found_clear_radius: jax.Array
     heuristic_lambda: jax.Array
@@ -455,6 +474,9 @@ def static_of(config: Config) -> Static:
         stochastic_detection=c.detection.stochastic,
         angle_peak_one=c.sensor.angle_peak_one,
         occlusion_aware=c.belief.occlusion_aware,
+        bp_bins=c.attention.bp_bins,
+        bp_chromaticity=c.attention.bp_chromaticity,
+        bp_binarize=c.attention.bp_binarize,
     )
 
 
@@ -469,6 +491,8 @@ def params_of(config: Config) -> Params:
         beta=c.sensor.beta,
         p_dmax=c.sensor.p_dmax,
         epsilon=c.belief.epsilon,
+        omega_a=c.attention.omega_a,
+        omega_b=c.attention.omega_b,
         prior_sigma=c.belief.prior_sigma_m,
         found_clear_radius=c.belief.found_clear_radius_m,
         heuristic_lambda=c.planner.heuristic_lambda,

@@ -24,6 +24,8 @@ from pathlib import Path
 import jax
 import numpy as np
 
+from avs_jax.attention.saliency import HostAim, load_attention_basis, mode_of, needs_aim
+from avs_jax.attention.templates import target_histogram
 from avs_jax.config import Config, ConfigError, dump_toml, params_of, static_of
 from avs_jax.search import RECORD_FIELDS, Search, records, run_batch
 from avs_jax.world.batch import WorldBatch, make_batch
@@ -89,10 +91,44 @@ class Runner:
         self.params = params_of(config)
         sc, rc = config.scene, config.robot
         self.template: SceneTemplate = build_template(
-            sc.scene_file, sc.robot_file, sc.furniture, 1, rc.timestep_s, rc.radius_m
+            sc.scene_file,
+            sc.robot_file,
+            sc.furniture,
+            1,
+            rc.timestep_s,
+            rc.radius_m,
+            sc.distractors,
         )
-        self.search = Search(self.template, self.static)
         self._layouts: dict[tuple[int, int], Layout] = {}
+        self._searches: dict[str, Search] = {}
+        self._aim: HostAim | None = None
+        self._hist: jax.Array | None = None
+        modes = {mode_of(m) for m in config.trials.methods}
+        if any(needs_aim(m) for m in modes):
+            a = config.attention
+            self._aim = HostAim(load_attention_basis(a.basis), a.aim_bins, a.th_aim, a.workers)
+        if modes & {"TD", "BU+TD", "BU+BU*TD"}:
+            self._hist = target_histogram(self.template, self.layout(0, 0), self.static)
+        self.search = self.search_for("NOSAL")
+
+    def search_for(self, method: str) -> Search:
+        """The (cached) compiled search functions of a method's attention mode."""
+        mode = mode_of(method)
+        if mode not in self._searches:
+            if needs_aim(mode) and self._aim is None:
+                a = self.config.attention
+                self._aim = HostAim(load_attention_basis(a.basis), a.aim_bins, a.th_aim, a.workers)
+            hist = self._hist
+            if mode in ("TD", "BU+TD", "BU+BU*TD") and hist is None:
+                hist = self._hist = target_histogram(self.template, self.layout(0, 0), self.static)
+            self._searches[mode] = Search(
+                self.template,
+                self.static,
+                mode,
+                self._aim if needs_aim(mode) else None,
+                hist if mode not in ("none", "BU") else None,
+            )
+        return self._searches[mode]
 
     def layout(self, layout: int, target: int) -> Layout:
         """The (cached) layout of a (layout, target placement) pair, with all its starts."""
@@ -107,6 +143,7 @@ class Runner:
                 sc.furniture,
                 sc.target_size_m,
                 self.config.robot.radius_m,
+                n_distractors=sc.distractors,
             )
         return self._layouts[key]
 
@@ -134,7 +171,8 @@ class Runner:
         padded = trials + [trials[-1]] * max(0, pad_to - len(trials))
         batch = self.batch(padded)
         keys = jax.numpy.stack([trial_key(self.config.trials.seed, t) for t in padded])
-        final = run_batch(self.search, batch, keys, self.params, trials[0].method, on_cycle)
+        method = trials[0].method
+        final = run_batch(self.search_for(method), batch, keys, self.params, method, on_cycle)
         rec = records(final, batch.info)
         rows = []
         for i, trial in enumerate(trials):
@@ -222,10 +260,9 @@ def run_experiment(
                 f"--resume: {config_file} was made with another config; "
                 "use the same config and overrides, or another --out"
             )
+    runner = Runner(config)  # scene, basis and template errors surface before any output
     (out / "chunks").mkdir(parents=True, exist_ok=True)
     _write_atomic(config_file, resolved)
-
-    runner = Runner(config)
     chunks = chunk_trials(trial_grid(config), config.trials.chunk_size)
     todo = [i for i in range(len(chunks)) if not _chunk_path(out, i).exists()]
     done_trials = sum(len(chunks[i]) for i in range(len(chunks)) if i not in todo)

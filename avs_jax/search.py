@@ -20,6 +20,7 @@ import numpy as np
 from mujoco import mjx
 
 from avs_jax import belief as bel
+from avs_jax.attention.saliency import needs_aim, saliency_map
 from avs_jax.config import Params, Static
 from avs_jax.planner import PlanProblem, plan_optax
 from avs_jax.sensing.camera import Observation, render
@@ -47,7 +48,8 @@ class SearchState:
     done, truncated: () bool; error: () int32 (ERROR_*); actions: () int32 executed actions;
     sim_time_s, path_length_m: () float32; stalls: () int32 actions ended by contact;
     key: PRNG key; obs: the last :class:`Observation`; pixels: (T,) int32 last visible
-    target pixels.
+    target pixels; inhibition: (G,) float32 inhibition map I (starts at 1); saliency: (H, W)
+    float32 the last saliency map f (zeros without attention).
     """
 
     data: mjx.Data
@@ -66,6 +68,8 @@ class SearchState:
     key: jax.Array
     obs: Observation
     pixels: jax.Array
+    inhibition: jax.Array
+    saliency: jax.Array
 
     @property
     def terminated(self) -> jax.Array:
@@ -74,8 +78,8 @@ class SearchState:
 
     @property
     def pose(self) -> jax.Array:
-        """(3,) float32 robot pose (x, y, φ)."""
-        return pose_of(self.data)
+        """(..., 3) float32 robot pose (x, y, φ), per world when batched."""
+        return self.data.qpos[..., :3]
 
 
 def _where(cond: jax.Array, new, old):
@@ -105,8 +109,15 @@ class Search:
 
     template: SceneTemplate
     static: Static
+    mode: str = "none"
+    aim: Callable | None = None
+    hist: jax.Array | None = None
 
     def __post_init__(self):
+        if needs_aim(self.mode) and self.aim is None:
+            raise ValueError(f"attention mode {self.mode!r} needs a host AIM function")
+        if self.mode in ("TD", "BU+TD", "BU+BU*TD") and self.hist is None:
+            raise ValueError(f"attention mode {self.mode!r} needs a template histogram")
         centres = bel.cell_centres(self.static.grid_side, self.static.cell_m)
         object.__setattr__(self, "_centres", centres)
         object.__setattr__(self, "_geom_target", jnp.asarray(self.template.geom_target))
@@ -161,8 +172,20 @@ class Search:
             )
             b = jnp.where(new[t], cleared, b)
             ok_clear &= ~new[t] | ok | all_found
+        inhibition, f, ok_stim = state.inhibition, state.saliency, jnp.asarray(True)
+        if self.mode != "none":
+            f = self._saliency(obs, ~state.done & ~all_found, params)
+            stimulus = bel.project_saliency(
+                f, obs.points, obs.geom, self.template.floor_id, s.grid_side, s.cell_m
+            )
+            inhibited = bel.inhibit(
+                inhibition, stimulus, pose, self._centres, params.d_max, params.d_min
+            )
+            fused, ok_stim = bel.fuse_stimulus(b, stimulus, inhibited, params.epsilon)
+            b = jnp.where(all_found, b, fused)
+            inhibition = jnp.where(all_found, inhibition, inhibited)
         updated, ok_neg = bel.negative_update(b, pose, self._centres, params, s.angle_peak_one)
-        ok = ok_clear & (ok_neg | all_found)
+        ok = ok_clear & ((ok_neg & ok_stim) | all_found)
         b = jnp.where(all_found, b, updated)
         error = jnp.where(ok, state.error, ERROR_BELIEF)
         occupancy = occupancy_update(state.occupancy, obs, self.template.floor_id, s)
@@ -183,6 +206,26 @@ class Search:
             key=key,
             obs=obs,
             pixels=pixels,
+            inhibition=inhibition,
+            saliency=f,
+        )
+
+    def _saliency(self, obs: Observation, active: jax.Array, params: Params) -> jax.Array:
+        """f for one image; AIM (if the mode needs it) crosses to the host, once per batch."""
+        s = self.static
+        info = None
+        if needs_aim(self.mode):
+            shape = jax.ShapeDtypeStruct((s.image_height, s.image_width), jnp.float32)
+            info = jax.pure_callback(self.aim, shape, obs.rgb, active, vmap_method="expand_dims")
+        return saliency_map(
+            self.mode,
+            obs.rgb,
+            info,
+            self.hist,
+            params.omega_a,
+            params.omega_b,
+            s.bp_binarize,
+            s.bp_chromaticity,
         )
 
     def _reset_one(
@@ -215,6 +258,8 @@ class Search:
             key=key,
             obs=blank,
             pixels=jnp.zeros(n_targets, jnp.int32),
+            inhibition=jnp.ones(s.n_cells, jnp.float32),
+            saliency=jnp.zeros((s.image_height, s.image_width), jnp.float32),
         )
         return self._observe(model, info, state, params)
 

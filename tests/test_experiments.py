@@ -31,7 +31,8 @@ def test_killed_run_resumes_with_every_trial_exactly_once(tmp_path, monkeypatch,
     with pytest.raises(KeyboardInterrupt):
         run_experiment(config, tmp_path, progress=False)
     partial = read_csv(tmp_path / "trials.csv")
-    assert len(partial) == 2 * config.trials.chunk_size
+    first_two = experiments.chunk_trials(experiments.trial_grid(config), 10)[:2]
+    assert len(partial) == sum(len(c) for c in first_two) == 16
     (tmp_path / "chunks" / ".chunk_00002.csv.tmp123").write_text("torn write")
 
     with pytest.raises(ConfigError, match="already holds a run; pass --resume"):
@@ -48,10 +49,29 @@ def test_killed_run_resumes_with_every_trial_exactly_once(tmp_path, monkeypatch,
     assert (tmp_path / "config.toml").read_text().startswith("[grid]")
 
 
-def test_cli_rejects_bad_input_before_compiling(capsys):
+def test_cli_rejects_bad_input_before_compiling(capsys, tmp_path):
     from avs_jax.cli import main
 
-    assert main(["run", "smoke.toml", "--set", "sensor.p_dmax=2"]) == 2
+    out = ["--out", str(tmp_path / "run")]
+    assert main(["run", "smoke.toml", "--set", "sensor.p_dmax=2", *out]) == 2
     assert "sensor.p_dmax = 2.0 is not allowed: must be <= 1.0" in capsys.readouterr().err
-    assert main(["run", "smoke.toml", "--set", "scene.scene_file=nope.xml"]) == 2
+    assert main(["run", "smoke.toml", "--set", "scene.scene_file=nope.xml", *out]) == 2
     assert "scene.scene_file = 'nope.xml': scene file not found" in capsys.readouterr().err
+    assert (
+        main(
+            [
+                "run",
+                "smoke.toml",
+                "--set",
+                "trials.methods=['BU']",
+                "--set",
+                "attention.basis=nope.npz",
+                *out,
+            ]
+        )
+        == 2
+    )
+    assert "attention.basis = 'nope.npz': basis file nope.npz not found" in (
+        capsys.readouterr().err
+    )
+    assert not (tmp_path / "run").exists()

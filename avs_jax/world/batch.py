@@ -58,9 +58,16 @@ def layout_geoms(template: SceneTemplate, layout: Layout) -> dict[str, np.ndarra
     f, t = template.furniture_ids, template.target_ids
     pos[f], size[f], rgba[f] = layout.furniture_pos, layout.furniture_size, layout.furniture_rgba
     pos[t], size[t], rgba[t] = layout.target_pos, layout.target_size, layout.target_rgba
+    d = template.distractor_ids
+    if len(d) != len(layout.distractor_pos):
+        raise ValueError(
+            f"template has {len(d)} distractor slots, layout "
+            f"{len(layout.distractor_pos)} distractors"
+        )
+    pos[d], size[d], rgba[d] = layout.distractor_pos, layout.distractor_size, layout.distractor_rgba
     rbound = m.geom_rbound.astype(np.float32).copy()
     aabb = m.geom_aabb.astype(np.float32).copy()
-    slots = np.concatenate([f, t])
+    slots = np.concatenate([f, t, d])
     rbound[slots] = np.linalg.norm(size[slots], axis=1)
     aabb[slots] = np.concatenate([np.zeros_like(size[slots]), size[slots]], axis=1)
     return {

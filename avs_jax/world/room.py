@@ -37,7 +37,9 @@ class Layout:
     """One world's layout (numpy, float32).
 
     furniture_pos, furniture_size: (F, 3) centres and half-sizes; furniture_rgba: (F, 4);
-    target_pos, target_size: (T, 3); target_rgba: (T, 4); start: (S, 3) poses (x, y, φ).
+    target_pos, target_size: (T, 3); target_rgba: (T, 4); start: (S, 3) poses (x, y, φ);
+    distractor_pos, distractor_size: (D, 3), distractor_rgba: (D, 4) boxes of the target's
+    colour.
     """
 
     furniture_pos: np.ndarray
@@ -47,6 +49,9 @@ class Layout:
     target_size: np.ndarray
     target_rgba: np.ndarray
     start: np.ndarray
+    distractor_pos: np.ndarray
+    distractor_size: np.ndarray
+    distractor_rgba: np.ndarray
 
 
 def _rng(*ids: int) -> np.random.Generator:
@@ -104,10 +109,16 @@ def furniture(seed: int, layout: int, count: int) -> tuple[np.ndarray, np.ndarra
 
 
 def place_target(
-    seed: int, layout: int, target: int, pos: np.ndarray, size: np.ndarray, half: float
+    seed: int,
+    layout: int,
+    target: int,
+    pos: np.ndarray,
+    size: np.ndarray,
+    half: float,
+    stream: int = 2,
 ) -> np.ndarray:
     """(3,) centre of a target cube of half-size ``half`` on a low furniture top or the floor."""
-    rng = _rng(seed, layout, 2, target)
+    rng = _rng(seed, layout, stream, target)
     low = np.nonzero(2 * size[:, 2] <= 1.2)[0]
     if len(low) == 0:
         while True:
@@ -149,8 +160,11 @@ def make_layout(
     target_size: float,
     robot_radius: float,
     min_start_distance: float = 4.0,
+    n_distractors: int = 0,
 ) -> Layout:
-    """One world's layout from (seed, layout index, target placement index), with S starts."""
+    """One world's layout from (seed, layout index, target placement index), with S starts
+    and D distractors (boxes of the target's colour and size, on furniture or the floor, at
+    least 1 m from the target)."""
     seed = check_seed(seed, "scene.seed")
     pos, size, rgba = furniture(seed, layout, n_furniture)
     half = target_size / 2
@@ -162,6 +176,13 @@ def make_layout(
             for s in range(starts)
         ]
     )
+    dpos = []
+    for i in range(n_distractors):
+        for attempt in range(100):
+            p = place_target(seed, layout, 1000 * i + attempt, pos, size, half, stream=4)
+            if np.linalg.norm(p[:2] - tpos[0, :2]) >= 1.0:
+                break
+        dpos.append(p)
     return Layout(
         furniture_pos=pos,
         furniture_size=size,
@@ -170,4 +191,7 @@ def make_layout(
         target_size=np.full((1, 3), half, np.float32),
         target_rgba=np.array([_TARGET_RGBA], np.float32),
         start=start,
+        distractor_pos=np.array(dpos, np.float32).reshape(-1, 3),
+        distractor_size=np.full((n_distractors, 3), half, np.float32),
+        distractor_rgba=np.tile(np.array(_TARGET_RGBA, np.float32), (n_distractors, 1)),
     )

@@ -45,13 +45,15 @@ def load_spec(name: str, field: str) -> mujoco.MjSpec:
 class SceneTemplate:
     """A compiled template and the geom ids that layouts address.
 
-    furniture_ids: (F,) int; target_ids: (T,) int; geom_target: (ngeom,) int32, the target
-    slot a geom belongs to or -1; floor_id, robot_body: ints.
+    furniture_ids: (F,) int; target_ids: (T,) int; distractor_ids: (D,) int (visual boxes
+    of the targets' colour); geom_target: (ngeom,) int32, the target slot a geom belongs to
+    or -1; floor_id, robot_body: ints.
     """
 
     model: mujoco.MjModel
     furniture_ids: np.ndarray
     target_ids: np.ndarray
+    distractor_ids: np.ndarray
     geom_target: np.ndarray
     floor_id: int
     robot_body: int
@@ -64,6 +66,7 @@ def build_template(
     n_targets: int,
     timestep: float,
     robot_radius: float,
+    n_distractors: int = 0,
 ) -> SceneTemplate:
     """Compile the family MJCF with furniture and target slots and the robot attached."""
     spec = load_spec(scene_file, "scene.scene_file")
@@ -84,6 +87,15 @@ def build_template(
             pos=[-5.0 - i, -5.0, 0.1],
             contype=1,
             conaffinity=2,
+        )
+    for i in range(n_distractors):
+        spec.worldbody.add_geom(
+            name=f"distractor_{i}",
+            type=box,
+            size=[0.05, 0.05, 0.05],
+            pos=[-5.0 - i, -7.0, 0.05],
+            contype=0,
+            conaffinity=0,
         )
     for i in range(n_targets):
         spec.worldbody.add_geom(
@@ -119,12 +131,14 @@ def build_template(
         raise ConfigError(f"scene.scene_file = '{scene_file}': has no geom named '{FLOOR_GEOM}'")
     furniture = np.array([name_id[f"furniture_{i}"] for i in range(n_furniture)], np.int32)
     targets = np.array([name_id[f"target_{i}"] for i in range(n_targets)], np.int32)
+    distractors = np.array([name_id[f"distractor_{i}"] for i in range(n_distractors)], np.int32)
     geom_target = np.full(model.ngeom, -1, np.int32)
     geom_target[targets] = np.arange(n_targets)
     return SceneTemplate(
         model,
         furniture,
         targets,
+        distractors,
         geom_target,
         name_id[FLOOR_GEOM],
         model.body(ROBOT_PREFIX + ROBOT_BODY).id,
