@@ -1,4 +1,5 @@
-"""The ``avs-jax`` command: ``run`` a search experiment, ``config`` to show a resolved one."""
+"""The ``avs-jax`` command: ``run`` a search experiment, ``config`` to show a resolved one,
+``ica`` to train or draw the AIM basis."""
 
 from __future__ import annotations
 
@@ -28,6 +29,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--resume", action="store_true", help="continue a run in --out")
     run.add_argument("--quiet", action="store_true", help="no progress display")
 
+    sub.add_parser("ica", help="train or show the AIM ICA basis (see avs-jax ica -h)",
+                   add_help=False)
+
     show = sub.add_parser("config", help="print the resolved config as TOML")
     show.add_argument("config")
     show.add_argument("--set", dest="overrides", action="append", default=[])
@@ -35,6 +39,11 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["ica"]:
+        from avs_jax.attention.ica import main as ica_main
+
+        return ica_main(argv[1:])
     args = _parser().parse_args(argv)
     try:
         config = load_config(args.config, args.overrides)
