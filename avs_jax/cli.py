@@ -29,8 +29,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--resume", action="store_true", help="continue a run in --out")
     run.add_argument("--quiet", action="store_true", help="no progress display")
 
-    sub.add_parser("ica", help="train or show the AIM ICA basis (see avs-jax ica -h)",
-                   add_help=False)
+    sub.add_parser(
+        "ica", help="train or show the AIM ICA basis (see avs-jax ica -h)", add_help=False
+    )
 
     show = sub.add_parser("config", help="print the resolved config as TOML")
     show.add_argument("config")

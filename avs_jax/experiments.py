@@ -24,7 +24,13 @@ from pathlib import Path
 import jax
 import numpy as np
 
-from avs_jax.attention.saliency import HostAim, load_attention_basis, mode_of, needs_aim
+from avs_jax.attention.saliency import (
+    HostAim,
+    check_camera_fits,
+    load_attention_basis,
+    mode_of,
+    needs_aim,
+)
 from avs_jax.attention.templates import target_histogram
 from avs_jax.config import Config, ConfigError, dump_toml, params_of, static_of
 from avs_jax.search import RECORD_FIELDS, Search, records, run_batch
@@ -103,32 +109,31 @@ class Runner:
         self._searches: dict[str, Search] = {}
         self._aim: HostAim | None = None
         self._hist: jax.Array | None = None
-        modes = {mode_of(m) for m in config.trials.methods}
-        if any(needs_aim(m) for m in modes):
-            a = config.attention
-            self._aim = HostAim(load_attention_basis(a.basis), a.aim_bins, a.th_aim, a.workers)
-        if modes & {"TD", "BU+TD", "BU+BU*TD"}:
-            self._hist = target_histogram(self.template, self.layout(0, 0), self.static)
+        for method in config.trials.methods:  # basis, camera and template checked up front
+            self.search_for(method)
         self.search = self.search_for("NOSAL")
 
     def search_for(self, method: str) -> Search:
-        """The (cached) compiled search functions of a method's attention mode."""
+        """The (cached) search functions of a method's attention mode."""
         mode = mode_of(method)
         if mode not in self._searches:
-            if needs_aim(mode) and self._aim is None:
-                a = self.config.attention
-                self._aim = HostAim(load_attention_basis(a.basis), a.aim_bins, a.th_aim, a.workers)
-            hist = self._hist
-            if mode in ("TD", "BU+TD", "BU+BU*TD") and hist is None:
-                hist = self._hist = target_histogram(self.template, self.layout(0, 0), self.static)
-            self._searches[mode] = Search(
-                self.template,
-                self.static,
-                mode,
-                self._aim if needs_aim(mode) else None,
-                hist if mode not in ("none", "BU") else None,
-            )
+            aim = self._host_aim() if needs_aim(mode) else None
+            hist = self._template_histogram() if mode not in ("none", "BU") else None
+            self._searches[mode] = Search(self.template, self.static, mode, aim, hist)
         return self._searches[mode]
+
+    def _host_aim(self) -> HostAim:
+        if self._aim is None:
+            a, c = self.config.attention, self.config.camera
+            basis = load_attention_basis(a.basis)
+            check_camera_fits(basis, c.width, c.height)
+            self._aim = HostAim(basis, a.aim_bins, a.th_aim, a.workers)
+        return self._aim
+
+    def _template_histogram(self) -> jax.Array:
+        if self._hist is None:
+            self._hist = target_histogram(self.template, self.layout(0, 0), self.static)
+        return self._hist
 
     def layout(self, layout: int, target: int) -> Layout:
         """The (cached) layout of a (layout, target placement) pair, with all its starts."""

@@ -74,4 +74,21 @@ def test_cli_rejects_bad_input_before_compiling(capsys, tmp_path):
     assert "attention.basis = 'nope.npz': basis file nope.npz not found" in (
         capsys.readouterr().err
     )
+    assert (
+        main(
+            [
+                "run",
+                "smoke.toml",
+                "--set",
+                "trials.methods=['BU']",
+                "--set",
+                "camera.width=16",
+                *out,
+            ]
+        )
+        == 2
+    )
+    assert "camera.width = 16 is smaller than the AIM basis filters (21 x 21)" in (
+        capsys.readouterr().err
+    )
     assert not (tmp_path / "run").exists()

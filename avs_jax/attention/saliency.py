@@ -106,6 +106,17 @@ def load_attention_basis(name: str) -> np.ndarray:
         raise ConfigError(f"attention.basis = '{name}': {e}") from e
 
 
+def check_camera_fits(basis: np.ndarray, width: int, height: int) -> None:
+    """ConfigError unless the camera image is at least as large as the AIM filters."""
+    p = int(basis.shape[1])
+    for field, value in (("camera.width", width), ("camera.height", height)):
+        if value < p:
+            raise ConfigError(
+                f"{field} = {value} is smaller than the AIM basis filters "
+                f"({p} x {p}); AIM methods need >= {p}"
+            )
+
+
 class HostAim:
     """The host side of BU attention, for ``jax.pure_callback``.
 
@@ -115,6 +126,7 @@ class HostAim:
     """
 
     def __init__(self, basis: np.ndarray, bins: int, th_aim: float, workers: int = 0):
+        self.patch = int(basis.shape[1])
         self.th_aim = th_aim
         self.pool = AimPool(basis, workers=workers or (os.cpu_count() or 1), bins=bins)
 

@@ -1,0 +1,233 @@
+"""Saliency in the belief: projection, inhibition and fusion against numpy references on
+hand-made cases; the saliency modes; the host AIM callback."""
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from avs_jax import belief as bel
+from avs_jax.attention.aim import aim_saliency, load_basis, threshold_percentile
+from avs_jax.attention.backprojection import backproject, template_histogram
+from avs_jax.attention.saliency import (
+    BUILTIN_BASIS,
+    HostAim,
+    load_attention_basis,
+    mode_of,
+    saliency_map,
+)
+from avs_jax.config import ConfigError
+
+N, CELL, FLOOR = 20, 1.0, 0
+CENTRES = bel.cell_centres(N, CELL)
+
+
+def test_a_single_salient_pixel_lands_in_the_right_cell():
+    f = np.zeros((4, 5), np.float32)
+    f[2, 3] = 0.7
+    points = np.zeros((4, 5, 3), np.float32)
+    points[2, 3] = [6.4, 13.2, 0.8]
+    geom = np.full((4, 5), 5, np.int32)
+    stim = np.asarray(
+        bel.project_saliency(jnp.asarray(f), jnp.asarray(points), jnp.asarray(geom), FLOOR, N, CELL)
+    )
+    want = np.zeros(N * N)
+    want[13 * N + 6] = 0.7
+    np.testing.assert_allclose(stim, want, atol=1e-7)
+
+
+def test_floor_hits_misses_and_outside_points_are_dropped():
+    f = np.ones((1, 4), np.float32)
+    points = np.array(
+        [[[3.5, 3.5, 0.0], [4.5, 4.5, 1.0], [25.0, 3.0, 1.0], [7.5, 7.5, 0.5]]], np.float32
+    )
+    geom = np.array([[FLOOR, -1, 3, 4]], np.int32)
+    stim = np.asarray(
+        bel.project_saliency(jnp.asarray(f), jnp.asarray(points), jnp.asarray(geom), FLOOR, N, CELL)
+    )
+    assert stim.sum() == 1.0 and stim[7 * N + 7] == 1.0
+
+
+def reference_inhibit_and_fuse(b, stim, inh, pose, eps, d_max=3.0, d_min=0.4):
+    c = np.asarray(CENTRES, np.float64)
+    d = np.hypot(c[:, 0] - pose[0], c[:, 1] - pose[1])
+    factor = np.clip(0.5 * d / (d_max - d_min), 0, 1)
+    inh = np.where(stim > 0, inh * factor, inh)
+    w = stim * inh
+    if w.sum() == 0:
+        return b, inh
+    fused = (1 - eps) * b + eps * w / w.sum()
+    return fused / fused.sum(), inh
+
+
+def test_inhibition_and_fusion_match_numpy():
+    rng = np.random.default_rng(0)
+    b = rng.random(N * N)
+    b /= b.sum()
+    inh = np.ones(N * N)
+    pose = np.array([5.0, 5.0, 0.3])
+    b32, inh32 = jnp.asarray(b, jnp.float32), jnp.asarray(inh, jnp.float32)
+    for _ in range(4):
+        stim = np.where(rng.random(N * N) < 0.1, rng.random(N * N), 0.0)
+        inh32 = bel.inhibit(
+            inh32,
+            jnp.asarray(stim, jnp.float32),
+            jnp.asarray(pose, jnp.float32),
+            CENTRES,
+            jnp.float32(3.0),
+            jnp.float32(0.4),
+        )
+        b32, ok = bel.fuse_stimulus(b32, jnp.asarray(stim, jnp.float32), inh32, jnp.float32(0.3))
+        b, inh = reference_inhibit_and_fuse(b, stim, inh, pose, 0.3)
+        assert bool(ok)
+        np.testing.assert_allclose(np.asarray(inh32), inh, rtol=1e-5, atol=1e-7)
+        np.testing.assert_allclose(np.asarray(b32), b, rtol=1e-4, atol=1e-8)
+        pose = pose + [1.5, 0.5, 0.0]
+
+
+def test_a_fully_inhibited_cell_gets_no_stimulus_mass():
+    cell = 5 * N + 5  # the robot stands on it: distance 0, inhibition factor 0
+    stim = jnp.zeros(N * N).at[cell].set(1.0).at[15 * N + 15].set(1.0)
+    pose = jnp.array([5.5, 5.5, 0.0])
+    inh = bel.inhibit(jnp.ones(N * N), stim, pose, CENTRES, jnp.float32(3.0), jnp.float32(0.4))
+    assert float(inh[cell]) == 0.0 and float(inh[15 * N + 15]) == 1.0
+    b0 = bel.uniform_prior(N)
+    b1, _ = bel.fuse_stimulus(b0, stim, inh, jnp.float32(0.3))
+    assert abs(float(b1[cell]) - 0.7 / (N * N)) < 1e-7  # only the (1 - ε) share
+    assert float(b1[15 * N + 15]) > float(b0[15 * N + 15])
+    only_inhibited = jnp.zeros(N * N).at[cell].set(1.0)
+    b2, ok = bel.fuse_stimulus(b0, only_inhibited, inh, jnp.float32(0.3))
+    assert bool(ok) and np.array_equal(np.asarray(b2), np.asarray(b0))
+
+
+def test_modes_combine_as_documented():
+    rng = np.random.default_rng(1)
+    rgb = rng.integers(0, 256, (12, 16, 3), np.uint8)
+    rgb[4:8, 4:8] = [220, 20, 15]
+    hist = template_histogram(np.full((3, 3, 3), [220, 20, 15], np.uint8))
+    info = np.zeros((12, 16), np.float32)
+    info[2:6, 2:6] = 3.0
+    bp = np.asarray(backproject(rgb, hist))
+    a, w = jnp.float32(0.2), jnp.float32(0.8)
+    td = np.asarray(saliency_map("TD", jnp.asarray(rgb), None, hist, a, w))
+    np.testing.assert_allclose(td, bp)
+    bu = np.asarray(saliency_map("BU", jnp.asarray(rgb), jnp.asarray(info), None, a, w))
+    np.testing.assert_allclose(bu, info / 3.0)
+    both = np.asarray(saliency_map("BU+TD", jnp.asarray(rgb), jnp.asarray(info), hist, a, w))
+    want = 0.2 * info / 3.0 + 0.8 * bp
+    np.testing.assert_allclose(both, want / want.max(), rtol=1e-6)
+    masked = np.asarray(saliency_map("BU+BU*TD", jnp.asarray(rgb), jnp.asarray(info), hist, a, w))
+    want = 0.2 * info / 3.0 + 0.8 * bp * (info > 0)
+    np.testing.assert_allclose(masked, want / want.max(), rtol=1e-6)
+    assert masked[7, 7] == 0.0 and both[7, 7] > 0  # red outside the AIM mask: only BU+TD
+
+
+def test_unknown_method_is_refused():
+    with pytest.raises(ValueError, match="method 'FOO' is unknown; allowed: NOSAL"):
+        mode_of("FOO")
+    with pytest.raises(ConfigError, match="attention.basis = 'missing.npz'"):
+        load_attention_basis("missing.npz")
+
+
+def test_host_aim_under_vmap_equals_direct_aim_and_skips_inactive_worlds():
+    basis = load_basis(BUILTIN_BASIS, dtype=np.float64)
+    host = HostAim(basis, bins=100, th_aim=0.9, workers=2)
+    rng = np.random.default_rng(2)
+    images = rng.integers(0, 256, (3, 30, 40, 3), np.uint8)
+    active = np.array([True, False, True])
+
+    def one(rgb, act):
+        shape = jax.ShapeDtypeStruct((30, 40), jnp.float32)
+        return jax.pure_callback(host, shape, rgb, act, vmap_method="expand_dims")
+
+    out = np.asarray(jax.jit(jax.vmap(one))(images, active))
+    for i in (0, 2):
+        want = threshold_percentile(aim_saliency(images[i], basis, bins=100), 0.9)
+        np.testing.assert_allclose(out[i], want, rtol=1e-6)
+    assert not out[1].any() and out[0].any()
+
+
+def _td_vs_nosal(distractors: int) -> dict[str, np.ndarray]:
+    from avs_jax.config import load_config
+    from avs_jax.experiments import Runner, chunk_trials, trial_grid
+
+    from .conftest import TINY
+
+    config = load_config(
+        "paper.toml",
+        TINY
+        + [
+            "camera.width=40",
+            "camera.height=30",
+            "trials.methods=['NOSAL','TD']",
+            f"scene.distractors={distractors}",
+            "trials.layouts=5",
+            "trials.starts=2",
+            "trials.seeds=5",
+            "trials.max_actions=40",
+        ],
+    )
+    runner = Runner(config)
+    rows = [r for c in chunk_trials(trial_grid(config), 10) for r in runner.run_trials(c)]
+    return {m: np.array([r["actions"] for r in rows if r["method"] == m]) for m in ("NOSAL", "TD")}
+
+
+@pytest.fixture(scope="module")
+def td_runs():
+    return {d: _td_vs_nosal(d) for d in (0, 8)}
+
+
+def test_td_beats_nosal_when_the_target_colour_is_unique(td_runs):
+    a = td_runs[0]
+    print(
+        f"\nno distractors, mean actions over {len(a['TD'])} trials: NOSAL "
+        f"{a['NOSAL'].mean():.2f}, TD {a['TD'].mean():.2f}"
+    )
+    assert len(a["TD"]) >= 50 and a["TD"].mean() < a["NOSAL"].mean()
+
+
+def test_td_advantage_shrinks_with_distractors_of_the_target_colour(td_runs):
+    gain = {d: 1 - r["TD"].mean() / r["NOSAL"].mean() for d, r in td_runs.items()}
+    print(
+        f"\nTD improvement over NOSAL: {100 * gain[0]:.1f} % without distractors, "
+        f"{100 * gain[8]:.1f} % with 8 red distractors (NOSAL {td_runs[8]['NOSAL'].mean():.2f}"
+        f", TD {td_runs[8]['TD'].mean():.2f})"
+    )
+    assert gain[8] < gain[0]
+
+
+def test_every_method_runs_end_to_end(tmp_path):
+    from avs_jax.cli import main
+    from avs_jax.experiments import read_csv
+
+    from .conftest import TINY
+
+    sets = [x for o in TINY + ["camera.width=40", "camera.height=30"] for x in ("--set", o)]
+    code = main(
+        [
+            "run",
+            "paper.toml",
+            *sets,
+            "--set",
+            "trials.methods=['NOSAL','PRIOR','BU','TD','BU+TD','BU+BU*TD']",
+            "--set",
+            "trials.layouts=1",
+            "--set",
+            "trials.starts=2",
+            "--set",
+            "trials.seeds=2",
+            "--set",
+            "trials.max_actions=4",
+            "--set",
+            "trials.chunk_size=4",
+            "--out",
+            str(tmp_path / "all"),
+            "--quiet",
+        ]
+    )
+    assert code == 0
+    rows = read_csv(tmp_path / "all" / "trials.csv")
+    assert [r["method"] for r in rows] == [
+        m for m in ("NOSAL", "PRIOR", "BU", "TD", "BU+TD", "BU+BU*TD") for _ in range(4)
+    ]
+    assert all(r["error"] == 0 and 0 <= r["actions"] <= 4 for r in rows)
