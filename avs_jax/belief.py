@@ -134,3 +134,28 @@ def fuse_stimulus(
     b_stim = weighted / jnp.where(has, mass, 1.0)
     fused, ok = normalise((1.0 - epsilon) * belief + epsilon * b_stim)
     return jnp.where(has, fused, belief), ok | ~has
+
+
+def hidden_cells(
+    horizon_range: jax.Array, pose: jax.Array, centres: jax.Array, fov: float, cell_m: float
+) -> jax.Array:
+    """Cells behind what the camera's horizon row saw: (G,) bool.
+
+    A cell inside the horizontal field of view is hidden when the ray of its image column at
+    camera height hit something more than half a cell nearer than the cell's centre.
+
+    Args:
+      horizon_range: (W,) float32 ray lengths of the image's middle row (inf on a miss).
+      pose: (3,) camera pose; centres: (G, 2); fov: horizontal field of view (rad).
+    """
+    width = horizon_range.shape[0]
+    f = (width / 2) / jnp.tan(fov / 2)
+    delta = centres - pose[:2]
+    d = jnp.linalg.norm(delta, axis=-1)
+    theta = jnp.arctan2(delta[:, 1], delta[:, 0]) - pose[2]
+    theta = (theta + jnp.pi) % (2 * jnp.pi) - jnp.pi
+    in_view = jnp.abs(theta) < fov / 2
+    col = jnp.clip(
+        jnp.floor(width / 2 - jnp.tan(jnp.where(in_view, theta, 0.0)) * f), 0, width - 1
+    ).astype(jnp.int32)
+    return in_view & (d > horizon_range[col] + 0.5 * cell_m)

@@ -184,7 +184,13 @@ class Search:
             fused, ok_stim = bel.fuse_stimulus(b, stimulus, inhibited, params.epsilon)
             b = jnp.where(all_found, b, fused)
             inhibition = jnp.where(all_found, inhibition, inhibited)
-        updated, ok_neg = bel.negative_update(b, pose, self._centres, params, s.angle_peak_one)
+        hidden = None
+        if s.occlusion_aware:
+            middle = obs.range_m[s.image_height // 2]
+            hidden = bel.hidden_cells(middle, pose, self._centres, s.fov_rad, s.cell_m)
+        updated, ok_neg = bel.negative_update(
+            b, pose, self._centres, params, s.angle_peak_one, hidden
+        )
         ok = ok_clear & ((ok_neg & ok_stim) | all_found)
         b = jnp.where(all_found, b, updated)
         error = jnp.where(ok, state.error, ERROR_BELIEF)

@@ -94,6 +94,18 @@ def test_occlusion_aware_update_keeps_hidden_cells():
     assert float(b1[10 * 20 + 11]) > float(b2[10 * 20 + 11])
 
 
+def test_hidden_cells_are_those_behind_the_horizon_hits():
+    pose = jnp.array([2.0, 10.5, 0.0])
+    fov = np.deg2rad(110)
+    ranges = jnp.full((9,), jnp.inf).at[4].set(3.0)  # the centre column hit a wall at 3 m
+    hidden = np.asarray(
+        bel.hidden_cells(ranges, pose, jnp.asarray(CENTRES, jnp.float32), fov, 1.0)
+    ).reshape(20, 20)
+    assert hidden[10, 6] and hidden[10, 15]  # straight ahead, beyond the wall
+    assert not hidden[10, 4] and not hidden[10, 0]  # in front of the wall, behind the robot
+    assert not hidden[2, 6]  # off to the side, another column that saw nothing
+
+
 def test_guards_flag_an_empty_or_non_finite_belief():
     zero, ok = bel.normalise(jnp.zeros(400))
     assert not bool(ok) and not bool(jnp.any(jnp.isnan(zero)))
