@@ -33,6 +33,12 @@ def _parser() -> argparse.ArgumentParser:
         "ica", help="train or show the AIM ICA basis (see avs-jax ica -h)", add_help=False
     )
 
+    rep = sub.add_parser("replay", help="re-run one trial of a run and draw it step by step")
+    rep.add_argument("run_dir", help="folder of a run (holds config.toml)")
+    rep.add_argument("--trial", type=int, required=True, help="trial_id in trials.csv")
+    rep.add_argument("--out", required=True, help="PNG file to write")
+    rep.add_argument("--steps", type=int, default=6, help="columns (moments) in the figure")
+
     show = sub.add_parser("config", help="print the resolved config as TOML")
     show.add_argument("config")
     show.add_argument("--set", dest="overrides", action="append", default=[])
@@ -47,6 +53,11 @@ def main(argv: list[str] | None = None) -> int:
         return ica_main(argv[1:])
     args = _parser().parse_args(argv)
     try:
+        if args.command == "replay":
+            from avs_jax.viz import replay
+
+            print(replay(args.run_dir, args.trial, args.out, args.steps))
+            return 0
         config = load_config(args.config, args.overrides)
         if args.command == "config":
             print(dump_toml(config), end="")

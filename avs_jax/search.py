@@ -398,7 +398,7 @@ def records(state: SearchState, info: WorldInfo) -> dict[str, np.ndarray]:
         "found_at": np.array([";".join(str(int(a)) for a in row) for row in found_at]),
         "final_x": pose[:, 0].astype(np.float64),
         "final_y": pose[:, 1].astype(np.float64),
-        "final_phi": pose[:, 2].astype(np.float64),
+        "final_phi": ((pose[:, 2] + np.pi) % (2 * np.pi) - np.pi).astype(np.float64),
     }
 
 

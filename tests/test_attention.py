@@ -231,3 +231,39 @@ def test_every_method_runs_end_to_end(tmp_path):
         m for m in ("NOSAL", "PRIOR", "BU", "TD", "BU+TD", "BU+BU*TD") for _ in range(4)
     ]
     assert all(r["error"] == 0 and 0 <= r["actions"] <= 4 for r in rows)
+
+
+def test_replay_reproduces_a_trial_and_draws_it(tmp_path):
+    import cv2
+
+    from avs_jax.config import load_config
+    from avs_jax.experiments import Runner, read_csv, run_experiment, trial_grid
+    from avs_jax.viz import record_trial, trial_figure
+
+    from .conftest import TINY
+
+    config = load_config(
+        "paper.toml",
+        TINY
+        + [
+            "camera.width=40",
+            "camera.height=30",
+            "trials.methods=['TD']",
+            "trials.layouts=1",
+            "trials.starts=1",
+            "trials.seeds=2",
+            "trials.max_actions=6",
+            "trials.chunk_size=2",
+        ],
+    )
+    rows = run_experiment(config, tmp_path / "run", progress=False)
+    runner = Runner(config)
+    frames = record_trial(runner, trial_grid(config)[1])
+    assert frames[0].actions == 0 and frames[-1].actions == rows[1]["actions"]
+    np.testing.assert_allclose(
+        frames[-1].pose[:2], [rows[1]["final_x"], rows[1]["final_y"]], atol=1e-5
+    )
+    figure = trial_figure(runner, trial_grid(config)[1], frames, steps=3)
+    assert figure.shape[2] == 3 and figure.shape[1] == 3 * 204
+    assert cv2.imwrite(str(tmp_path / "fig.png"), figure)
+    assert read_csv(tmp_path / "run" / "trials.csv") == rows

@@ -1,7 +1,9 @@
 """Top-down templates: the target's colour histogram, rendered from the target model.
 
 The target is rendered alone (furniture and distractors moved out of the room) by our own
-ray-cast camera from a few views around it; its pixels (by segmentation) form the template.
+ray-cast camera from four sides at several distances; its pixels (by segmentation) form the
+template. Far views matter: distance attenuation and pixel mixing desaturate a small far
+target, and with 64 bins per C1C2C3 channel that moves its colour by several bins.
 """
 
 from __future__ import annotations
@@ -21,14 +23,15 @@ from avs_jax.world.physics import place_robot
 from avs_jax.world.room import Layout
 from avs_jax.world.scene import SceneTemplate
 
-VIEW_DISTANCE_M = 1.2
-VIEWS = 4
+VIEW_DISTANCES_M = (1.2, 2.5, 4.0, 6.0, 8.0, 11.0, 15.0, 20.0)
+HEADINGS = 4
+TEMPLATE_WIDTH, TEMPLATE_HEIGHT = 320, 240
 
 
 def render_target(
     template: SceneTemplate, layout: Layout, static: Static
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Images of target 0 alone from ``VIEWS`` headings around it.
+    """Images of target 0 alone from ``HEADINGS`` sides at each of ``VIEW_DISTANCES_M``.
 
     Returns ((V, H, W, 3) uint8 images, (V, H, W) bool target masks).
     """
@@ -40,11 +43,11 @@ def render_target(
     target[:, 2] = alone.target_size[:, 2]
     alone = dataclasses.replace(alone, target_pos=target)
     model = world_model(make_batch(template, [alone], [0]), 0)
-    angles = 2 * np.pi * np.arange(VIEWS) / VIEWS
-    poses = np.stack(
-        [10.0 - VIEW_DISTANCE_M * np.cos(angles), 10.0 - VIEW_DISTANCE_M * np.sin(angles), angles],
-        axis=1,
-    )
+    # a fixed, fine camera, so that far views still cover the target with pixels
+    static = dataclasses.replace(static, image_width=TEMPLATE_WIDTH, image_height=TEMPLATE_HEIGHT)
+    angle, dist = np.meshgrid(2 * np.pi * np.arange(HEADINGS) / HEADINGS, VIEW_DISTANCES_M)
+    angle, dist = angle.ravel(), dist.ravel()
+    poses = np.stack([10.0 - dist * np.cos(angle), 10.0 - dist * np.sin(angle), angle], axis=1)
 
     @jax.jit
     def shoot(pose):

@@ -1,0 +1,152 @@
+"""Per-trial figures: re-run one trial of a finished run and draw its search, step by step.
+
+A trial is re-run exactly as it ran (same config, key and padded batch shape), recording the
+state after the first observation and after every planning cycle. The figure has one column
+per chosen step and four rows: the top-down map (furniture, target, trajectory, robot), the
+robot's view, the saliency map f and the belief. Drawn with OpenCV only.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from avs_jax.config import ConfigError, load_config
+from avs_jax.experiments import Runner, Trial, trial_grid, trial_key
+from avs_jax.search import SearchEnv, max_cycles
+
+TILE = 200
+
+
+@dataclass(frozen=True)
+class Frame:
+    """One recorded moment: actions so far, pose (3,), rgb (H, W, 3) uint8, saliency (H, W),
+    belief (n, n) float32, and whether the trial had ended."""
+
+    actions: int
+    pose: np.ndarray
+    rgb: np.ndarray
+    saliency: np.ndarray
+    belief: np.ndarray
+    done: bool
+
+
+def record_trial(runner: Runner, trial: Trial) -> list[Frame]:
+    """Frames of one trial, re-run in a batch padded with copies of it (as in the run)."""
+    pad = runner.config.trials.chunk_size
+    batch = runner.batch([trial] * pad)
+    keys = jnp.stack([trial_key(runner.config.trials.seed, trial)] * pad)
+    search = runner.search_for(trial.method)
+    state = SearchEnv(search, batch, runner.params, trial.method).reset(keys)
+    n = runner.static.grid_side
+
+    def frame(st) -> Frame:
+        one = jax.tree.map(lambda x: np.asarray(x[0]), dataclasses.replace(st, key=None))
+        return Frame(
+            int(one.actions),
+            np.asarray(st.data.qpos[0, :3]),
+            one.obs.rgb,
+            one.saliency,
+            one.belief.reshape(n, n),
+            bool(one.done),
+        )
+
+    frames = [frame(state)]
+    for _ in range(max_cycles(runner.static)):
+        if frames[-1].done:
+            break
+        state = search.cycle(batch, state, runner.params)
+        frames.append(frame(state))
+    return frames
+
+
+def _colour(values: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    v = values.astype(np.float64)
+    top = v.max()
+    v = (255 * v / top).astype(np.uint8) if top > 0 else np.zeros(v.shape, np.uint8)
+    img = cv2.applyColorMap(v, cv2.COLORMAP_INFERNO)
+    return cv2.resize(img, size, interpolation=cv2.INTER_NEAREST)
+
+
+def _top_down(runner: Runner, trial: Trial, path: np.ndarray) -> np.ndarray:
+    size_m = runner.static.size_m
+    scale = TILE / size_m
+    img = np.full((TILE, TILE, 3), 235, np.uint8)
+
+    def px(xy):
+        return int(xy[0] * scale), int(TILE - 1 - xy[1] * scale)
+
+    layout = runner.layout(trial.layout, trial.target)
+    for pos, half, rgba in zip(layout.furniture_pos, layout.furniture_size, layout.furniture_rgba):
+        bgr = tuple(int(255 * c) for c in rgba[2::-1])
+        cv2.rectangle(img, px(pos[:2] - half[:2]), px(pos[:2] + half[:2]), bgr, -1)
+    for pos in layout.distractor_pos:
+        cv2.circle(img, px(pos[:2]), 3, (0, 0, 200), -1)
+    for pos in layout.target_pos:
+        cv2.drawMarker(img, px(pos[:2]), (0, 0, 255), cv2.MARKER_STAR, 12, 2)
+    pts = np.array([px(p) for p in path[:, :2]], np.int32)
+    cv2.polylines(img, [pts], False, (200, 90, 0), 1)
+    x, y, phi = path[-1]
+    tip = (x + 0.8 * np.cos(phi), y + 0.8 * np.sin(phi))
+    cv2.arrowedLine(img, px((x, y)), px(tip), (0, 120, 0), 2, tipLength=0.4)
+    return img
+
+
+def trial_figure(runner: Runner, trial: Trial, frames: list[Frame], steps: int = 6) -> np.ndarray:
+    """(4·TILE + labels, columns·TILE, 3) uint8 BGR figure of chosen frames."""
+    pick = np.unique(np.linspace(0, len(frames) - 1, min(steps, len(frames))).round().astype(int))
+    path = np.array([f.pose for f in frames])
+    columns = []
+    for i in pick:
+        f = frames[i]
+        view = cv2.resize(f.rgb[:, :, ::-1], (TILE, TILE * 3 // 4), interpolation=cv2.INTER_AREA)
+        view = cv2.copyMakeBorder(
+            view, 0, TILE - view.shape[0], 0, 0, cv2.BORDER_CONSTANT, value=(255, 255, 255)
+        )
+        sal = _colour(f.saliency, (TILE, TILE * 3 // 4))
+        sal = cv2.copyMakeBorder(
+            sal, 0, TILE - sal.shape[0], 0, 0, cv2.BORDER_CONSTANT, value=(255, 255, 255)
+        )
+        belief = _colour(f.belief[::-1], (TILE, TILE))
+        label = np.full((24, TILE, 3), 255, np.uint8)
+        cv2.putText(
+            label,
+            f"{trial.method}: {f.actions} actions",
+            (4, 17),
+            cv2.FONT_HERSHEY_SIMPLEX,
+            0.45,
+            (0, 0, 0),
+            1,
+            cv2.LINE_AA,
+        )
+        top = _top_down(runner, trial, path[: i + 1])
+        column = np.vstack([label, top, view, sal, belief])
+        columns.append(
+            cv2.copyMakeBorder(column, 2, 2, 2, 2, cv2.BORDER_CONSTANT, value=(255, 255, 255))
+        )
+    return np.hstack(columns)
+
+
+def replay(run_dir: str | Path, trial_id: int, out: str | Path, steps: int = 6) -> Path:
+    """Re-run trial ``trial_id`` of the run in ``run_dir`` and write its figure to ``out``."""
+    run_dir = Path(run_dir)
+    config_file = run_dir / "config.toml"
+    if not config_file.is_file():
+        raise ConfigError(f"replay: {run_dir} holds no run (no config.toml)")
+    config = load_config(config_file)
+    trials = trial_grid(config)
+    if not 0 <= trial_id < len(trials):
+        raise ConfigError(f"--trial {trial_id}: this run has trials 0 to {len(trials) - 1}")
+    trial = trials[trial_id]
+    runner = Runner(config)
+    figure = trial_figure(runner, trial, record_trial(runner, trial), steps)
+    out = Path(out)
+    if not cv2.imwrite(str(out), figure):
+        raise ConfigError(f"--out {out}: cannot write an image there")
+    return out
