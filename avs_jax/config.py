@@ -193,15 +193,23 @@ def package_dir(name: str) -> Path:
     raise FileNotFoundError(f"cannot find the '{name}' folder next to {here}")
 
 
+def find_file(path: str | Path, folder: str) -> tuple[Path | None, Path]:
+    """(the file as given, else the file of that name in the shipped ``folder``, or None;
+    the shipped folder searched)."""
+    p = Path(path)
+    shipped = package_dir(folder)
+    for candidate in (p, shipped / p.name):
+        if candidate.is_file():
+            return candidate, shipped
+    return None, shipped
+
+
 def resolve_config_path(path: str | Path) -> Path:
     """A config path as given, else a file of that name in the shipped ``configs``."""
-    p = Path(path)
-    if p.is_file():
-        return p
-    shipped = package_dir("configs") / p.name
-    if shipped.is_file():
-        return shipped
-    raise ConfigError(f"config file '{path}' not found (nor '{p.name}' in {shipped.parent})")
+    found, shipped = find_file(path, "configs")
+    if found is None:
+        raise ConfigError(f"config file '{path}' not found (nor '{Path(path).name}' in {shipped})")
+    return found
 
 
 def _coerce(section: str, name: str, hint: Any, value: Any) -> Any:

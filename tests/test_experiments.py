@@ -52,43 +52,19 @@ def test_killed_run_resumes_with_every_trial_exactly_once(tmp_path, monkeypatch,
 def test_cli_rejects_bad_input_before_compiling(capsys, tmp_path):
     from avs_jax.cli import main
 
-    out = ["--out", str(tmp_path / "run")]
-    assert main(["run", "smoke.toml", "--set", "sensor.p_dmax=2", *out]) == 2
-    assert "sensor.p_dmax = 2.0 is not allowed: must be <= 1.0" in capsys.readouterr().err
-    assert main(["run", "smoke.toml", "--set", "scene.scene_file=nope.xml", *out]) == 2
-    assert "scene.scene_file = 'nope.xml': scene file not found" in capsys.readouterr().err
-    assert (
-        main(
-            [
-                "run",
-                "smoke.toml",
-                "--set",
-                "trials.methods=['BU']",
-                "--set",
-                "attention.basis=nope.npz",
-                *out,
-            ]
-        )
-        == 2
+    def error_of(*overrides: str) -> str:
+        sets = [x for o in overrides for x in ("--set", o)]
+        assert main(["run", "smoke.toml", *sets, "--out", str(tmp_path / "run")]) == 2
+        return capsys.readouterr().err
+
+    assert "sensor.p_dmax = 2.0 is not allowed: must be <= 1.0" in error_of("sensor.p_dmax=2")
+    assert "scene.scene_file = 'nope.xml': scene file not found" in error_of(
+        "scene.scene_file=nope.xml"
     )
-    assert "attention.basis = 'nope.npz': basis file nope.npz not found" in (
-        capsys.readouterr().err
+    assert "attention.basis = 'nope.npz': basis file nope.npz not found" in error_of(
+        "trials.methods=['BU']", "attention.basis=nope.npz"
     )
-    assert (
-        main(
-            [
-                "run",
-                "smoke.toml",
-                "--set",
-                "trials.methods=['BU']",
-                "--set",
-                "camera.width=16",
-                *out,
-            ]
-        )
-        == 2
-    )
-    assert "camera.width = 16 is smaller than the AIM basis filters (21 x 21)" in (
-        capsys.readouterr().err
+    assert "camera.width = 16 is smaller than the AIM basis filters (21 x 21)" in error_of(
+        "trials.methods=['BU']", "camera.width=16"
     )
     assert not (tmp_path / "run").exists()

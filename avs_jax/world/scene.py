@@ -14,7 +14,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from avs_jax.config import ConfigError, package_dir
+from avs_jax.config import ConfigError, find_file
 
 ROBOT_BODY = "robot"
 ROBOT_PREFIX = "robot/"
@@ -23,13 +23,10 @@ FLOOR_GEOM = "floor"
 
 def resolve_scene_path(name: str, field: str) -> Path:
     """A scene file as given, else one of that name in the shipped ``scenes`` folder."""
-    p = Path(name)
-    if p.is_file():
-        return p
-    shipped = package_dir("scenes") / p.name
-    if shipped.is_file():
-        return shipped
-    raise ConfigError(f"{field} = '{name}': scene file not found (nor in {shipped.parent})")
+    found, shipped = find_file(name, "scenes")
+    if found is None:
+        raise ConfigError(f"{field} = '{name}': scene file not found (nor in {shipped})")
+    return found
 
 
 def load_spec(name: str, field: str) -> mujoco.MjSpec:
@@ -59,6 +56,20 @@ class SceneTemplate:
     robot_body: int
 
 
+def _add_slots(spec: mujoco.MjSpec, kind: str, count: int, row: float, collides: bool) -> None:
+    """Box geoms ``{kind}_{i}`` parked outside the map; layouts move and size them. Colliding
+    slots (furniture) touch only the robot: contype 1 / conaffinity 2 against its 2 / 1."""
+    for i in range(count):
+        spec.worldbody.add_geom(
+            name=f"{kind}_{i}",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[0.05, 0.05, 0.05],
+            pos=[-5.0 - i, row, 0.05],
+            contype=1 if collides else 0,
+            conaffinity=2 if collides else 0,
+        )
+
+
 def build_template(
     scene_file: str,
     robot_file: str,
@@ -78,34 +89,9 @@ def build_template(
     if body is None:
         raise ConfigError(f"scene.robot_file = '{robot_file}': has no body named '{ROBOT_BODY}'")
     spec.worldbody.add_frame().attach_body(body, ROBOT_PREFIX, "")
-    box = mujoco.mjtGeom.mjGEOM_BOX
-    for i in range(n_furniture):
-        spec.worldbody.add_geom(
-            name=f"furniture_{i}",
-            type=box,
-            size=[0.1, 0.1, 0.1],
-            pos=[-5.0 - i, -5.0, 0.1],
-            contype=1,
-            conaffinity=2,
-        )
-    for i in range(n_distractors):
-        spec.worldbody.add_geom(
-            name=f"distractor_{i}",
-            type=box,
-            size=[0.05, 0.05, 0.05],
-            pos=[-5.0 - i, -7.0, 0.05],
-            contype=0,
-            conaffinity=0,
-        )
-    for i in range(n_targets):
-        spec.worldbody.add_geom(
-            name=f"target_{i}",
-            type=box,
-            size=[0.05, 0.05, 0.05],
-            pos=[-5.0 - i, -6.0, 0.05],
-            contype=0,
-            conaffinity=0,
-        )
+    _add_slots(spec, "furniture", n_furniture, row=-5.0, collides=True)
+    _add_slots(spec, "target", n_targets, row=-6.0, collides=False)
+    _add_slots(spec, "distractor", n_distractors, row=-7.0, collides=False)
     try:
         model = spec.compile()
     except ValueError as e:
