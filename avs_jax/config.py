@@ -25,7 +25,7 @@ METHODS = ("NOSAL", "PRIOR", "BU", "TD", "BU+TD", "BU+BU*TD")
 """Search methods. ``BU+BU*TD`` is the paper's BU+BU⊙TD."""
 
 DEVICE_METHODS = ("NOSAL", "PRIOR", "TD")
-"""Methods that run entirely on device (no host round trip)."""
+"""Methods that run entirely on device (no host round trip); the others call AIM on the host."""
 
 
 class ConfigError(ValueError):
