@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import csv
 import io
-import math
 import os
 import sys
 import time
@@ -246,13 +245,11 @@ def run_experiment(
     out: str | Path,
     resume: bool = False,
     progress: bool = True,
-    stop_after: int | None = None,
 ) -> list[dict]:
     """Run (or resume) the config's whole trial grid into ``out``; returns all rows.
 
     Args:
       resume: continue a run in ``out`` made with the same config, skipping finished chunks.
-      stop_after: stop after this many newly run chunks (for tests of interrupted runs).
     """
     out = Path(out)
     resolved = dump_toml(config)
@@ -269,14 +266,13 @@ def run_experiment(
     (out / "chunks").mkdir(parents=True, exist_ok=True)
     _write_atomic(config_file, resolved)
     chunks = chunk_trials(trial_grid(config), config.trials.chunk_size)
+    finished = collect(out, len(chunks))
+    rows = {r["trial_id"]: r for r in finished}
     todo = [i for i in range(len(chunks)) if not _chunk_path(out, i).exists()]
-    done_trials = sum(len(chunks[i]) for i in range(len(chunks)) if i not in todo)
     total = sum(len(c) for c in chunks)
     started = time.perf_counter()
-    ran = 0
+    ran_trials = 0
     for i in todo:
-        if stop_after is not None and ran >= stop_after:
-            break
         chunk = chunks[i]
 
         def on_cycle(cycle: int, remaining: int, i=i, chunk=chunk) -> None:
@@ -289,24 +285,28 @@ def run_experiment(
                     flush=True,
                 )
 
-        rows = runner.run_trials(chunk, pad_to=config.trials.chunk_size, on_cycle=on_cycle)
-        _write_atomic(_chunk_path(out, i), rows_to_csv(rows))
-        ran += 1
-        done_trials += len(chunk)
-        _write_atomic(out / "trials.csv", rows_to_csv(collect(out, len(chunks))))
+        new = runner.run_trials(chunk, pad_to=config.trials.chunk_size, on_cycle=on_cycle)
+        _write_atomic(_chunk_path(out, i), rows_to_csv(new))
+        rows.update((r["trial_id"], r) for r in new)
+        _write_atomic(out / "trials.csv", rows_to_csv(sorted(rows.values(), key=_trial_id)))
+        ran_trials += len(chunk)
         if progress:
             elapsed = time.perf_counter() - started
-            new = done_trials - (total - sum(len(chunks[j]) for j in todo))
-            eta = elapsed / max(new, 1) * (total - done_trials)
+            eta = elapsed / ran_trials * (total - len(rows))
             print(
-                f"\r[{done_trials}/{total} trials] chunk {i + 1}/{len(chunks)} "
+                f"\r[{len(rows)}/{total} trials] chunk {i + 1}/{len(chunks)} "
                 f"({chunk[0].method}) done, {elapsed:.1f} s elapsed, ~{eta:.0f} s left   ",
                 file=sys.stderr,
                 flush=True,
             )
-    rows = collect(out, len(chunks))
-    _write_atomic(out / "trials.csv", rows_to_csv(rows))
-    return rows
+    ordered = sorted(rows.values(), key=_trial_id)
+    if not todo:
+        _write_atomic(out / "trials.csv", rows_to_csv(ordered))
+    return ordered
+
+
+def _trial_id(row: dict) -> int:
+    return row["trial_id"]
 
 
 def collect(out: Path, n_chunks: int) -> list[dict]:
@@ -316,7 +316,7 @@ def collect(out: Path, n_chunks: int) -> list[dict]:
         path = _chunk_path(out, i)
         if path.exists():
             rows += read_csv(path)
-    return sorted(rows, key=lambda r: r["trial_id"])
+    return sorted(rows, key=_trial_id)
 
 
 def _stats(values: np.ndarray) -> str:
@@ -345,10 +345,3 @@ def expected_trials(config: Config) -> int:
     """Number of trials in the config's grid."""
     t = config.trials
     return t.layouts * t.targets * t.starts * len(t.methods) * t.seeds
-
-
-def chunk_count(config: Config) -> int:
-    """Number of chunks the grid is split into."""
-    t = config.trials
-    per_method = t.layouts * t.targets * t.starts * t.seeds
-    return len(t.methods) * math.ceil(per_method / t.chunk_size)

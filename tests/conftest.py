@@ -25,6 +25,15 @@ TINY = [
 ]
 
 
+AIM_CAMERA = ["camera.width=40", "camera.height=30"]
+"""The smallest camera the 21 x 21 AIM basis fits, for tests of the saliency methods."""
+
+
+def tiny_with(*extra: str):
+    """The tiny config with a 40 x 30 camera and further ``section.key=value`` overrides."""
+    return load_config("paper.toml", TINY + AIM_CAMERA + list(extra))
+
+
 @pytest.fixture(scope="session")
 def tiny_config():
     return load_config("paper.toml", TINY)

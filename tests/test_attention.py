@@ -148,24 +148,17 @@ def test_host_aim_under_vmap_equals_direct_aim_and_skips_inactive_worlds():
 
 
 def _td_vs_nosal(distractors: int) -> dict[str, np.ndarray]:
-    from avs_jax.config import load_config
     from avs_jax.experiments import Runner, chunk_trials, trial_grid
 
-    from .conftest import TINY
+    from .conftest import tiny_with
 
-    config = load_config(
-        "paper.toml",
-        TINY
-        + [
-            "camera.width=40",
-            "camera.height=30",
-            "trials.methods=['NOSAL','TD']",
-            f"scene.distractors={distractors}",
-            "trials.layouts=5",
-            "trials.starts=2",
-            "trials.seeds=5",
-            "trials.max_actions=40",
-        ],
+    config = tiny_with(
+        "trials.methods=['NOSAL','TD']",
+        f"scene.distractors={distractors}",
+        "trials.layouts=5",
+        "trials.starts=2",
+        "trials.seeds=5",
+        "trials.max_actions=40",
     )
     runner = Runner(config)
     rows = [r for c in chunk_trials(trial_grid(config), 10) for r in runner.run_trials(c)]
@@ -200,9 +193,9 @@ def test_every_method_runs_end_to_end(tmp_path):
     from avs_jax.cli import main
     from avs_jax.experiments import read_csv
 
-    from .conftest import TINY
+    from .conftest import AIM_CAMERA, TINY
 
-    sets = [x for o in TINY + ["camera.width=40", "camera.height=30"] for x in ("--set", o)]
+    sets = [x for o in TINY + AIM_CAMERA for x in ("--set", o)]
     code = main(
         [
             "run",
@@ -236,25 +229,18 @@ def test_every_method_runs_end_to_end(tmp_path):
 def test_replay_reproduces_a_trial_and_draws_it(tmp_path):
     import cv2
 
-    from avs_jax.config import load_config
     from avs_jax.experiments import Runner, read_csv, run_experiment, trial_grid
     from avs_jax.viz import record_trial, trial_figure
 
-    from .conftest import TINY
+    from .conftest import tiny_with
 
-    config = load_config(
-        "paper.toml",
-        TINY
-        + [
-            "camera.width=40",
-            "camera.height=30",
-            "trials.methods=['TD']",
-            "trials.layouts=1",
-            "trials.starts=1",
-            "trials.seeds=2",
-            "trials.max_actions=6",
-            "trials.chunk_size=2",
-        ],
+    config = tiny_with(
+        "trials.methods=['TD']",
+        "trials.layouts=1",
+        "trials.starts=1",
+        "trials.seeds=2",
+        "trials.max_actions=6",
+        "trials.chunk_size=2",
     )
     rows = run_experiment(config, tmp_path / "run", progress=False)
     runner = Runner(config)
