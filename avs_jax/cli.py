@@ -1,14 +1,24 @@
 """The ``avs-jax`` command: ``run`` a search experiment, ``config`` to show a resolved one,
-``ica`` to train or draw the AIM basis."""
+``replay`` a trial; ``ica``, ``scene``, ``report`` and ``bench`` are handled by their own
+modules (see :data:`SUBCOMMANDS`)."""
 
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 import time
 from pathlib import Path
 
 from avs_jax.config import ConfigError, dump_toml, load_config
+
+SUBCOMMANDS = {
+    "ica": ("avs_jax.attention.ica", "train or show the AIM ICA basis"),
+    "scene": ("avs_jax.world.show", "draw a scene family's layout or print its statistics"),
+    "report": ("avs_jax.report", "tables, statistics and figures of a finished run"),
+    "bench": ("avs_jax.profiling", "profile a search step or run the planner study"),
+}
+"""Subcommands whose module has its own ``main(argv) -> int`` (imported only when used)."""
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -29,9 +39,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--resume", action="store_true", help="continue a run in --out")
     run.add_argument("--quiet", action="store_true", help="no progress display")
 
-    sub.add_parser(
-        "ica", help="train or show the AIM ICA basis (see avs-jax ica -h)", add_help=False
-    )
+    for name, (_, help_text) in SUBCOMMANDS.items():
+        sub.add_parser(name, help=f"{help_text} (see avs-jax {name} -h)", add_help=False)
 
     rep = sub.add_parser("replay", help="re-run one trial of a run and draw it step by step")
     rep.add_argument("run_dir", help="folder of a run (holds config.toml)")
@@ -47,10 +56,9 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    if argv[:1] == ["ica"]:
-        from avs_jax.attention.ica import main as ica_main
-
-        return ica_main(argv[1:])
+    if argv[:1] and argv[0] in SUBCOMMANDS:
+        module = importlib.import_module(SUBCOMMANDS[argv[0]][0])
+        return module.main(argv[1:])
     args = _parser().parse_args(argv)
     try:
         if args.command == "replay":
