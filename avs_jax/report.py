@@ -1,0 +1,642 @@
+"""``avs-jax report DIR``: the paper's results tables, statistics and figures of a run.
+
+For a finished (or partly finished) run folder this computes, in float64:
+
+- per method, the paper's table: actions and search time (``sim_time_s``) as
+  mean ± std \\ median, and the improvement over NOSAL, ``100 (1 - mean(method) / mean(NOSAL))``,
+  in actions and in time;
+- the same per target;
+- percentile bootstrap intervals (seeded) of every mean and every improvement; improvements
+  resample *configurations* ``(layout, target, start, seed)``, so that a method and NOSAL
+  share each resample;
+- a paired test of each method against NOSAL on the configurations both ran: the mean
+  paired difference in actions, the Wilcoxon signed-rank p-value (normal approximation with
+  the tie correction, zero differences dropped) and a sign-flip permutation p-value (exact
+  for few pairs, seeded Monte Carlo otherwise);
+- found %, truncated and error counts.
+
+It writes ``DIR/report.md`` (also printed), ``DIR/report.csv``, ``DIR/report.json`` and,
+unless ``--no-figures``, ``DIR/figures/*.png`` (:mod:`avs_jax.figures`, needs matplotlib).
+
+Standard deviations are population ones (``ddof = 0``), as in ``avs-jax run``'s summary.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import math
+import sys
+import zlib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from avs_jax.config import Config, ConfigError, load_config
+from avs_jax.experiments import expected_trials, read_csv
+from avs_jax.world.families import target_names
+
+BASELINE = "NOSAL"
+"""The method every improvement and paired test is measured against."""
+
+LEVEL = 0.95
+"""Coverage of the bootstrap intervals."""
+
+PAIR_KEY = ("layout", "target", "start", "seed")
+"""A trial's configuration: trials of two methods with equal keys are a pair."""
+
+QUANTITIES = (("actions", "actions"), ("time", "sim_time_s"))
+"""(name in the report, column of trials.csv) of the two measures of search cost."""
+
+EXACT_SIGN_FLIPS = 12
+"""Up to this many pairs the sign-flip test enumerates all 2^n sign patterns."""
+
+
+class ReportError(ConfigError):
+    """A run folder that cannot be reported on (the message names the folder)."""
+
+
+# ----------------------------------------------------------------------------- loading
+
+
+@dataclass(frozen=True)
+class Run:
+    """A run folder's resolved config and its finished trial rows (``read_csv`` dicts)."""
+
+    path: Path
+    config: Config
+    config_text: str
+    rows: list[dict]
+    sources: tuple[Path, ...]
+
+
+def _shard_dirs(run_dir: Path) -> list[Path]:
+    return sorted(p for p in run_dir.glob("shard-*-of-*") if p.is_dir())
+
+
+def _merge_rows(files: list[Path], run_dir: Path) -> list[dict]:
+    """Rows of several trials CSVs, each trial once, in trial-id order."""
+    by_id: dict[int, dict] = {}
+    for path in files:
+        for row in read_csv(path):
+            seen = by_id.setdefault(row["trial_id"], row)
+            if seen != row:
+                raise ReportError(
+                    f"report: {run_dir}: trial {row['trial_id']} differs between shards"
+                )
+    return [by_id[i] for i in sorted(by_id)]
+
+
+def load_run(run_dir: str | Path) -> Run:
+    """Read ``DIR/config.toml`` and ``DIR/trials.csv``, or else merge ``DIR/shard-*-of-*/``.
+
+    Raises:
+      ReportError: no config.toml, no finished trials, or shards with different configs.
+    """
+    run_dir = Path(run_dir)
+    if not run_dir.is_dir():
+        raise ReportError(f"report: {run_dir} is not a folder")
+    top_config = run_dir / "config.toml"
+    texts: dict[Path, str] = {}
+    if (run_dir / "trials.csv").is_file() or not _shard_dirs(run_dir):
+        if top_config.is_file():
+            texts[top_config] = top_config.read_text()
+        files = [f for f in [run_dir / "trials.csv"] if f.is_file()]
+    else:
+        files = []
+        for shard in _shard_dirs(run_dir):
+            if (shard / "config.toml").is_file():
+                texts[shard / "config.toml"] = (shard / "config.toml").read_text()
+                files += [f for f in [shard / "trials.csv"] if f.is_file()]
+            elif (shard / "trials.csv").is_file():
+                raise ReportError(f"report: {shard} holds trials.csv but no config.toml")
+        if top_config.is_file():
+            texts[top_config] = top_config.read_text()
+    if not texts:
+        raise ReportError(f"report: {run_dir} holds no run (no config.toml)")
+    if len(set(texts.values())) > 1:
+        names = ", ".join(str(p.parent.relative_to(run_dir)) or "." for p in texts)
+        raise ReportError(f"report: {run_dir} has mixed configs: config.toml differs in {names}")
+    text = next(iter(texts.values()))
+    config = load_config(next(iter(texts)))
+    rows = _merge_rows(files, run_dir)
+    if not rows:
+        raise ReportError(f"report: {run_dir} holds no finished trials")
+    return Run(run_dir, config, text, rows, tuple(files))
+
+
+# ----------------------------------------------------------------------------- statistics
+
+
+def rng_for(seed: int, *labels: str) -> np.random.Generator:
+    """A generator for one statistic, seeded by ``seed`` and the statistic's labels, so that
+    each interval is reproducible whatever else the report computes."""
+    words = [seed] + [zlib.crc32(label.encode()) for label in labels]
+    return np.random.default_rng(np.random.SeedSequence(words))
+
+
+def describe(values: np.ndarray) -> dict:
+    """n, mean, population std and median of a 1-D float64 array (NaN when empty)."""
+    x = np.asarray(values, np.float64)
+    if x.size == 0:
+        return {"n": 0, "mean": math.nan, "std": math.nan, "median": math.nan}
+    return {
+        "n": int(x.size),
+        "mean": float(np.mean(x)),
+        "std": float(np.std(x)),
+        "median": float(np.median(x)),
+    }
+
+
+def percentile_interval(samples: np.ndarray, level: float = LEVEL) -> tuple[float, float]:
+    """The central ``level`` percentile interval of bootstrap samples (shape (B,), float64);
+    NaN when any sample is not finite."""
+    s = np.asarray(samples, np.float64)
+    if s.size == 0 or not np.all(np.isfinite(s)):
+        return (math.nan, math.nan)
+    tail = 100.0 * (1.0 - level) / 2.0
+    lo, hi = np.percentile(s, [tail, 100.0 - tail])
+    return (float(lo), float(hi))
+
+
+def bootstrap_indices(n: int, rng: np.random.Generator, n_boot: int) -> np.ndarray:
+    """Resampling indices with replacement, shape (n_boot, n), int64."""
+    return rng.integers(0, n, size=(n_boot, n))
+
+
+def bootstrap_means(values: np.ndarray, rng: np.random.Generator, n_boot: int) -> np.ndarray:
+    """Means of ``n_boot`` resamples of a 1-D array: shape (n_boot,), float64."""
+    x = np.asarray(values, np.float64)
+    if x.size == 0:
+        return np.full(0, math.nan)
+    return x[bootstrap_indices(x.size, rng, n_boot)].mean(axis=1)
+
+
+def improvement(method_mean: np.ndarray | float, base_mean: np.ndarray | float) -> np.ndarray:
+    """``100 (1 - method / base)`` elementwise in float64; NaN where ``base`` is 0."""
+    m = np.asarray(method_mean, np.float64)
+    b = np.asarray(base_mean, np.float64)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out = 100.0 * (1.0 - m / b)
+    return np.where(b == 0.0, math.nan, out)
+
+
+def pair_up(method_rows: list[dict], base_rows: list[dict], fields: tuple[str, ...]):
+    """Values of ``fields`` for the configurations both row sets hold, in key order.
+
+    Returns:
+      (method, base): float64 arrays of shape (pairs, len(fields)).
+    """
+    base = {tuple(r[k] for k in PAIR_KEY): r for r in base_rows}
+    keys = sorted({tuple(r[k] for k in PAIR_KEY) for r in method_rows} & base.keys())
+    mine = {tuple(r[k] for k in PAIR_KEY): r for r in method_rows}
+    m = np.array([[mine[k][f] for f in fields] for k in keys], np.float64).reshape(-1, len(fields))
+    b = np.array([[base[k][f] for f in fields] for k in keys], np.float64).reshape(-1, len(fields))
+    return m, b
+
+
+def paired_bootstrap(
+    method: np.ndarray, base: np.ndarray, rng: np.random.Generator, n_boot: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Improvements and mean differences over resampled configurations.
+
+    Args:
+      method, base: paired values, float64, shape (pairs, q); row i of both is one
+        configuration, and every resample takes the same rows of both.
+
+    Returns:
+      (improvements, differences): float64, shape (n_boot, q) each.
+    """
+    idx = bootstrap_indices(method.shape[0], rng, n_boot)
+    m = method[idx].mean(axis=1)
+    b = base[idx].mean(axis=1)
+    return improvement(m, b), m - b
+
+
+def average_ranks(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """1-based ranks with ties given their average rank, and the sizes of the tie groups.
+
+    Returns:
+      (ranks float64 of the shape of ``values``, tie-group sizes int64 (groups,)).
+    """
+    x = np.asarray(values, np.float64)
+    _, inverse, counts = np.unique(x, return_inverse=True, return_counts=True)
+    first = np.cumsum(counts) - counts  # 0-based position of each group's first member
+    mean_rank = first + (counts + 1) / 2.0
+    return mean_rank[inverse].astype(np.float64), counts.astype(np.int64)
+
+
+def wilcoxon_signed_rank(differences: np.ndarray) -> dict:
+    """Two-sided Wilcoxon signed-rank test of paired differences (1-D) against 0.
+
+    Zero differences are dropped; |d| is ranked with average ranks for ties; W+ is the rank
+    sum of the positive differences. With n nonzero differences and tie groups of sizes t,
+    ``z = (W+ - n(n+1)/4) / sqrt(n(n+1)(2n+1)/24 - sum(t^3 - t)/48)`` and
+    ``p = erfc(|z| / sqrt 2)`` (normal approximation, no continuity correction).
+    p is NaN when every difference is 0.
+    """
+    d = np.asarray(differences, np.float64)
+    d = d[d != 0.0]
+    n = int(d.size)
+    if n == 0:
+        return {"n": 0, "w_plus": math.nan, "z": math.nan, "p": math.nan}
+    ranks, ties = average_ranks(np.abs(d))
+    w_plus = float(np.sum(ranks[d > 0]))
+    mean = n * (n + 1) / 4.0
+    var = n * (n + 1) * (2 * n + 1) / 24.0 - float(np.sum(ties**3 - ties)) / 48.0
+    z = (w_plus - mean) / math.sqrt(var)
+    return {"n": n, "w_plus": w_plus, "z": z, "p": math.erfc(abs(z) / math.sqrt(2.0))}
+
+
+def sign_flip_p(
+    differences: np.ndarray,
+    rng: np.random.Generator,
+    n_perm: int = 10_000,
+    exact_max: int = EXACT_SIGN_FLIPS,
+) -> tuple[float, bool]:
+    """Two-sided sign-flip permutation p-value of the mean of paired differences (1-D).
+
+    The statistic is |sum(d)|. Up to ``exact_max`` pairs every one of the 2^n sign patterns
+    is scored and p is the fraction at least as extreme (exact); beyond, ``n_perm`` random
+    patterns give ``(1 + count) / (1 + n_perm)``.
+
+    Returns:
+      (p, exact). p is NaN without pairs.
+    """
+    d = np.asarray(differences, np.float64)
+    n = d.size
+    if n == 0:
+        return math.nan, True
+    observed = abs(float(np.sum(d)))
+    tol = 1e-9 * max(1.0, float(np.sum(np.abs(d))))
+    if n <= exact_max:
+        bits = (np.arange(2**n)[:, None] >> np.arange(n)[None, :]) & 1
+        stats = np.abs((1 - 2 * bits).astype(np.float64) @ d)
+        return float(np.mean(stats >= observed - tol)), True
+    count = 0
+    for start in range(0, n_perm, 1000):
+        k = min(1000, n_perm - start)
+        signs = rng.choice(np.array([-1.0, 1.0]), size=(k, n))
+        count += int(np.sum(np.abs(signs @ d) >= observed - tol))
+    return (1 + count) / (1 + n_perm), False
+
+
+# ----------------------------------------------------------------------------- the report
+
+
+def _mean_block(values: np.ndarray, rng: np.random.Generator, n_boot: int) -> dict:
+    out = describe(values)
+    lo, hi = percentile_interval(bootstrap_means(values, rng, n_boot))
+    out["ci"] = [lo, hi]
+    return out
+
+
+def _versus_baseline(
+    rows: list[dict],
+    base_rows: list[dict],
+    labels: tuple[str, ...],
+    n_boot: int,
+    seed: int,
+    n_perm: int,
+) -> dict:
+    """Improvements (with intervals) and the paired tests of one method against NOSAL."""
+    fields = tuple(col for _, col in QUANTITIES)
+    m, b = pair_up(rows, base_rows, fields)
+    pairs = m.shape[0]
+    out: dict = {"pairs": pairs}
+    if pairs == 0:
+        out.update({name: None for name, _ in QUANTITIES})
+        out["paired_test"] = None
+        return out
+    boot_impr, boot_diff = paired_bootstrap(m, b, rng_for(seed, "paired", *labels), n_boot)
+    impr = improvement(m.mean(axis=0), b.mean(axis=0))
+    for q, (name, _) in enumerate(QUANTITIES):
+        out[name] = {
+            "improvement_pct": float(impr[q]),
+            "ci": list(percentile_interval(boot_impr[:, q])),
+        }
+    d = m[:, 0] - b[:, 0]
+    p_flip, exact = sign_flip_p(d, rng_for(seed, "sign-flip", *labels), n_perm)
+    out["paired_test"] = {
+        "quantity": "actions",
+        "mean_difference": float(np.mean(d)),
+        "ci": list(percentile_interval(boot_diff[:, 0])),
+        "wilcoxon": wilcoxon_signed_rank(d),
+        "sign_flip_p": p_flip,
+        "sign_flip_exact": exact,
+    }
+    return out
+
+
+def method_block(
+    rows: list[dict],
+    base_rows: list[dict] | None,
+    expected: int,
+    labels: tuple[str, ...],
+    n_boot: int,
+    seed: int,
+    n_perm: int = 10_000,
+) -> dict:
+    """Everything the report says about one method in one scope (all targets or one)."""
+    out: dict = {
+        "trials": len(rows),
+        "expected": expected,
+        "missing": max(0, expected - len(rows)),
+        "found_pct": 100.0 * float(np.mean([r["found"] for r in rows])) if rows else math.nan,
+        "truncated": int(sum(bool(r["truncated"]) for r in rows)),
+        "errors": int(sum(int(r["error"]) != 0 for r in rows)),
+    }
+    for name, col in QUANTITIES:
+        values = np.array([r[col] for r in rows], np.float64)
+        out[name] = _mean_block(values, rng_for(seed, "mean", name, *labels), n_boot)
+    out["vs_baseline"] = (
+        None
+        if base_rows is None or labels[-1] == BASELINE
+        else _versus_baseline(rows, base_rows, labels, n_boot, seed, n_perm)
+    )
+    return out
+
+
+def _target_name(names: tuple[str, ...], index: int) -> str:
+    return names[index] if index < len(names) else f"target {index}"
+
+
+def build_report(run: Run, n_boot: int = 2000, seed: int = 0, n_perm: int = 10_000) -> dict:
+    """The whole report as a JSON-ready dict (NaN where a number is undefined)."""
+    cfg = run.config.trials
+    methods = list(cfg.methods) + sorted({r["method"] for r in run.rows} - set(cfg.methods))
+    per_target = cfg.layouts * cfg.starts * cfg.seeds
+    names = target_names(run.config)
+    scopes: list[tuple[str, list[int]]] = [("all targets", list(range(cfg.targets)))]
+    scopes += [(_target_name(names, t), [t]) for t in range(cfg.targets)]
+    has_base = any(r["method"] == BASELINE for r in run.rows)
+    report_scopes = []
+    for scope, targets in scopes:
+        rows = [r for r in run.rows if r["target"] in targets]
+        base = [r for r in rows if r["method"] == BASELINE] if has_base else None
+        blocks = {}
+        for m in methods:
+            expected = per_target * len(targets) if m in cfg.methods else 0
+            sel = [r for r in rows if r["method"] == m]
+            blocks[m] = method_block(sel, base, expected, (scope, m), n_boot, seed, n_perm)
+        report_scopes.append({"scope": scope, "targets": targets, "methods": blocks})
+    notes = []
+    if not has_base:
+        notes.append(f"{BASELINE} is not in this run: improvements and paired tests are omitted.")
+    return {
+        "run": str(run.path),
+        "sources": [str(p) for p in run.sources],
+        "trials": len(run.rows),
+        "expected_trials": expected_trials(run.config),
+        "baseline": BASELINE if has_base else None,
+        "bootstrap": {"resamples": n_boot, "seed": seed, "level": LEVEL, "kind": "percentile"},
+        "sign_flip_permutations": n_perm,
+        "std_ddof": 0,
+        "methods": methods,
+        "scopes": report_scopes,
+        "notes": notes,
+    }
+
+
+# ----------------------------------------------------------------------------- writing
+
+
+def _num(x: float | None, digits: int) -> str:
+    return "-" if x is None or not math.isfinite(x) else f"{x:.{digits}f}"
+
+
+def _p(x: float | None) -> str:
+    return "-" if x is None or not math.isfinite(x) else f"{x:.3g}"
+
+
+def _ci(ci: list[float], digits: int) -> str:
+    return f"[{_num(ci[0], digits)}, {_num(ci[1], digits)}]"
+
+
+def _cost(block: dict, digits: int) -> str:
+    if block["n"] == 0:
+        return "-"
+    return (
+        f"{_num(block['mean'], digits)} ± {_num(block['std'], digits)} \\ "
+        f"{_num(block['median'], 1)} {_ci(block['ci'], digits)}"
+    )
+
+
+def _improvements(vs: dict | None) -> str:
+    if vs is None or vs["actions"] is None:
+        return "-"
+    a, t = vs["actions"], vs["time"]
+    return (
+        f"{_num(a['improvement_pct'], 2)} {_ci(a['ci'], 1)} \\ "
+        f"{_num(t['improvement_pct'], 2)} {_ci(t['ci'], 1)}"
+    )
+
+
+def _scope_markdown(scope: dict) -> list[str]:
+    lines = [
+        "| Method | Number of actions | Search time (s) | Improvement (%) |",
+        "| --- | --- | --- | --- |",
+        "| | mean ± std \\ median [95 % CI of mean] | mean ± std \\ median [95 % CI of mean] "
+        "| actions \\ time [95 % CI] |",
+    ]
+    for m, b in scope["methods"].items():
+        lines.append(
+            f"| {m} | {_cost(b['actions'], 2)} | {_cost(b['time'], 1)} "
+            f"| {_improvements(b['vs_baseline'])} |"
+        )
+    lines += [
+        "",
+        "| Method | trials | missing | found % | truncated | errors |",
+        "| --- | --- | --- | --- | --- | --- |",
+    ]
+    for m, b in scope["methods"].items():
+        lines.append(
+            f"| {m} | {b['trials']} | {b['missing']} | {_num(b['found_pct'], 1)} "
+            f"| {b['truncated']} | {b['errors']} |"
+        )
+    tested = {m: b["vs_baseline"] for m, b in scope["methods"].items() if b["vs_baseline"]}
+    if tested:
+        lines += [
+            "",
+            f"Paired against {BASELINE} on the same (layout, target, start, seed), in actions:",
+            "",
+            f"| Method | pairs | mean difference (method − {BASELINE}) [95 % CI] "
+            "| Wilcoxon p | sign-flip p |",
+            "| --- | --- | --- | --- | --- |",
+        ]
+        for m, vs in tested.items():
+            t = vs["paired_test"]
+            if t is None:
+                lines.append(f"| {m} | 0 | - | - | - |")
+                continue
+            flip = _p(t["sign_flip_p"]) + (" (exact)" if t["sign_flip_exact"] else "")
+            lines.append(
+                f"| {m} | {vs['pairs']} | {_num(t['mean_difference'], 2)} {_ci(t['ci'], 2)} "
+                f"| {_p(t['wilcoxon']['p'])} | {flip} |"
+            )
+    return lines
+
+
+def to_markdown(report: dict) -> str:
+    """The report as Markdown: per scope, the paper's table, outcomes and paired tests."""
+    bs = report["bootstrap"]
+    lines = [f"# Search report: {report['run']}", ""]
+    done, expected = report["trials"], report["expected_trials"]
+    if done < expected:
+        top = report["scopes"][0]["methods"]
+        missing = ", ".join(
+            f"{m} {b['missing']} of {b['expected']}" for m, b in top.items() if b["missing"]
+        )
+        lines.append(
+            f"**Partial run**: {done} of {expected} trials finished; "
+            f"{expected - done} missing ({missing})."
+        )
+    else:
+        lines.append(f"{done} trials (all {expected} of the config's grid).")
+    lines += [
+        "",
+        f"Intervals: {int(100 * bs['level'])} % percentile bootstrap, {bs['resamples']} "
+        f"resamples, seed {bs['seed']}; improvements = 100 (1 − mean / mean {BASELINE}) over "
+        "the configurations both methods ran, resampled in pairs. std: population (ddof 0).",
+    ]
+    lines += ["", *(f"*{n}*" for n in report["notes"])] if report["notes"] else []
+    scopes = report["scopes"]
+    for i, scope in enumerate(scopes):
+        if i == 0:
+            title = "All targets" if len(scopes) > 2 else f"All targets (one: {scopes[1]['scope']})"
+        elif len(scopes) == 2:
+            break  # a single target: its breakdown is the table above
+        else:
+            title = f"Target: {scope['scope']}"
+        lines += ["", f"## {title}", "", *_scope_markdown(scope)]
+    return "\n".join(lines) + "\n"
+
+
+CSV_COLUMNS = (
+    "scope",
+    "method",
+    "trials",
+    "expected",
+    "missing",
+    "found_pct",
+    "truncated",
+    "errors",
+    *(
+        f"{q}_{s}"
+        for q in ("actions", "time")
+        for s in ("mean", "mean_lo", "mean_hi", "std", "median")
+    ),
+    "pairs",
+    *(f"improvement_{q}_{s}" for q in ("actions", "time") for s in ("pct", "lo", "hi")),
+    "mean_diff_actions",
+    "mean_diff_actions_lo",
+    "mean_diff_actions_hi",
+    "wilcoxon_p",
+    "sign_flip_p",
+)
+
+
+def csv_rows(report: dict) -> list[dict]:
+    """One flat row per (scope, method) with the columns of :data:`CSV_COLUMNS`."""
+    out = []
+    for scope in report["scopes"]:
+        for m, b in scope["methods"].items():
+            row = {"scope": scope["scope"], "method": m}
+            row.update({k: b[k] for k in ("trials", "expected", "missing", "found_pct")})
+            row.update({k: b[k] for k in ("truncated", "errors")})
+            for q in ("actions", "time"):
+                row.update({f"{q}_mean": b[q]["mean"], f"{q}_std": b[q]["std"]})
+                row.update({f"{q}_median": b[q]["median"]})
+                row[f"{q}_mean_lo"], row[f"{q}_mean_hi"] = b[q]["ci"]
+            vs = b["vs_baseline"]
+            if vs is not None and vs["pairs"]:
+                row["pairs"] = vs["pairs"]
+                for q in ("actions", "time"):
+                    row[f"improvement_{q}_pct"] = vs[q]["improvement_pct"]
+                    row[f"improvement_{q}_lo"], row[f"improvement_{q}_hi"] = vs[q]["ci"]
+                t = vs["paired_test"]
+                row["mean_diff_actions"] = t["mean_difference"]
+                row["mean_diff_actions_lo"], row["mean_diff_actions_hi"] = t["ci"]
+                row["wilcoxon_p"] = t["wilcoxon"]["p"]
+                row["sign_flip_p"] = t["sign_flip_p"]
+            out.append(row)
+    return out
+
+
+def _csv_value(v) -> str:
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return ""
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+def to_csv(report: dict) -> str:
+    """The report's flat rows as CSV text (empty cells where a number is undefined)."""
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=CSV_COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    for row in csv_rows(report):
+        writer.writerow({k: _csv_value(row.get(k)) for k in CSV_COLUMNS})
+    return buf.getvalue()
+
+
+def _json_ready(x):
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    if isinstance(x, dict):
+        return {k: _json_ready(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_json_ready(v) for v in x]
+    return x
+
+
+def to_json(report: dict) -> str:
+    """The report as JSON text; undefined numbers (NaN) become null."""
+    return json.dumps(_json_ready(report), indent=2, allow_nan=False) + "\n"
+
+
+# ----------------------------------------------------------------------------- command
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="avs-jax report", description=__doc__.split("\n\n")[0])
+    p.add_argument("run_dir", help="folder of a run (config.toml, trials.csv or shard-*-of-*/)")
+    p.add_argument("--bootstrap", type=int, default=2000, help="bootstrap resamples")
+    p.add_argument("--permutations", type=int, default=10_000, help="sign-flip patterns drawn")
+    p.add_argument("--seed", type=int, default=0, help="seed of the bootstrap and permutations")
+    p.add_argument("--no-figures", action="store_true", help="do not write DIR/figures/*.png")
+    return p
+
+
+def main(argv: list[str]) -> int:
+    """``avs-jax report DIR [--bootstrap N] [--seed S] [--no-figures]``; returns the exit code."""
+    args = _parser().parse_args(argv)
+    try:
+        if args.bootstrap < 1 or args.permutations < 1:
+            raise ReportError("report: --bootstrap and --permutations must be >= 1")
+        if not args.no_figures:
+            from avs_jax.figures import require_matplotlib
+
+            require_matplotlib()
+        run = load_run(args.run_dir)
+        report = build_report(run, args.bootstrap, args.seed, args.permutations)
+        figures = []
+        if not args.no_figures:
+            from avs_jax.figures import write_figures
+
+            figures = write_figures(report, run.rows, run.path / "figures", args.seed)
+    except (ConfigError, ImportError) as e:
+        print(f"avs-jax report: error: {e}", file=sys.stderr)
+        return 2
+    text = to_markdown(report)
+    (run.path / "report.md").write_text(text)
+    (run.path / "report.csv").write_text(to_csv(report))
+    (run.path / "report.json").write_text(to_json(report))
+    print(text, end="")
+    written = ["report.md", "report.csv", "report.json"] + [
+        str(f.relative_to(run.path)) for f in figures
+    ]
+    print(f"\nwrote {', '.join(written)} in {run.path}", file=sys.stderr)
+    return 0
