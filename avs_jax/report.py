@@ -28,6 +28,7 @@ import csv
 import io
 import json
 import math
+import re
 import sys
 import zlib
 from dataclasses import dataclass
@@ -73,8 +74,12 @@ class Run:
     sources: tuple[Path, ...]
 
 
+SHARD_NAME = re.compile(r"shard-\d+-of-\d+")
+"""Name of a multi-process run's shard folder inside the run folder."""
+
+
 def _shard_dirs(run_dir: Path) -> list[Path]:
-    return sorted(p for p in run_dir.glob("shard-*-of-*") if p.is_dir())
+    return sorted(p for p in run_dir.iterdir() if SHARD_NAME.fullmatch(p.name) and p.is_dir())
 
 
 def _merge_rows(files: list[Path], run_dir: Path) -> list[dict]:
@@ -473,9 +478,10 @@ def _scope_markdown(scope: dict) -> list[str]:
                 lines.append(f"| {m} | 0 | - | - | - |")
                 continue
             flip = _p(t["sign_flip_p"]) + (" (exact)" if t["sign_flip_exact"] else "")
+            wilcoxon = _p(t["wilcoxon"]["p"]) if t["wilcoxon"]["n"] else "- (all differences 0)"
             lines.append(
                 f"| {m} | {vs['pairs']} | {_num(t['mean_difference'], 2)} {_ci(t['ci'], 2)} "
-                f"| {_p(t['wilcoxon']['p'])} | {flip} |"
+                f"| {wilcoxon} | {flip} |"
             )
     return lines
 

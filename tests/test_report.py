@@ -276,6 +276,7 @@ def refusal(folder: Path, capsys) -> str:
 
 
 def test_refusals(tmp_path, synthetic_config, capsys):
+    assert "is not a folder" in refusal(tmp_path / "nowhere", capsys)
     (tmp_path / "empty").mkdir()
     assert "no config.toml" in refusal(tmp_path / "empty", capsys)
     assert "no finished trials" in refusal(
