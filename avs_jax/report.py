@@ -37,7 +37,7 @@ from pathlib import Path
 import numpy as np
 
 from avs_jax.config import Config, ConfigError, load_config
-from avs_jax.experiments import expected_trials, read_csv
+from avs_jax.experiments import ID_FIELDS, expected_trials, read_csv, trial_grid
 from avs_jax.world.families import target_names
 
 BASELINE = "NOSAL"
@@ -95,42 +95,49 @@ def _merge_rows(files: list[Path], run_dir: Path) -> list[dict]:
     return [by_id[i] for i in sorted(by_id)]
 
 
+def _folders(run_dir: Path) -> list[Path]:
+    """The run folder, plus its shard folders when it has no trials.csv of its own."""
+    if (run_dir / "trials.csv").is_file():
+        return [run_dir]
+    return [run_dir, *_shard_dirs(run_dir)]
+
+
+def _check_identities(rows: list[dict], config: Config, run_dir: Path) -> None:
+    """Refuse rows whose identity is not the config's trial of that id."""
+    grid = trial_grid(config)
+    for row in rows:
+        i = row["trial_id"]
+        if not 0 <= i < len(grid) or any(row[k] != getattr(grid[i], k) for k in ID_FIELDS):
+            raise ReportError(f"report: {run_dir}: trial {i} is not the config's trial {i}")
+
+
 def load_run(run_dir: str | Path) -> Run:
     """Read ``DIR/config.toml`` and ``DIR/trials.csv``, or else merge ``DIR/shard-*-of-*/``.
 
     Raises:
-      ReportError: no config.toml, no finished trials, or shards with different configs.
+      ReportError: no config.toml, no finished trials, shards with different configs, or
+        trials that are not the config's.
     """
     run_dir = Path(run_dir)
     if not run_dir.is_dir():
         raise ReportError(f"report: {run_dir} is not a folder")
-    top_config = run_dir / "config.toml"
-    texts: dict[Path, str] = {}
-    if (run_dir / "trials.csv").is_file() or not _shard_dirs(run_dir):
-        if top_config.is_file():
-            texts[top_config] = top_config.read_text()
-        files = [f for f in [run_dir / "trials.csv"] if f.is_file()]
-    else:
-        files = []
-        for shard in _shard_dirs(run_dir):
-            if (shard / "config.toml").is_file():
-                texts[shard / "config.toml"] = (shard / "config.toml").read_text()
-                files += [f for f in [shard / "trials.csv"] if f.is_file()]
-            elif (shard / "trials.csv").is_file():
-                raise ReportError(f"report: {shard} holds trials.csv but no config.toml")
-        if top_config.is_file():
-            texts[top_config] = top_config.read_text()
+    folders = _folders(run_dir)
+    for folder in folders[1:]:
+        if (folder / "trials.csv").is_file() and not (folder / "config.toml").is_file():
+            raise ReportError(f"report: {folder} holds trials.csv but no config.toml")
+    texts = {f: (f / "config.toml").read_text() for f in folders if (f / "config.toml").is_file()}
     if not texts:
         raise ReportError(f"report: {run_dir} holds no run (no config.toml)")
     if len(set(texts.values())) > 1:
-        names = ", ".join(str(p.parent.relative_to(run_dir)) or "." for p in texts)
+        names = ", ".join(str(f.relative_to(run_dir)) for f in texts)
         raise ReportError(f"report: {run_dir} has mixed configs: config.toml differs in {names}")
-    text = next(iter(texts.values()))
-    config = load_config(next(iter(texts)))
+    config = load_config(next(iter(texts)) / "config.toml")
+    files = [f / "trials.csv" for f in folders if (f / "trials.csv").is_file()]
     rows = _merge_rows(files, run_dir)
     if not rows:
         raise ReportError(f"report: {run_dir} holds no finished trials")
-    return Run(run_dir, config, text, rows, tuple(files))
+    _check_identities(rows, config, run_dir)
+    return Run(run_dir, config, next(iter(texts.values())), rows, tuple(files))
 
 
 # ----------------------------------------------------------------------------- statistics

@@ -291,6 +291,10 @@ def test_refusals(tmp_path, synthetic_config, capsys):
     other = load_config("paper.toml", SYNTHETIC + ["sensor.sigma=0.5"])
     write_run(mixed / "shard-1-of-2", other, rows[10:20])
     assert "mixed configs" in refusal(mixed, capsys)
+    swapped = [dict(r, method="TD") if r["trial_id"] == 3 else r for r in rows]
+    assert "trial 3 is not the config's trial 3" in refusal(
+        write_run(tmp_path / "swapped", synthetic_config, swapped), capsys
+    )
 
 
 def test_shards_are_merged(tmp_path, synthetic_config):
