@@ -82,26 +82,6 @@ def _shard_dirs(run_dir: Path) -> list[Path]:
     return sorted(p for p in run_dir.iterdir() if SHARD_NAME.fullmatch(p.name) and p.is_dir())
 
 
-def _merge_rows(files: list[Path], run_dir: Path) -> list[dict]:
-    """Rows of several trials CSVs, each trial once, in trial-id order."""
-    by_id: dict[int, dict] = {}
-    for path in files:
-        for row in read_csv(path):
-            seen = by_id.setdefault(row["trial_id"], row)
-            if seen != row:
-                raise ReportError(
-                    f"report: {run_dir}: trial {row['trial_id']} differs between shards"
-                )
-    return [by_id[i] for i in sorted(by_id)]
-
-
-def _folders(run_dir: Path) -> list[Path]:
-    """The run folder, plus its shard folders when it has no trials.csv of its own."""
-    if (run_dir / "trials.csv").is_file():
-        return [run_dir]
-    return [run_dir, *_shard_dirs(run_dir)]
-
-
 def _check_identities(rows: list[dict], config: Config, run_dir: Path) -> None:
     """Refuse rows whose identity is not the config's trial of that id."""
     grid = trial_grid(config)
@@ -112,32 +92,34 @@ def _check_identities(rows: list[dict], config: Config, run_dir: Path) -> None:
 
 
 def load_run(run_dir: str | Path) -> Run:
-    """Read ``DIR/config.toml`` and ``DIR/trials.csv``, or else merge ``DIR/shard-*-of-*/``.
+    """Read ``DIR/config.toml`` and ``DIR/trials.csv``; without a trials.csv, merge the
+    shard folders ``DIR/shard-K-of-N/`` of a multi-process run with
+    :func:`avs_jax.experiments.merge_shards`.
 
     Raises:
-      ReportError: no config.toml, no finished trials, shards with different configs, or
-        trials that are not the config's.
+      ConfigError: no config.toml, no finished trials, trials that are not the config's, or
+        (from ``merge_shards``) shards that are missing or made with different configs.
     """
     run_dir = Path(run_dir)
     if not run_dir.is_dir():
         raise ReportError(f"report: {run_dir} is not a folder")
-    folders = _folders(run_dir)
-    for folder in folders[1:]:
-        if (folder / "trials.csv").is_file() and not (folder / "config.toml").is_file():
-            raise ReportError(f"report: {folder} holds trials.csv but no config.toml")
-    texts = {f: (f / "config.toml").read_text() for f in folders if (f / "config.toml").is_file()}
-    if not texts:
-        raise ReportError(f"report: {run_dir} holds no run (no config.toml)")
-    if len(set(texts.values())) > 1:
-        names = ", ".join(str(f.relative_to(run_dir)) for f in texts)
-        raise ReportError(f"report: {run_dir} has mixed configs: config.toml differs in {names}")
-    config = load_config(next(iter(texts)) / "config.toml")
-    files = [f / "trials.csv" for f in folders if (f / "trials.csv").is_file()]
-    rows = _merge_rows(files, run_dir)
+    shards = _shard_dirs(run_dir)
+    if (run_dir / "trials.csv").is_file() or not shards:
+        folder, files = run_dir, [run_dir / "trials.csv"]
+        if not (folder / "config.toml").is_file():
+            raise ReportError(f"report: {run_dir} holds no run (no config.toml)")
+        rows = read_csv(files[0]) if files[0].is_file() else []
+    else:
+        from avs_jax.experiments import merge_shards
+
+        rows = merge_shards(run_dir)  # every shard's config.toml exists and is the same
+        folder, files = shards[0], [s / "trials.csv" for s in shards]
     if not rows:
         raise ReportError(f"report: {run_dir} holds no finished trials")
+    config_text = (folder / "config.toml").read_text()
+    config = load_config(folder / "config.toml")
     _check_identities(rows, config, run_dir)
-    return Run(run_dir, config, next(iter(texts.values())), rows, tuple(files))
+    return Run(run_dir, config, config_text, rows, tuple(files))
 
 
 # ----------------------------------------------------------------------------- statistics

@@ -15,6 +15,7 @@ import pytest
 from avs_jax import report
 from avs_jax.config import dump_toml, load_config
 from avs_jax.experiments import expected_trials, rows_to_csv, run_experiment, trial_grid
+from avs_jax.world.families import target_names
 
 from .conftest import TINY
 
@@ -174,13 +175,13 @@ def check_against_csv(rep: dict, trials_csv: Path, target_names: dict) -> None:
 def test_synthetic_report_matches_a_direct_computation(tmp_path, synthetic_config, capsys):
     folder = write_run(tmp_path / "run", synthetic_config, synthetic_rows(synthetic_config))
     rep = run_report(folder, "--bootstrap", "500")
+    names = target_names(synthetic_config)
+    assert len(set(names)) == 2
     assert rep["trials"] == expected_trials(synthetic_config) == 72
-    check_against_csv(
-        rep, folder / "trials.csv", {"all targets": None, "red box": 0, "target 1": 1}
-    )
+    check_against_csv(rep, folder / "trials.csv", {"all targets": None, names[0]: 0, names[1]: 1})
     md = (folder / "report.md").read_text()
     assert md == capsys.readouterr().out
-    assert "## Target: red box" in md and "## Target: target 1" in md
+    assert f"## Target: {names[0]}" in md and f"## Target: {names[1]}" in md
     assert "| TD |" in md and "Wilcoxon p" in md
     flat = list(csv.DictReader(open(folder / "report.csv")))
     assert len(flat) == 3 * 3  # (all targets, 2 targets) x 3 methods
@@ -290,7 +291,11 @@ def test_refusals(tmp_path, synthetic_config, capsys):
     write_run(mixed / "shard-0-of-2", synthetic_config, rows[:10])
     other = load_config("paper.toml", SYNTHETIC + ["sensor.sigma=0.5"])
     write_run(mixed / "shard-1-of-2", other, rows[10:20])
-    assert "mixed configs" in refusal(mixed, capsys)
+    assert "made with different configs" in refusal(mixed, capsys)
+    absent = tmp_path / "absent"
+    write_run(absent / "shard-0-of-3", synthetic_config, rows[:10])
+    write_run(absent / "shard-2-of-3", synthetic_config, rows[20:30])
+    assert "shard 1 of 3 is missing" in refusal(absent, capsys)
     swapped = [dict(r, method="TD") if r["trial_id"] == 3 else r for r in rows]
     assert "trial 3 is not the config's trial 3" in refusal(
         write_run(tmp_path / "swapped", synthetic_config, swapped), capsys
@@ -323,7 +328,8 @@ def test_partial_run_states_what_is_missing(tmp_path, synthetic_config, capsys):
     blocks = scope(rep, "all targets")
     assert {m: blocks[m]["missing"] for m in blocks} == missing
     assert blocks["PRIOR"]["vs_baseline"]["pairs"] == 12
-    check_against_csv(rep, folder / "trials.csv", {"all targets": None, "red box": 0})
+    names = target_names(synthetic_config)
+    check_against_csv(rep, folder / "trials.csv", {"all targets": None, names[0]: 0})
 
 
 def test_without_nosal_improvements_are_omitted(tmp_path):
@@ -383,5 +389,6 @@ def tiny_run(tmp_path_factory):
 def test_report_of_a_real_run(tiny_run):
     rep = run_report(tiny_run, "--bootstrap", "300")
     assert rep["trials"] == rep["expected_trials"] == 4
-    check_against_csv(rep, tiny_run / "trials.csv", {"all targets": None, "red box": 0})
+    name = target_names(load_config(tiny_run / "config.toml"))[0]
+    check_against_csv(rep, tiny_run / "trials.csv", {"all targets": None, name: 0})
     assert (tiny_run / "report.md").read_text().startswith(f"# Search report: {tiny_run}")
