@@ -354,8 +354,12 @@ def method_block(
     return out
 
 
-def _target_name(names: tuple[str, ...], index: int) -> str:
-    return names[index] if index < len(names) else f"target {index}"
+def target_labels(config: Config) -> list[str]:
+    """One distinct label per target index of the grid: the family's target name, with
+    ``(target i)`` added where names repeat, or ``target i`` where the family names none."""
+    names = list(target_names(config))[: config.trials.targets]
+    names += [f"target {t}" for t in range(len(names), config.trials.targets)]
+    return [n if names.count(n) == 1 else f"{n} (target {t})" for t, n in enumerate(names)]
 
 
 def build_report(run: Run, n_boot: int = 2000, seed: int = 0, n_perm: int = 10_000) -> dict:
@@ -363,9 +367,8 @@ def build_report(run: Run, n_boot: int = 2000, seed: int = 0, n_perm: int = 10_0
     cfg = run.config.trials
     methods = list(cfg.methods) + sorted({r["method"] for r in run.rows} - set(cfg.methods))
     per_target = cfg.layouts * cfg.starts * cfg.seeds
-    names = target_names(run.config)
     scopes: list[tuple[str, list[int]]] = [("all targets", list(range(cfg.targets)))]
-    scopes += [(_target_name(names, t), [t]) for t in range(cfg.targets)]
+    scopes += [(label, [t]) for t, label in enumerate(target_labels(run.config))]
     has_base = any(r["method"] == BASELINE for r in run.rows)
     report_scopes = []
     for scope, targets in scopes:

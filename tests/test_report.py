@@ -175,8 +175,8 @@ def check_against_csv(rep: dict, trials_csv: Path, target_names: dict) -> None:
 def test_synthetic_report_matches_a_direct_computation(tmp_path, synthetic_config, capsys):
     folder = write_run(tmp_path / "run", synthetic_config, synthetic_rows(synthetic_config))
     rep = run_report(folder, "--bootstrap", "500")
-    names = target_names(synthetic_config)
-    assert len(set(names)) == 2
+    names = report.target_labels(synthetic_config)
+    assert len(set(names)) == 2 and names[0] == target_names(synthetic_config)[0]
     assert rep["trials"] == expected_trials(synthetic_config) == 72
     check_against_csv(rep, folder / "trials.csv", {"all targets": None, names[0]: 0, names[1]: 1})
     md = (folder / "report.md").read_text()
@@ -234,6 +234,13 @@ def test_wilcoxon_against_a_hand_computed_example():
     assert out["p"] == pytest.approx(0.17556, abs=5e-5)
     assert report.wilcoxon_signed_rank(-np.array([1, -2, 2, 3, 0, 4]))["p"] == out["p"]
     assert math.isnan(report.wilcoxon_signed_rank(np.zeros(4))["p"])
+
+
+def test_target_labels_are_distinct(monkeypatch, synthetic_config):
+    monkeypatch.setattr(report, "target_names", lambda config: ("box", "box"))
+    assert report.target_labels(synthetic_config) == ["box (target 0)", "box (target 1)"]
+    monkeypatch.setattr(report, "target_names", lambda config: ("box",))
+    assert report.target_labels(synthetic_config) == ["box", "target 1"]
 
 
 def test_average_ranks_of_ties():
@@ -328,7 +335,7 @@ def test_partial_run_states_what_is_missing(tmp_path, synthetic_config, capsys):
     blocks = scope(rep, "all targets")
     assert {m: blocks[m]["missing"] for m in blocks} == missing
     assert blocks["PRIOR"]["vs_baseline"]["pairs"] == 12
-    names = target_names(synthetic_config)
+    names = report.target_labels(synthetic_config)
     check_against_csv(rep, folder / "trials.csv", {"all targets": None, names[0]: 0})
 
 
