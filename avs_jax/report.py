@@ -38,6 +38,7 @@ import numpy as np
 
 from avs_jax.config import Config, ConfigError, load_config
 from avs_jax.experiments import ID_FIELDS, expected_trials, read_csv, trial_grid
+from avs_jax.figures import MatplotlibMissingError, require_matplotlib, write_figures
 from avs_jax.world.families import target_names
 
 BASELINE = "NOSAL"
@@ -609,23 +610,20 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str]) -> int:
-    """``avs-jax report DIR [--bootstrap N] [--seed S] [--no-figures]``; returns the exit code."""
+    """``avs-jax report DIR [--bootstrap N] [--permutations N] [--seed S] [--no-figures]``;
+    returns the exit code (2 for a folder that cannot be reported on)."""
     args = _parser().parse_args(argv)
     try:
         if args.bootstrap < 1 or args.permutations < 1:
             raise ReportError("report: --bootstrap and --permutations must be >= 1")
         if not args.no_figures:
-            from avs_jax.figures import require_matplotlib
-
             require_matplotlib()
         run = load_run(args.run_dir)
         report = build_report(run, args.bootstrap, args.seed, args.permutations)
         figures = []
         if not args.no_figures:
-            from avs_jax.figures import write_figures
-
             figures = write_figures(report, run.rows, run.path / "figures", args.seed)
-    except (ConfigError, ImportError) as e:
+    except (ConfigError, MatplotlibMissingError) as e:
         print(f"avs-jax report: error: {e}", file=sys.stderr)
         return 2
     text = to_markdown(report)
