@@ -142,12 +142,12 @@ class RobotConfig:
 class SceneConfig:
     """Scene family and its procedural layout parameters."""
 
-    family: str = _f("room", choices=("room",))
+    family: str = _f("room", choices=("room", "office", "disaster"))
     seed: int = _f(0, ge=0)
     furniture: int = _f(8, ge=0, le=64)
     target_size_m: float = _f(0.25, gt=0.0)
     distractors: int = _f(0, ge=0, le=64)
-    scene_file: str = _f("room.xml", min_len=1)
+    scene_file: str = _f("", min_len=0)
     robot_file: str = _f("robot.xml", min_len=1)
 
 

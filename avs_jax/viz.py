@@ -9,6 +9,7 @@ robot's view, the saliency map f and the belief. Drawn with OpenCV only.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -20,6 +21,7 @@ import numpy as np
 from avs_jax.config import ConfigError, load_config
 from avs_jax.experiments import Runner, Trial, trial_grid, trial_key
 from avs_jax.search import SearchEnv, max_cycles
+from avs_jax.world.layout import Layout, world_corners
 
 TILE = 200
 
@@ -82,20 +84,33 @@ def _top_down(runner: Runner, trial: Trial, path: np.ndarray) -> np.ndarray:
     def px(xy):
         return int(xy[0] * scale), int(TILE - 1 - xy[1] * scale)
 
-    layout = runner.layout(trial.layout, trial.target)
-    for pos, half, rgba in zip(layout.furniture_pos, layout.furniture_size, layout.furniture_rgba):
-        bgr = tuple(int(255 * c) for c in rgba[2::-1])
-        cv2.rectangle(img, px(pos[:2] - half[:2]), px(pos[:2] + half[:2]), bgr, -1)
-    for pos in layout.distractor_pos:
-        cv2.circle(img, px(pos[:2]), 3, (0, 0, 200), -1)
-    for pos in layout.target_pos:
-        cv2.drawMarker(img, px(pos[:2]), (0, 0, 255), cv2.MARKER_STAR, 12, 2)
+    layout = runner.layout(trial.layout, trial.target, trial.start)
+    draw_layout(img, layout, px)
     pts = np.array([px(p) for p in path[:, :2]], np.int32)
     cv2.polylines(img, [pts], False, (200, 90, 0), 1)
     x, y, phi = path[-1]
     tip = (x + 0.8 * np.cos(phi), y + 0.8 * np.sin(phi))
     cv2.arrowedLine(img, px((x, y)), px(tip), (0, 120, 0), 2, tipLength=0.4)
     return img
+
+
+def draw_layout(img: np.ndarray, layout: Layout, px: Callable) -> None:
+    """Draw a layout's visible geoms top-down (lowest first) and star its active targets on
+    a BGR image; ``px`` maps world (x, y) to pixel (column, row)."""
+    shown = np.nonzero(layout.active & (layout.geom_rgba[:, 3] > 0))[0]
+    corners = {
+        i: world_corners(
+            str(layout.geom_type[i]), layout.geom_pos[i], layout.geom_quat[i], layout.geom_size[i]
+        )
+        for i in shown
+    }
+    for i in sorted(shown, key=lambda i: corners[i][:, 2].max()):
+        hull = cv2.convexHull(np.array([px(c[:2]) for c in corners[i]], np.int32))
+        bgr = tuple(int(255 * c) for c in layout.geom_rgba[i, 2::-1])
+        cv2.fillConvexPoly(img, hull, bgr)
+    for pos, active in zip(layout.target_pos, layout.target_active):
+        if active:
+            cv2.drawMarker(img, px(pos[:2]), (0, 0, 255), cv2.MARKER_STAR, 14, 2)
 
 
 def trial_figure(runner: Runner, trial: Trial, frames: list[Frame], steps: int = 6) -> np.ndarray:

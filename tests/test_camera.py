@@ -21,7 +21,7 @@ SAME_GEOM_SHARE = 0.995
 @pytest.fixture(scope="module")
 def scene(runner):
     static = dataclasses.replace(runner.static, image_width=64, image_height=48)
-    layout = runner.layout(0, 0)
+    layout = runner.layout(0, 0, 0)
     batch = make_batch(runner.template, [layout], [0])
     model = world_model(batch, 0)
     tpl = runner.template

@@ -15,6 +15,7 @@ from avs_jax.config import (
     parse_override,
     static_of,
 )
+from avs_jax.world import room
 from avs_jax.world.scene import build_template
 
 
@@ -77,14 +78,14 @@ def test_missing_config_file():
 
 def test_missing_scene_file_fails_before_compilation():
     with pytest.raises(ConfigError, match="scene.scene_file = 'missing.xml': scene file not found"):
-        build_template("missing.xml", "robot.xml", 2, 1, 0.05, 0.3)
+        build_template("missing.xml", "robot.xml", room.inventory(2), 0.05, 0.3)
 
 
 def test_malformed_mjcf_fails_with_its_name(tmp_path):
     bad = tmp_path / "bad.xml"
     bad.write_text("<mujoco><worldbody><geom type='bx'/></worldbody></mujoco>")
     with pytest.raises(ConfigError, match=r"scene.scene_file = '.*bad.xml': malformed MJCF"):
-        build_template(str(bad), "robot.xml", 2, 1, 0.05, 0.3)
+        build_template(str(bad), "robot.xml", room.inventory(2), 0.05, 0.3)
 
 
 def test_cylinders_are_refused(tmp_path):
@@ -95,4 +96,4 @@ def test_cylinders_are_refused(tmp_path):
         "</worldbody></mujoco>"
     )
     with pytest.raises(ConfigError, match="geom 'pillar' is a cylinder"):
-        build_template(str(xml), "robot.xml", 2, 1, 0.05, 0.3)
+        build_template(str(xml), "robot.xml", room.inventory(2), 0.05, 0.3)

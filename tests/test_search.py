@@ -42,7 +42,7 @@ def test_every_finished_nosal_trial_ended_with_the_target_truly_visible(
     assert finished and all(r["found"] and r["error"] == 0 for r in finished)
     dirs = pixel_directions(static).astype(np.float64)
     for r in finished:
-        layout = runner.layout(r["layout"], r["target"])
+        layout = runner.layout(r["layout"], r["target"], r["start"])
         model = world_mj_model(runner.template, layout)
         data = mujoco.MjData(model)
         pose = np.array([r["final_x"], r["final_y"], r["final_phi"]])

@@ -139,11 +139,10 @@ def render_training_images(
 ) -> np.ndarray:
     """Camera images at random free poses in ``layouts`` procedurally drawn layouts.
 
-    Layout i is ``make_layout`` of the config's scene with index
-    ``training_layout_indices(seed, layouts)[i]``; images are split evenly over the layouts.
-    Positions come from :func:`avs_jax.world.room.start_pose` (collision-free, at the
-    robot's clearance, any distance from the target) with start indices drawn from ``seed``;
-    headings are uniform in [-pi, pi).
+    Layout i is the world (layout ``training_layout_indices(seed, layouts)[i]``, target 0,
+    start 0) of the config's scene family; images are split evenly over the layouts.
+    Positions are collision-free at the robot's clearance (:func:`avs_jax.world.layout.
+    free_pose`), drawn from ``seed``; headings are uniform in [-pi, pi).
 
     Args:
         config: run configuration (scene, robot and camera sections are used).
@@ -155,32 +154,35 @@ def render_training_images(
         (count, camera.height, camera.width, 3) uint8 RGB.
     """
     from avs_jax.world.batch import make_batch, world_model
-    from avs_jax.world.room import make_layout, start_pose
+    from avs_jax.world.families import family_of, scene_file
+    from avs_jax.world.layout import colliding_boxes, free_pose
     from avs_jax.world.scene import build_template
 
     count = _check_int("count", count, 1)
     seed = _check_int("seed", seed, 0)
     layouts = _check_int("layouts", layouts, 1, MAX_LAYOUTS)
-    sc, rc = config.scene, config.robot
+    rc, family = config.robot, family_of(config)
     template = build_template(
-        sc.scene_file, sc.robot_file, sc.furniture, 1, rc.timestep_s, rc.radius_m
+        scene_file(config),
+        config.scene.robot_file,
+        family.inventory(config),
+        rc.timestep_s,
+        rc.radius_m,
     )
     per_layout = [n for n in _split(count, layouts) if n > 0]
     indices = training_layout_indices(seed, len(per_layout))
-    drawn = [
-        make_layout(sc.seed, i, 0, 1, sc.furniture, sc.target_size_m, rc.radius_m) for i in indices
-    ]
+    drawn = [family.world(config, i, 0, 0) for i in indices]
     batch = make_batch(template, drawn, [0] * len(drawn))
-    clearance = rc.radius_m + 0.25  # as make_layout's starts
+    clearance = rc.radius_m + 0.25  # as the starts
     fn = _render_fn(static_of(config), template.floor_id, template.robot_body)
     out = []
     for w, (lay, index, n) in enumerate(zip(drawn, indices, per_layout)):
         poses = np.empty((n, 3), np.float32)
         rng = np.random.default_rng(np.random.SeedSequence([seed, index]))
+        boxes = colliding_boxes(lay)
         for k in range(n):  # pose k of a layout does not depend on n
-            start = int(rng.integers(0, 2**62))
-            free = (lay.furniture_pos, lay.furniture_size, lay.target_pos[:, :2], clearance)
-            xy = start_pose(sc.seed, index, start, *free, 0.0)[:2]
+            pose_rng = np.random.default_rng(np.random.SeedSequence([seed, index, k]))
+            xy = free_pose(pose_rng, boxes, clearance)[:2]
             poses[k] = (xy[0], xy[1], rng.uniform(-np.pi, np.pi))
         model = world_model(batch, w)
         for lo in range(0, n, RENDER_BATCH):

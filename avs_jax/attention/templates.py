@@ -1,6 +1,6 @@
 """Top-down templates: the target's colour histogram, rendered from the target model.
 
-The target is rendered alone (furniture and distractors moved out of the room) by our own
+The target is rendered alone (every other slot parked) by our own
 ray-cast camera from four sides at several distances; its pixels (by segmentation) form the
 template. Far views matter: distance attenuation and pixel mixing desaturate a small far
 target, and with 64 bins per C1C2C3 channel that moves its colour by several bins.
@@ -19,8 +19,8 @@ from avs_jax.attention.backprojection import template_histogram
 from avs_jax.config import Static
 from avs_jax.sensing.camera import render
 from avs_jax.world.batch import make_batch, world_model
+from avs_jax.world.layout import Layout, world_corners
 from avs_jax.world.physics import place_robot
-from avs_jax.world.room import Layout
 from avs_jax.world.scene import SceneTemplate
 
 VIEW_DISTANCES_M = (1.2, 2.5, 4.0, 6.0, 8.0, 11.0, 15.0, 20.0)
@@ -29,20 +29,19 @@ TEMPLATE_WIDTH, TEMPLATE_HEIGHT = 320, 240
 
 
 def render_target(
-    template: SceneTemplate, layout: Layout, static: Static
+    template: SceneTemplate, layout: Layout, static: Static, target: int = 0, label: str = ""
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Images of target 0 alone from ``HEADINGS`` sides at each of ``VIEW_DISTANCES_M``.
+    """Images of target ``target`` alone, standing on the floor at the map's centre, from
+    ``HEADINGS`` sides at each of ``VIEW_DISTANCES_M``.
 
-    Returns ((V, H, W, 3) uint8 images, (V, H, W) bool target masks).
+    Returns ((V, H, W, 3) uint8 images, (V, H, W) bool masks of the target's parts whose
+    label is ``target<t>/<label>``, or of all its parts if ``label`` is '').
     """
-    far = np.full_like(layout.furniture_pos, -50.0)
-    dfar = np.full_like(layout.distractor_pos, -60.0)
-    alone = dataclasses.replace(layout, furniture_pos=far, distractor_pos=dfar)
-    target = alone.target_pos.copy()
-    target[:, :2] = 10.0
-    target[:, 2] = alone.target_size[:, 2]
-    alone = dataclasses.replace(alone, target_pos=target)
+    at = np.array([10.0, 10.0, -_lowest(layout, target)], np.float32)
+    alone = layout.with_only_target(target, at)
     model = world_model(make_batch(template, [alone], [0]), 0)
+    wanted = f"target{target}/{label}" if label else f"target{target}"
+    parts = template.slot_ids[[str(s).startswith(wanted) for s in layout.label]]
     # a fixed, fine camera, so that far views still cover the target with pixels
     static = dataclasses.replace(static, image_width=TEMPLATE_WIDTH, image_height=TEMPLATE_HEIGHT)
     angle, dist = np.meshgrid(2 * np.pi * np.arange(HEADINGS) / HEADINGS, VIEW_DISTANCES_M)
@@ -58,13 +57,33 @@ def render_target(
     for pose in jnp.asarray(poses, jnp.float32):
         obs = shoot(pose)
         images.append(np.asarray(obs.rgb))
-        masks.append(np.isin(np.asarray(obs.geom), template.target_ids[:1]))
+        masks.append(np.isin(np.asarray(obs.geom), parts))
     return np.stack(images), np.stack(masks)
 
 
-def target_histogram(template: SceneTemplate, layout: Layout, static: Static) -> jax.Array:
-    """(bins, bins, bins) float32 C1C2C3 histogram of target 0, rendered alone."""
-    images, masks = render_target(template, layout, static)
+def _lowest(layout: Layout, target: int) -> float:
+    """Height of target ``target``'s lowest point relative to its centre (<= 0)."""
+    mine = np.nonzero(layout.geom_target == target)[0]
+    low = min(
+        np.min(
+            world_corners(
+                str(layout.geom_type[i]),
+                layout.geom_pos[i],
+                layout.geom_quat[i],
+                layout.geom_size[i],
+            )[:, 2]
+        )
+        for i in mine
+    )
+    return float(low - layout.target_pos[target, 2])
+
+
+def target_histogram(
+    template: SceneTemplate, layout: Layout, static: Static, target: int = 0, label: str = ""
+) -> jax.Array:
+    """(bins, bins, bins) float32 C1C2C3 histogram of a target (or its parts labelled
+    ``label``), rendered alone."""
+    images, masks = render_target(template, layout, static, target, label)
     w = images.shape[2]
     mosaic = images.reshape(-1, w, 3)
     return template_histogram(mosaic, masks.reshape(-1, w), static.bp_bins, static.bp_chromaticity)

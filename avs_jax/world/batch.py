@@ -15,10 +15,10 @@ import mujoco
 import numpy as np
 from mujoco import mjx
 
-from avs_jax.world.room import Layout
-from avs_jax.world.scene import SceneTemplate
+from avs_jax.world.layout import Layout, local_extent
+from avs_jax.world.scene import GEOM_TYPE_IDS, SceneTemplate
 
-BATCHED_FIELDS = ("geom_pos", "geom_size", "geom_rgba", "geom_rbound", "geom_aabb")
+BATCHED_FIELDS = ("geom_pos", "geom_quat", "geom_size", "geom_rgba", "geom_rbound", "geom_aabb")
 
 
 @jax.tree_util.register_dataclass
@@ -27,12 +27,14 @@ class WorldInfo:
     """Per-world facts the search needs (leading world axis B when batched).
 
     target_xyz: (T, 3) float32 target centres; target_active: (T,) bool;
-    start: (3,) float32 start pose (x, y, φ).
+    start: (3,) float32 start pose (x, y, φ); template_index: () int32, which top-down
+    colour template the world's target has.
     """
 
     target_xyz: jax.Array
     target_active: jax.Array
     start: jax.Array
+    template_index: jax.Array
 
 
 @dataclass(frozen=True)
@@ -50,37 +52,41 @@ class WorldBatch:
 
 
 def layout_geoms(template: SceneTemplate, layout: Layout) -> dict[str, np.ndarray]:
-    """Full per-geom arrays (pos, size, rgba, rbound, aabb) of one world, numpy float32."""
+    """Full per-geom arrays (pos, quat, size, rgba, rbound, aabb) of one world, numpy float32."""
     m = template.model
-    pos = m.geom_pos.astype(np.float32).copy()
-    size = m.geom_size.astype(np.float32).copy()
-    rgba = m.geom_rgba.astype(np.float32).copy()
-    f, t = template.furniture_ids, template.target_ids
-    pos[f], size[f], rgba[f] = layout.furniture_pos, layout.furniture_size, layout.furniture_rgba
-    pos[t], size[t], rgba[t] = layout.target_pos, layout.target_size, layout.target_rgba
-    d = template.distractor_ids
-    if len(d) != len(layout.distractor_pos):
-        raise ValueError(
-            f"template has {len(d)} distractor slots, layout "
-            f"{len(layout.distractor_pos)} distractors"
-        )
-    pos[d], size[d], rgba[d] = layout.distractor_pos, layout.distractor_size, layout.distractor_rgba
-    rbound = m.geom_rbound.astype(np.float32).copy()
-    aabb = m.geom_aabb.astype(np.float32).copy()
-    slots = np.concatenate([f, t, d])
-    rbound[slots] = np.linalg.norm(size[slots], axis=1)
-    aabb[slots] = np.concatenate([np.zeros_like(size[slots]), size[slots]], axis=1)
-    return {
-        "geom_pos": pos,
-        "geom_size": size,
-        "geom_rgba": rgba,
-        "geom_rbound": rbound,
-        "geom_aabb": aabb,
+    slots = template.slot_ids
+    if len(layout.geom_pos) != len(slots):
+        raise ValueError(f"template has {len(slots)} slots, layout {len(layout.geom_pos)} geoms")
+    out = {
+        "geom_pos": m.geom_pos.astype(np.float32).copy(),
+        "geom_quat": m.geom_quat.astype(np.float32).copy(),
+        "geom_size": m.geom_size.astype(np.float32).copy(),
+        "geom_rgba": m.geom_rgba.astype(np.float32).copy(),
+        "geom_rbound": m.geom_rbound.astype(np.float32).copy(),
+        "geom_aabb": m.geom_aabb.astype(np.float32).copy(),
     }
+    out["geom_pos"][slots] = layout.geom_pos
+    out["geom_quat"][slots] = layout.geom_quat
+    out["geom_size"][slots] = layout.geom_size
+    out["geom_rgba"][slots] = layout.geom_rgba
+    names = {int(v): k for k, v in GEOM_TYPE_IDS.items()}
+    for i, g in enumerate(slots):
+        half = local_extent(names[int(m.geom_type[g])], layout.geom_size[i])
+        out["geom_aabb"][g] = np.concatenate([np.zeros(3), half])
+        out["geom_rbound"][g] = (
+            np.linalg.norm(half) if m.geom_type[g] == GEOM_TYPE_IDS["box"] else (np.max(half))
+        )
+    return out
 
 
-def make_batch(template: SceneTemplate, layouts: list[Layout], starts: list[int]) -> WorldBatch:
-    """Stack B layouts (each with the start index to use) into one batched model."""
+def make_batch(
+    template: SceneTemplate,
+    layouts: list[Layout],
+    starts: list[int],
+    template_index: list[int] | None = None,
+) -> WorldBatch:
+    """Stack B layouts (each with the index of its start pose to use and of its target's
+    colour template, default 0) into one batched model."""
     if len(layouts) != len(starts) or not layouts:
         raise ValueError(f"need one start index per layout, got {len(layouts)} and {len(starts)}")
     base = mjx.put_model(template.model, impl="jax")
@@ -90,8 +96,9 @@ def make_batch(template: SceneTemplate, layouts: list[Layout], starts: list[int]
     in_axes = jax.tree.map(lambda _: None, base).tree_replace({k: 0 for k in BATCHED_FIELDS})
     info = WorldInfo(
         target_xyz=jnp.asarray(np.stack([lay.target_pos for lay in layouts])),
-        target_active=jnp.ones((len(layouts), len(template.target_ids)), bool),
+        target_active=jnp.asarray(np.stack([lay.target_active for lay in layouts])),
         start=jnp.asarray(np.stack([lay.start[s] for lay, s in zip(layouts, starts)])),
+        template_index=jnp.asarray(template_index or [0] * len(layouts), jnp.int32),
     )
     return WorldBatch(template, model, in_axes, info)
 

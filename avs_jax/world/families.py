@@ -1,17 +1,126 @@
-"""The scene families and facts about them that do not need a compiled scene."""
+"""The scene families: their scene files, slots, targets and how a trial's world is drawn.
+
+A trial is (layout, target, start). ``room``: target is a placement of its one red box and
+start a start pose. ``office``: target picks the object (0 red biscuit box, 1 green glue
+bottle, 2 blue figurine) and start draws that object's placement and the robot's start.
+``disaster``: target is a placement variant of the four humans, all of which must be found,
+and start picks one of the poses by the windows and doors.
+"""
 
 from __future__ import annotations
 
-from avs_jax.config import Config
+from collections.abc import Callable
+from dataclasses import dataclass
 
-TARGET_NAMES = {
-    "room": ("red box",),
-    "office": ("red biscuit box", "green glue bottle", "blue figurine"),
-    "disaster": ("human 1", "human 2", "human 3", "human 4"),
+from avs_jax.config import Config, ConfigError
+from avs_jax.world import disaster, office, room
+from avs_jax.world.layout import Inventory, Layout
+
+
+@dataclass(frozen=True)
+class Family:
+    """A scene family.
+
+    scene_file: its shipped fixed MJCF; reference_layouts: how many layouts are exported as
+    ``scenes/<name>_<i>.xml``; max_targets: the largest ``trials.targets`` (None: any);
+    template_per_target: whether each target index has its own top-down colour template;
+    template_label: the target parts (label prefix after ``target<t>/``) the template is
+    made of ('' for all).
+    """
+
+    name: str
+    scene_file: str
+    reference_layouts: int
+    max_targets: int | None
+    template_per_target: bool
+    template_label: str
+    inventory: Callable[[Config], Inventory]
+    world: Callable[[Config, int, int, int], Layout]
+    names: Callable[[int], str]
+
+
+def _room_world(config: Config, layout: int, target: int, start: int) -> Layout:
+    sc = config.scene
+    lay = room.make_layout(
+        sc.seed,
+        layout,
+        target,
+        start + 1,
+        sc.furniture,
+        sc.target_size_m,
+        config.robot.radius_m,
+        n_distractors=sc.distractors,
+    )
+    import dataclasses
+
+    return dataclasses.replace(lay, start=lay.start[start : start + 1])
+
+
+FAMILIES = {
+    "room": Family(
+        name="room",
+        scene_file="room.xml",
+        reference_layouts=0,
+        max_targets=None,
+        template_per_target=False,
+        template_label="",
+        inventory=lambda c: room.inventory(c.scene.furniture, c.scene.distractors),
+        world=_room_world,
+        names=lambda t: "red box" if t == 0 else f"red box (placement {t})",
+    ),
+    "office": Family(
+        name="office",
+        scene_file="office.xml",
+        reference_layouts=office.REFERENCE_LAYOUTS,
+        max_targets=len(office.TARGET_PARTS),
+        template_per_target=True,
+        template_label="",
+        inventory=lambda c: office.INVENTORY,
+        world=lambda c, layout, target, start: office.make_office(
+            c.scene.seed, layout, target, start, c.robot.radius_m
+        ),
+        names=lambda t: office.TARGET_NAMES[t],
+    ),
+    "disaster": Family(
+        name="disaster",
+        scene_file="disaster.xml",
+        reference_layouts=disaster.REFERENCE_LAYOUTS,
+        max_targets=None,
+        template_per_target=False,
+        template_label="skin",
+        inventory=lambda c: disaster.INVENTORY,
+        world=lambda c, layout, target, start: disaster.make_disaster(
+            c.scene.seed, layout, target, start, c.robot.radius_m
+        ),
+        names=lambda t: "four humans" if t == 0 else f"four humans (placement {t})",
+    ),
 }
-"""Per family, the name of each target index (``trials.target`` in the trial grid)."""
+
+
+def family_of(config: Config | str) -> Family:
+    """The family of a config (or a family name); ConfigError for an unknown name."""
+    name = config if isinstance(config, str) else config.scene.family
+    if name not in FAMILIES:
+        raise ConfigError(f"scene.family = {name!r}: unknown; choose one of {sorted(FAMILIES)}")
+    return FAMILIES[name]
+
+
+def scene_file(config: Config) -> str:
+    """The config's scene file: ``scene.scene_file`` if set, else its family's."""
+    return config.scene.scene_file or family_of(config).scene_file
 
 
 def target_names(config: Config) -> tuple[str, ...]:
-    """The names of the config's family's targets, by target index."""
-    return TARGET_NAMES[config.scene.family]
+    """The name of each of the config's target indices (``trials.targets`` of them)."""
+    fam = family_of(config)
+    return tuple(fam.names(t) for t in range(config.trials.targets))
+
+
+def check_trials(config: Config) -> None:
+    """ConfigError if the trial grid asks for more targets than the family has."""
+    fam = family_of(config)
+    if fam.max_targets is not None and config.trials.targets > fam.max_targets:
+        raise ConfigError(
+            f"trials.targets = {config.trials.targets}: the {fam.name} family has "
+            f"{fam.max_targets} targets (allowed: 1 to {fam.max_targets})"
+        )

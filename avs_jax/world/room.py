@@ -8,11 +8,10 @@ collision-free poses at least ``min_start_distance`` from the target.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from avs_jax.config import ConfigError
+from avs_jax.world.layout import Inventory, Layout, LayoutBuilder
 
 # kind: (half-size x range, half-size y range, height range, colours)
 _KINDS = {
@@ -30,28 +29,6 @@ _TARGET_RGBA = (0.85, 0.08, 0.06, 1.0)
 SIZE_M = 20.0
 WALL_CLEARANCE = 1.0
 GAP = 0.9
-
-
-@dataclass(frozen=True)
-class Layout:
-    """One world's layout (numpy, float32).
-
-    furniture_pos, furniture_size: (F, 3) centres and half-sizes; furniture_rgba: (F, 4);
-    target_pos, target_size: (T, 3); target_rgba: (T, 4); start: (S, 3) poses (x, y, φ);
-    distractor_pos, distractor_size: (D, 3), distractor_rgba: (D, 4) boxes of the target's
-    colour.
-    """
-
-    furniture_pos: np.ndarray
-    furniture_size: np.ndarray
-    furniture_rgba: np.ndarray
-    target_pos: np.ndarray
-    target_size: np.ndarray
-    target_rgba: np.ndarray
-    start: np.ndarray
-    distractor_pos: np.ndarray
-    distractor_size: np.ndarray
-    distractor_rgba: np.ndarray
 
 
 def _rng(*ids: int) -> np.random.Generator:
@@ -151,6 +128,13 @@ def start_pose(
     raise ConfigError("cannot find a free start pose in this layout")
 
 
+def inventory(n_furniture: int, n_distractors: int = 0) -> Inventory:
+    """The room's slots: colliding furniture boxes, one box target, visual distractor boxes."""
+    return Inventory(
+        pool=(("box", True, n_furniture), ("box", False, n_distractors)), targets=(("box",),)
+    )
+
+
 def make_layout(
     seed: int,
     layout: int,
@@ -183,15 +167,10 @@ def make_layout(
             if np.linalg.norm(p[:2] - tpos[0, :2]) >= 1.0:
                 break
         dpos.append(p)
-    return Layout(
-        furniture_pos=pos,
-        furniture_size=size,
-        furniture_rgba=rgba,
-        target_pos=tpos,
-        target_size=np.full((1, 3), half, np.float32),
-        target_rgba=np.array([_TARGET_RGBA], np.float32),
-        start=start,
-        distractor_pos=np.array(dpos, np.float32).reshape(-1, 3),
-        distractor_size=np.full((n_distractors, 3), half, np.float32),
-        distractor_rgba=np.tile(np.array(_TARGET_RGBA, np.float32), (n_distractors, 1)),
-    )
+    builder = LayoutBuilder(inventory(n_furniture, n_distractors))
+    for p, h, c in zip(pos, size, rgba):
+        builder.add(builder.new_piece(), "furniture", "box", p, h, c, collides=True)
+    builder.add_target(0, "box", tpos[0], np.full(3, half), _TARGET_RGBA)
+    for p in dpos:
+        builder.add(builder.new_piece(), "distractor", "box", p, np.full(3, half), _TARGET_RGBA)
+    return builder.build(tpos, np.ones(1, bool), start)

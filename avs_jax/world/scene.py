@@ -1,9 +1,10 @@
 """Scene templates: one MJCF structure per family, with slots that layouts fill.
 
-A template is the family's fixed MJCF (floor, walls, lights, materials) plus ``F`` furniture
-slots (boxes that collide with the robot) and ``T`` target slots (visual boxes), with the
-robot attached. Every world of a batch shares this structure; per-world layouts only change
-the slots' positions, orientations, sizes and colours.
+A template is the family's fixed MJCF (floor, lights, materials) plus the slots of its
+:class:`~avs_jax.world.layout.Inventory` (pools of boxes, spheres, capsules and ellipsoids,
+colliding or visual only, and each target's part geoms), with the robot attached. Every
+world of a batch shares this structure; per-world layouts only change the slots' positions,
+orientations, sizes and colours.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import mujoco
 import numpy as np
 
 from avs_jax.config import ConfigError, find_file
+from avs_jax.world.layout import Inventory
 
 ROBOT_BODY = "robot"
 ROBOT_PREFIX = "robot/"
@@ -42,44 +44,72 @@ def load_spec(name: str, field: str) -> mujoco.MjSpec:
 class SceneTemplate:
     """A compiled template and the geom ids that layouts address.
 
-    furniture_ids: (F,) int; target_ids: (T,) int; distractor_ids: (D,) int (visual boxes
-    of the targets' colour); geom_target: (ngeom,) int32, the target slot a geom belongs to
-    or -1; floor_id, robot_body: ints.
+    slot_ids: (S,) int32 geom ids of the addressed geoms, in the inventory's order;
+    target_ids: (P,) int32 geom ids of all targets' parts; geom_target: (ngeom,) int32, the
+    target a geom belongs to or -1; floor_id, robot_body: ints.
     """
 
     model: mujoco.MjModel
-    furniture_ids: np.ndarray
+    inventory: Inventory
+    slot_ids: np.ndarray
     target_ids: np.ndarray
-    distractor_ids: np.ndarray
     geom_target: np.ndarray
     floor_id: int
     robot_body: int
 
+    @property
+    def n_targets(self) -> int:
+        return len(self.inventory.targets)
 
-def _add_slots(spec: mujoco.MjSpec, kind: str, count: int, row: float, collides: bool) -> None:
-    """Box geoms ``{kind}_{i}`` parked outside the map; layouts move and size them. Colliding
-    slots (furniture) touch only the robot: contype 1 / conaffinity 2 against its 2 / 1."""
-    for i in range(count):
+
+GEOM_TYPE_IDS = {
+    "box": mujoco.mjtGeom.mjGEOM_BOX,
+    "sphere": mujoco.mjtGeom.mjGEOM_SPHERE,
+    "capsule": mujoco.mjtGeom.mjGEOM_CAPSULE,
+    "ellipsoid": mujoco.mjtGeom.mjGEOM_ELLIPSOID,
+}
+TARGET_GROUP = 2
+"""Geom group of target parts (other slots are in group 0)."""
+
+
+def slot_names(inventory: Inventory) -> list[str]:
+    """Geom names of the inventory's slots, in template order."""
+    names, counters = [], {}
+    for kind, collides, target in inventory.slot_keys():
+        if target >= 0:
+            key = f"target{target}"
+        else:
+            key = f"{kind}_c" if collides else kind
+        names.append(f"{key}_{counters.get(key, 0)}")
+        counters[key] = counters.get(key, 0) + 1
+    return names
+
+
+def _add_slots(spec: mujoco.MjSpec, inventory: Inventory) -> None:
+    """The inventory's geoms, parked below the floor; layouts move, orient and size them.
+    Colliding slots touch only the robot: contype 1 / conaffinity 2 against its 2 / 1."""
+    for i, (name, (kind, collides, target)) in enumerate(
+        zip(slot_names(inventory), inventory.slot_keys())
+    ):
         spec.worldbody.add_geom(
-            name=f"{kind}_{i}",
-            type=mujoco.mjtGeom.mjGEOM_BOX,
+            name=name,
+            type=GEOM_TYPE_IDS[kind],
             size=[0.05, 0.05, 0.05],
-            pos=[-5.0 - i, row, 0.05],
+            pos=[-5.0 - 0.01 * i, -5.0, -50.0],
             contype=1 if collides else 0,
             conaffinity=2 if collides else 0,
+            group=TARGET_GROUP if target >= 0 else 0,
         )
 
 
 def build_template(
     scene_file: str,
     robot_file: str,
-    n_furniture: int,
-    n_targets: int,
+    inventory: Inventory,
     timestep: float,
     robot_radius: float,
-    n_distractors: int = 0,
 ) -> SceneTemplate:
-    """Compile the family MJCF with furniture and target slots and the robot attached."""
+    """Compile the family MJCF with the inventory's slots and the robot attached."""
     spec = load_spec(scene_file, "scene.scene_file")
     robot = load_spec(robot_file, "scene.robot_file")
     if not any(True for _ in spec.materials):
@@ -89,9 +119,7 @@ def build_template(
     if body is None:
         raise ConfigError(f"scene.robot_file = '{robot_file}': has no body named '{ROBOT_BODY}'")
     spec.worldbody.add_frame().attach_body(body, ROBOT_PREFIX, "")
-    _add_slots(spec, "furniture", n_furniture, row=-5.0, collides=True)
-    _add_slots(spec, "target", n_targets, row=-6.0, collides=False)
-    _add_slots(spec, "distractor", n_distractors, row=-7.0, collides=False)
+    _add_slots(spec, inventory)
     try:
         model = spec.compile()
     except ValueError as e:
@@ -115,16 +143,15 @@ def build_template(
     name_id = {model.geom(i).name: i for i in range(model.ngeom)}
     if FLOOR_GEOM not in name_id:
         raise ConfigError(f"scene.scene_file = '{scene_file}': has no geom named '{FLOOR_GEOM}'")
-    furniture = np.array([name_id[f"furniture_{i}"] for i in range(n_furniture)], np.int32)
-    targets = np.array([name_id[f"target_{i}"] for i in range(n_targets)], np.int32)
-    distractors = np.array([name_id[f"distractor_{i}"] for i in range(n_distractors)], np.int32)
+    slots = np.array([name_id[n] for n in slot_names(inventory)], np.int32)
+    slot_target = np.array([t for _, _, t in inventory.slot_keys()], np.int32)
     geom_target = np.full(model.ngeom, -1, np.int32)
-    geom_target[targets] = np.arange(n_targets)
+    geom_target[slots] = slot_target
     return SceneTemplate(
         model,
-        furniture,
-        targets,
-        distractors,
+        inventory,
+        slots,
+        slots[slot_target >= 0],
         geom_target,
         name_id[FLOOR_GEOM],
         model.body(ROBOT_PREFIX + ROBOT_BODY).id,
