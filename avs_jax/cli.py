@@ -14,7 +14,7 @@ from avs_jax.config import ConfigError, dump_toml, load_config
 
 SUBCOMMANDS = {
     "ica": ("avs_jax.attention.ica", "train or show the AIM ICA basis"),
-    "scene": ("avs_jax.world.show", "draw a scene family's layout or print its statistics"),
+    "scene": ("avs_jax.scene_tools", "draw a scene family's layout or print its statistics"),
     "report": ("avs_jax.report", "tables, statistics and figures of a finished run"),
     "bench": ("avs_jax.profiling", "profile a search step or run the planner study"),
 }
@@ -38,6 +38,35 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--out", default=None, help="output folder (default: runs/<config name>)")
     run.add_argument("--resume", action="store_true", help="continue a run in --out")
     run.add_argument("--quiet", action="store_true", help="no progress display")
+    run.add_argument(
+        "--devices",
+        type=int,
+        default=None,
+        metavar="N",
+        help="split each chunk's worlds over N local devices (default: all of them)",
+    )
+    run.add_argument(
+        "--process-index",
+        type=int,
+        default=None,
+        metavar="K",
+        help="this process's index in a multi-process run (default: $JAX_PROCESS_ID); "
+        "it runs the chunks i with i %% N == K into OUT/shard-K-of-N",
+    )
+    run.add_argument(
+        "--process-count",
+        type=int,
+        default=None,
+        metavar="N",
+        help="number of processes of a multi-process run (default: $JAX_NUM_PROCESSES, or 1)",
+    )
+    run.add_argument(
+        "--coordinator",
+        default=None,
+        metavar="HOST:PORT",
+        help="initialise jax.distributed with process 0 at HOST:PORT; the process index and "
+        "count then come from JAX (or a cluster environment it detects)",
+    )
 
     for name, (_, help_text) in SUBCOMMANDS.items():
         sub.add_parser(name, help=f"{help_text} (see avs-jax {name} -h)", add_help=False)
@@ -70,18 +99,30 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "config":
             print(dump_toml(config), end="")
             return 0
+        from avs_jax import sharding
         from avs_jax.experiments import expected_trials, run_experiment, summarise
 
+        k, n = sharding.resolve_processes(args.process_index, args.process_count, args.coordinator)
+        mesh = sharding.world_mesh(args.devices)
         out = Path(args.out or Path("runs") / Path(args.config).stem)
-        print(f"avs-jax run: {expected_trials(config)} trials -> {out}", file=sys.stderr)
+        folder = sharding.shard_dir(out, k, n) if n > 1 else out
+        share = f", process {k} of {n} (chunks i % {n} == {k})" if n > 1 else ""
+        print(
+            f"avs-jax run: {expected_trials(config)} trials{share} on "
+            f"{sharding.mesh_size(mesh)} {mesh.devices.flat[0].platform} device(s) -> {folder}",
+            file=sys.stderr,
+        )
         started = time.perf_counter()
-        rows = run_experiment(config, out, resume=args.resume, progress=not args.quiet)
+        rows = run_experiment(
+            config, out, resume=args.resume, progress=not args.quiet, mesh=mesh, process=(k, n)
+        )
     except ConfigError as e:
         print(f"avs-jax: error: {e}", file=sys.stderr)
         return 2
     print(summarise(rows))
     print(
-        f"\n{len(rows)} trials in {out / 'trials.csv'} ({time.perf_counter() - started:.1f} s wall)"
+        f"\n{len(rows)} trials in {folder / 'trials.csv'} "
+        f"({time.perf_counter() - started:.1f} s wall)"
     )
     return 0
 
