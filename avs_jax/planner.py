@@ -18,6 +18,7 @@ Planners (all maximise the same J):
 from __future__ import annotations
 
 import dataclasses
+import functools
 import itertools
 from typing import NamedTuple
 
@@ -145,13 +146,151 @@ def stratified_starts(key: jax.Array, count: int, horizon: int, params: Params) 
     return plans.at[:, 0, 0].set(params.turn_max * (2 * u - 1))
 
 
+OPTIMIZERS = ("adam", "sgd", "lbfgs")
+"""Optimisers :func:`make_optimizer` knows (``Static.optimizer``); L-BFGS uses optax's zoom
+line search and ignores the learning rate."""
+
+
 def make_optimizer(static: Static) -> optax.GradientTransformation:
-    """The optax transformation named by ``static.optimizer``."""
+    """The optax transformation named by ``static.optimizer`` (one of :data:`OPTIMIZERS`)."""
     if static.optimizer == "adam":
         return optax.adam(static.learning_rate, eps=1e-6)
     if static.optimizer == "sgd":
         return optax.sgd(static.learning_rate, momentum=0.9)
-    raise ValueError(f"planner.optimizer = {static.optimizer!r}: allowed 'adam', 'sgd'")
+    if static.optimizer == "lbfgs":
+        return optax.lbfgs()
+    raise ValueError(
+        f"planner.optimizer = {static.optimizer!r}: allowed {', '.join(map(repr, OPTIMIZERS))}"
+    )
+
+
+class Trace(NamedTuple):
+    """The best iterate of one optimiser run after each of C checkpoints.
+
+    z: (C, N, 2) float32 best unconstrained plan among iterates 0..m (m the checkpoint);
+    utility: (C,) float32 its J (true β); evals: (C,) int32 J evaluations a run of m
+    iterations makes (an autodiff J+gradient counts one; a finite-difference gradient counts
+    the J evaluations it takes); grads: (C,) int32 autodiff gradient evaluations among them.
+    """
+
+    z: jax.Array
+    utility: jax.Array
+    evals: jax.Array
+    grads: jax.Array
+
+
+def beta_schedule(params: Params, iterations: int) -> jax.Array:
+    """(M,) float32 β per iteration: geometric from ``beta_anneal_from`` to β over the first
+    80 % of the iterations when annealing (``beta_anneal_from > 0``), else β throughout."""
+    anneal = params.beta_anneal_from > 0
+    start = jnp.where(anneal, params.beta_anneal_from, params.beta)
+    ramp = max(1, int(0.8 * iterations))
+    fraction = jnp.minimum(jnp.arange(iterations) / ramp, 1.0)
+    return start * (params.beta / start) ** fraction
+
+
+def fd_value_and_grad(objective, rel_step: float = 1e-3):
+    """Forward-difference (J, dJ/dz) of ``objective``: (N, 2) z -> () float32, like scipy's
+    ``2-point`` scheme with relative step ``rel_step`` (h = rel_step · max(1, |z|)).
+
+    Each call evaluates J 2N + 1 times (see :func:`fd_evaluations`), in one vmap.
+    """
+
+    def value_and_grad(z: jax.Array) -> tuple[jax.Array, jax.Array]:
+        flat = z.reshape(-1)
+        h = rel_step * jnp.maximum(1.0, jnp.abs(flat))
+        points = flat[None] + jnp.diag(h)
+        js = jax.vmap(lambda p: objective(p.reshape(z.shape)))(
+            jnp.concatenate([flat[None], points])
+        )
+        return js[0], ((js[1:] - js[0]) / h).reshape(z.shape)
+
+    return value_and_grad
+
+
+def fd_evaluations(horizon: int) -> int:
+    """J evaluations per :func:`fd_value_and_grad` call for an N-step plan."""
+    return 2 * horizon + 1
+
+
+def optimise_trace(
+    z0: jax.Array,
+    problem: PlanProblem,
+    params: Params,
+    static: Static,
+    checkpoints: tuple[int, ...] | None = None,
+    grad_fn=None,
+    grad_evals: int = 1,
+) -> Trace:
+    """M = max(checkpoints) optax iterations from unconstrained (N, 2) ``z0``, with the best
+    iterate recorded at every checkpoint (default: ``static.iterations`` only).
+
+    Iterate m (m updates) is judged by J with the true β; the record at checkpoint m is
+    what a run of exactly m iterations returns (without annealing; an annealed run's β
+    schedule depends on its length). ``grad_fn(z) -> (J, dJ/dz)`` replaces autodiff and
+    costs ``grad_evals`` J evaluations per call; L-BFGS needs autodiff for its line search.
+    """
+    checkpoints = tuple(sorted(set(checkpoints or (static.iterations,))))
+    if checkpoints[0] < 1:
+        raise ValueError(f"checkpoints {checkpoints}: iterations must be >= 1")
+    lbfgs = static.optimizer == "lbfgs"
+    if lbfgs and grad_fn is not None:
+        raise ValueError("optimizer 'lbfgs' needs autodiff gradients (its line search)")
+    opt = make_optimizer(static)
+
+    def objective(z, beta=None):
+        return utility(to_actions(z, params), problem, params, static, beta)
+
+    def step(carry, beta, judged):
+        z, state, best_z, best_j, evals, grads = carry
+        if grad_fn is None:
+            j_beta, g = jax.value_and_grad(objective)(z, beta)
+            j = objective(z) if judged else j_beta
+            evals, grads = evals + 1 + int(judged), grads + 1
+        else:
+            j, g = grad_fn(z)
+            j_beta, evals = j, evals + grad_evals
+        better = j > best_j
+        best_z = jnp.where(better, z, best_z)
+        best_j = jnp.where(better, j, best_j)
+        neg = jax.tree.map(jnp.negative, g)
+        if lbfgs:
+            updates, state = opt.update(
+                neg, state, z, value=-j_beta, grad=neg, value_fn=lambda x: -objective(x, beta)
+            )
+            searched = optax.tree.get(state, "num_linesearch_steps")
+            evals, grads = evals + searched, grads + searched
+        else:
+            updates, state = opt.update(neg, state, z)
+        return (optax.apply_updates(z, updates), state, best_z, best_j, evals, grads), None
+
+    def run(carry, betas, judged):
+        return jax.lax.scan(lambda c, b: step(c, b, judged), carry, betas)[0]
+
+    # judging each iterate again with the true β is needed only while annealing; one cond per
+    # segment (not per iteration) keeps the plain run free of that second evaluation.
+    anneal = params.beta_anneal_from > 0
+    betas = beta_schedule(params, checkpoints[-1])
+    zero = jnp.zeros((), jnp.int32)
+    carry = (z0, opt.init(z0), z0, jnp.asarray(-jnp.inf, jnp.float32), zero, zero)
+    records, done = [], 0
+    for m in checkpoints:
+        segment = betas[done:m]
+        carry = jax.lax.cond(
+            anneal,
+            lambda c, s=segment: run(c, s, True),
+            lambda c, s=segment: run(c, jnp.full_like(s, params.beta), False),
+            carry,
+        )
+        done = m
+        z, _, best_z, best_j, evals, grads = carry
+        j_now = objective(z)
+        better = j_now > best_j
+        records.append((jnp.where(better, z, best_z), jnp.where(better, j_now, best_j), evals + 1))
+        carry = (z, carry[1], records[-1][0], records[-1][1], evals, grads)
+        records[-1] = (*records[-1], grads)
+    z, j, evals, grads = (jnp.stack(r) for r in zip(*records))
+    return Trace(z, j, evals, grads)
 
 
 def optimise_from(
@@ -166,38 +305,8 @@ def optimise_from(
     ``grad_fn(z) -> (J, dJ/dz)`` defaults to autodiff; the study plugs in other sources.
     Returns ((N, 2) best unconstrained z, () its J).
     """
-    opt = make_optimizer(static)
-
-    def objective(z, beta=None):
-        return utility(to_actions(z, params), problem, params, static, beta)
-
-    value_and_grad = grad_fn or jax.value_and_grad(objective)
-    # annealing: β rises geometrically from beta_anneal_from to β over the first 80 % of
-    # the iterations; J is always judged with the true β.
-    anneal = params.beta_anneal_from > 0
-    start = jnp.where(anneal, params.beta_anneal_from, params.beta)
-    ramp = max(1, int(0.8 * static.iterations))
-    fraction = jnp.minimum(jnp.arange(static.iterations) / ramp, 1.0)
-    betas = start * (params.beta / start) ** fraction
-
-    def body(carry, beta):
-        z, state, best_z, best_j = carry
-        if grad_fn is None:
-            _, g = jax.value_and_grad(objective)(z, beta)
-            j = jnp.where(anneal, objective(z), _)
-        else:
-            j, g = value_and_grad(z)
-        better = j > best_j
-        best_z = jnp.where(better, z, best_z)
-        best_j = jnp.where(better, j, best_j)
-        updates, state = opt.update(jax.tree.map(jnp.negative, g), state, z)
-        return (optax.apply_updates(z, updates), state, best_z, best_j), None
-
-    init = (z0, opt.init(z0), z0, jnp.asarray(-jnp.inf, jnp.float32))
-    z, _, best_z, best_j = jax.lax.scan(body, init, betas)[0]
-    j_last = objective(z)
-    better = j_last > best_j
-    return jnp.where(better, z, best_z), jnp.where(better, j_last, best_j)
+    trace = optimise_trace(z0, problem, params, static, grad_fn=grad_fn)
+    return trace.z[-1], trace.utility[-1]
 
 
 def seed_plans(key: jax.Array, problem: PlanProblem, params: Params, static: Static) -> jax.Array:
@@ -248,11 +357,81 @@ def plan_optax(
     Returns:
       :class:`Plan` with (N, 2) actions and their J.
     """
-    starts = jnp.concatenate([warm_start[None], seed_plans(key, problem, params, static)])
+    starts = restart_plans(key, problem, warm_start, params, static)
     z0 = jax.vmap(lambda a: from_actions(a, params))(starts)
     zs, js = jax.vmap(lambda z: optimise_from(z, problem, params, static))(z0)
     best = jnp.argmax(js)
     return Plan(to_actions(zs[best], params), js[best])
+
+
+def restart_plans(
+    key: jax.Array, problem: PlanProblem, warm_start: jax.Array, params: Params, static: Static
+) -> jax.Array:
+    """(K, N, 2) constrained starts of :func:`plan_optax`: the warm start, then the seeds."""
+    return jnp.concatenate([warm_start[None], seed_plans(key, problem, params, static)])
+
+
+def seed_evaluations(static: Static) -> int:
+    """J evaluations :func:`seed_plans` makes (0 for K = 1, whose seeds are unused)."""
+    if static.restarts == 1 or static.seed_plans == 0:
+        return 0
+    lattice = (static.seed_turns * static.seed_steps) ** static.horizon
+    return lattice if lattice <= static.seed_plans else static.seed_plans
+
+
+class PlanGrid(NamedTuple):
+    """Best plans of the first K restarts after m iterations, for each (K, m) of a grid.
+
+    actions: (R, C, N, 2) float32; utility: (R, C) float32; evals, grads: (R, C) int32
+    J evaluations (seeding included) and autodiff gradients of that (K, m) decision.
+    """
+
+    actions: jax.Array
+    utility: jax.Array
+    evals: jax.Array
+    grads: jax.Array
+
+
+def plan_optax_grid(
+    key: jax.Array,
+    problem: PlanProblem,
+    warm_start: jax.Array,
+    params: Params,
+    static: Static,
+    restarts: tuple[int, ...],
+    checkpoints: tuple[int, ...],
+    grad_fn=None,
+    grad_evals: int = 1,
+) -> PlanGrid:
+    """:func:`plan_optax` for every K in ``restarts`` and M in ``checkpoints`` from one run
+    of max K restarts and max M iterations.
+
+    The first K of the max-K restarts are exactly the K restarts of a K-restart decision
+    (warm start, then the best seeds in order of J) when the restarts are seeded
+    (``seed_plans > 0``), and a run's best iterate after m iterations is that of an m-iteration
+    run (without annealing), so each (K, m) entry is that decision's answer.
+    """
+    restarts, checkpoints = tuple(sorted(restarts)), tuple(sorted(checkpoints))
+    big = dataclasses.replace(static, restarts=restarts[-1], iterations=checkpoints[-1])
+    starts = restart_plans(key, problem, warm_start, params, big)
+    z0 = jax.vmap(lambda a: from_actions(a, params))(starts)
+    trace = jax.vmap(
+        lambda z: optimise_trace(z, problem, params, big, checkpoints, grad_fn, grad_evals)
+    )(z0)
+    rows = []
+    for k in restarts:
+        best = jnp.argmax(trace.utility[:k], axis=0)
+        pick = jnp.arange(len(checkpoints))
+        seeds = seed_evaluations(dataclasses.replace(static, restarts=k))
+        rows.append(
+            (
+                jax.vmap(lambda z: to_actions(z, params))(trace.z[best, pick]),
+                trace.utility[best, pick],
+                seeds + jnp.sum(trace.evals[:k], axis=0),
+                jnp.sum(trace.grads[:k], axis=0),
+            )
+        )
+    return PlanGrid(*(jnp.stack(r) for r in zip(*rows)))
 
 
 def action_lattice(turn_max: float, step_max: float, turns: int, steps: int) -> np.ndarray:
@@ -296,6 +475,30 @@ def plan_greedy(problem: PlanProblem, single: jax.Array, params: Params, static:
     return plan_lattice(problem, single[:, None, :], params, one, batch=single.shape[0])
 
 
+def plan_greedy_sequence(
+    problem: PlanProblem, single: jax.Array, params: Params, static: Static
+) -> Plan:
+    """N greedy steps on the N-step J: step i is the best of the (L, 2) lattice ``single``
+    under the i-step J with steps 1..i-1 fixed. Its first action is :func:`plan_greedy`'s.
+
+    Returns :class:`Plan` with (N, 2) actions and their N-step J (L · N evaluations).
+    """
+    chosen = jnp.zeros((0, 2), jnp.float32)
+    for i in range(1, static.horizon + 1):
+        part = dataclasses.replace(static, horizon=i)
+        candidates = jnp.concatenate(
+            [jnp.broadcast_to(chosen, (single.shape[0], i - 1, 2)), single[:, None, :]], axis=1
+        )
+        js = jax.vmap(lambda a, part=part: utility(a, problem, params, part))(candidates)
+        chosen = candidates[jnp.argmax(js)]
+    return Plan(chosen, utility(chosen, problem, params, static))
+
+
+@functools.partial(jax.jit, static_argnums=(3,))
+def _utility_jit(actions, problem, params, static):
+    return utility(actions, problem, params, static)
+
+
 def plan_scipy_fd(
     problem: PlanProblem,
     starts: np.ndarray,
@@ -317,13 +520,14 @@ def plan_scipy_fd(
     from scipy.optimize import Bounds, minimize
 
     n = static.horizon
-    j_fn = jax.jit(lambda a: utility(a, problem, params, static))
     evals = 0
 
     def neg_j(x):
         nonlocal evals
         evals += 1
-        return -float(j_fn(jnp.asarray(x.reshape(n, 2), jnp.float32)))
+        return -float(
+            _utility_jit(jnp.asarray(x.reshape(n, 2), jnp.float32), problem, params, static)
+        )
 
     tm, sm = float(params.turn_max), float(params.step_max)
     bounds = Bounds(np.tile([-tm, 0.0], n), np.tile([tm, sm], n))
