@@ -83,17 +83,17 @@ class Piece:
         self.add(part, "box", local, half, rgba)
 
     def proxy(self, local_xy, half_xy, height: float) -> None:
-        """An invisible colliding box over a local footprint, from the floor to ``height``."""
+        """An invisible colliding box (rotated with the piece) over a local footprint, from
+        the floor to ``height``."""
         centre = self.world([local_xy[0], local_xy[1], 0.0])
-        half = np.abs(self.rot[:2, :2]) @ np.asarray(half_xy, float)
-        rgba = (0.0, 0.0, 0.0, 0.0)
         self.b.add(
             self.id,
             f"{self.label}/proxy",
             "box",
             [centre[0], centre[1], height / 2],
-            [half[0], half[1], height / 2],
-            rgba,
+            [half_xy[0], half_xy[1], height / 2],
+            (0.0, 0.0, 0.0, 0.0),
+            yaw_quat(self.yaw),
             collides=True,
         )
 
@@ -169,7 +169,7 @@ def partition_segments(plan: Plan) -> list[tuple[np.ndarray, np.ndarray]]:
     ys = [0.0] + [e for g in gaps_x for e in (g - DOOR_HALF, g + DOOR_HALF)] + [SIZE_M]
     segs += [((plan.x - t, a), (plan.x + t, b)) for a, b in zip(ys[::2], ys[1::2])]
     for (c, _axis), (x0, x1, y) in zip(
-        plan.doors[2:], ((0.0, plan.x, plan.y_west), (plan.x, SIZE_M, plan.y_east))
+        plan.doors[2:], ((0.0, plan.x - t, plan.y_west), (plan.x + t, SIZE_M, plan.y_east))
     ):
         segs += [((x0, y - t), (c[0] - DOOR_HALF, y + t)), ((c[0] + DOOR_HALF, y - t), (x1, y + t))]
     return [(np.array(a), np.array(b)) for a, b in segs]
@@ -242,7 +242,7 @@ class Floor:
         for _ in range(tries):
             if against_wall:
                 side = int(rng.integers(4))
-                yaw = (0.0, np.pi, -np.pi / 2, np.pi / 2)[side]
+                yaw = (0.0, np.pi, np.pi / 2, -np.pi / 2)[side]
                 w = half[::-1] if side >= 2 else half
                 if side == 0:
                     c = (rng.uniform(x0 + m + w[0], x1 - m - w[0]), y0 + m + w[1])

@@ -35,6 +35,7 @@ from avs_jax.world.layout import (
     Layout,
     LayoutBuilder,
     axis_quat,
+    check_seed,
     quat_mat,
     quat_mul,
     rng_of,
@@ -377,6 +378,8 @@ def _ruined(
 def make_disaster(seed: int, layout: int, target: int, start: int, robot_radius: float) -> Layout:
     """One disaster world: layout ``layout``'s ruins, human placement variant ``target`` and
     start pose ``start`` (one of the window and door poses)."""
+    seed = check_seed(seed, "scene.seed")
+    layout = check_seed(layout, "layout")
     b, floor, starts, spots = _ruined(seed, layout)
     if not 0 <= start < START_POSES:
         raise ConfigError(

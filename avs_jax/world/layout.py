@@ -354,6 +354,13 @@ def free_pose(
     raise ConfigError(f"cannot find a free pose in region {region} of this layout")
 
 
+def check_seed(value: object, field: str = "seed") -> int:
+    """A non-negative integer (seed or index), else ConfigError naming the field."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 0:
+        raise ConfigError(f"{field} = {value!r}: must be a non-negative integer")
+    return int(value)
+
+
 def rng_of(*ids: int) -> np.random.Generator:
     """A generator seeded by a tuple of non-negative integers."""
     return np.random.default_rng(np.random.SeedSequence([int(i) for i in ids]))

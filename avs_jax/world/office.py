@@ -34,6 +34,7 @@ from avs_jax.world.layout import (
     Layout,
     LayoutBuilder,
     axis_quat,
+    check_seed,
     free_pose,
     quat_mul,
     rng_of,
@@ -84,6 +85,8 @@ REFERENCE_LAYOUTS = 3
 TARGET_NAMES = ("red biscuit box", "green glue bottle", "blue figurine")
 CLUTTER = ("mug", "bottle", "vase", "lamp", "papers", "book", "bin", "keyboard", "monitor")
 MIN_START_DISTANCE = 4.0
+MAX_SUPPORT_Z = 1.0
+"""Targets stand on surfaces at most this high (the camera is at 0.9 m)."""
 
 
 def _down(rng, colour, amount: float = 0.08):
@@ -153,20 +156,15 @@ def monitor(b, rng, s: Support) -> None:
 
 
 def keyboard(b, rng, s: Support) -> None:
-    xy = s.spot(rng, (0.23, 0.08))
+    xy = s.spot(rng, (0.3, 0.09))
     if xy is None:
         return
-    s.take(xy, (0.23, 0.08))
+    s.take(xy, (0.3, 0.09))
     colour = (0.85, 0.85, 0.85) if rng.random() < 0.3 else DARK
     piece = b.new_piece()
-    b.add(piece, "keyboard", "box", (xy[0], xy[1], s.z + 0.012), (0.22, 0.07, 0.012), colour)
+    b.add(piece, "keyboard", "box", (xy[0] - 0.06, xy[1], s.z + 0.012), (0.22, 0.07, 0.012), colour)
     b.add(
-        piece,
-        "mouse",
-        "ellipsoid",
-        (xy[0] + 0.18, xy[1] - 0.1, s.z + 0.015),
-        (0.03, 0.05, 0.015),
-        colour,
+        piece, "mouse", "ellipsoid", (xy[0] + 0.24, xy[1], s.z + 0.015), (0.03, 0.05, 0.015), colour
     )
 
 
@@ -465,14 +463,14 @@ def table(b, rng, floor: Floor, supports: list[Support], chairs: int) -> bool:
 
 
 def sofa_set(b, rng, floor: Floor, supports: list[Support]) -> bool:
-    spot = floor.place(rng, (1.7, 1.5))
+    spot = floor.place(rng, (1.8, 1.6))
     if spot is None:
         return False
     c, yaw = spot
     p = Piece(b, "sofas", c, yaw)
     green = _down(rng, SOFA_GREEN)
     for k, (x, y, turn) in enumerate(
-        ((0, -1.1, 0.0), (-1.3, 0.1, -np.pi / 2), (1.3, 0.1, np.pi / 2))
+        ((0, -1.1, 0.0), (-1.35, 0.2, -np.pi / 2), (1.35, 0.2, np.pi / 2))
     ):
         s = Piece(b, "sofa", p.world((x, y, 0))[:2], yaw + turn)
         w = 0.9 if k == 0 else 0.7
@@ -599,13 +597,15 @@ def make_office(seed: int, layout: int, target: int, start: int, robot_radius: f
         raise ConfigError(
             f"trials.targets: the office has targets 0 to {len(TARGET_PARTS) - 1}, got {target}"
         )
+    seed = check_seed(seed, "scene.seed")
+    layout = check_seed(layout, "layout")
     b, supports, _ = _furnished(seed, layout)
     rng = rng_of(seed, layout, 12, target, start)
     half, height = TARGET_HALF[target], TARGET_HEIGHT[target]
     centre = None
     for _ in range(400):
         s = supports[int(rng.integers(len(supports)))]
-        if s.headroom < height + 0.03:
+        if s.headroom < height + 0.03 or s.z > MAX_SUPPORT_Z:
             continue
         xy = s.spot(rng, half + 0.02)
         if xy is not None:

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from avs_jax.config import ConfigError
-from avs_jax.world.layout import Inventory, Layout, LayoutBuilder
+from avs_jax.world.layout import Inventory, Layout, LayoutBuilder, check_seed
 
 # kind: (half-size x range, half-size y range, height range, colours)
 _KINDS = {
@@ -33,13 +33,6 @@ GAP = 0.9
 
 def _rng(*ids: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([int(i) for i in ids]))
-
-
-def check_seed(seed: object, field: str = "seed") -> int:
-    """A non-negative integer seed, else ConfigError naming the field."""
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ConfigError(f"{field} = {seed!r}: must be a non-negative integer")
-    return int(seed)
 
 
 def _free(xy: np.ndarray, pos: np.ndarray, size: np.ndarray, clearance: float) -> bool:

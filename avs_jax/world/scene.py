@@ -102,14 +102,10 @@ def _add_slots(spec: mujoco.MjSpec, inventory: Inventory) -> None:
         )
 
 
-def build_template(
-    scene_file: str,
-    robot_file: str,
-    inventory: Inventory,
-    timestep: float,
-    robot_radius: float,
-) -> SceneTemplate:
-    """Compile the family MJCF with the inventory's slots and the robot attached."""
+def template_spec(
+    scene_file: str, robot_file: str, inventory: Inventory, timestep: float
+) -> mujoco.MjSpec:
+    """The uncompiled template: the family MJCF, the robot attached, the inventory's slots."""
     spec = load_spec(scene_file, "scene.scene_file")
     robot = load_spec(robot_file, "scene.robot_file")
     if not any(True for _ in spec.materials):
@@ -120,6 +116,18 @@ def build_template(
         raise ConfigError(f"scene.robot_file = '{robot_file}': has no body named '{ROBOT_BODY}'")
     spec.worldbody.add_frame().attach_body(body, ROBOT_PREFIX, "")
     _add_slots(spec, inventory)
+    return spec
+
+
+def build_template(
+    scene_file: str,
+    robot_file: str,
+    inventory: Inventory,
+    timestep: float,
+    robot_radius: float,
+) -> SceneTemplate:
+    """Compile the family MJCF with the inventory's slots and the robot attached."""
+    spec = template_spec(scene_file, robot_file, inventory, timestep)
     try:
         model = spec.compile()
     except ValueError as e:
@@ -144,6 +152,8 @@ def build_template(
     if FLOOR_GEOM not in name_id:
         raise ConfigError(f"scene.scene_file = '{scene_file}': has no geom named '{FLOOR_GEOM}'")
     slots = np.array([name_id[n] for n in slot_names(inventory)], np.int32)
+    # slots are moved and turned per world: never take their frame from the body's
+    model.geom_sameframe[slots] = mujoco.mjtSameFrame.mjSAMEFRAME_NONE
     slot_target = np.array([t for _, _, t in inventory.slot_keys()], np.int32)
     geom_target = np.full(model.ngeom, -1, np.int32)
     geom_target[slots] = slot_target
