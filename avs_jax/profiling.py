@@ -154,7 +154,8 @@ def make_stages(search, batch, params) -> StepStages:
     s, tpl, mode = search.static, search.template, search.mode
     centres = bel.cell_centres(s.grid_side, s.cell_m)
     geom_target = jnp.asarray(tpl.geom_target)
-    axes = _model_axes(batch.model)
+    axes = getattr(batch, "in_axes", None)
+    axes = _model_axes(batch.model) if axes is None else axes
 
     def render_one(model, data):
         with jax.named_scope("render"):
@@ -179,13 +180,16 @@ def make_stages(search, batch, params) -> StepStages:
             shape = jax.ShapeDtypeStruct((s.image_height, s.image_width), jnp.float32)
             return jax.pure_callback(search.aim, shape, rgb, active, vmap_method="expand_dims")
 
-    def saliency_one(rgb, info_prime):
+    def saliency_one(rgb, info_prime, info):
         with jax.named_scope("attention_device"):
+            hist = search.hist
+            if hist is not None and hist.ndim == 4:  # one histogram per target template
+                hist = hist[info.template_index]
             return saliency_map(
                 mode,
                 rgb,
                 info_prime,
-                search.hist,
+                hist,
                 params.omega_a,
                 params.omega_b,
                 s.bp_binarize,
@@ -279,13 +283,13 @@ def stage_calls(stages: StepStages, batch, state, method: str) -> dict[str, Call
         info_prime = stages.attention_host(obs.rgb, active)
     f = state.saliency
     if stages.attention_device is not None:
-        f = stages.attention_device(obs.rgb, info_prime)
+        f = stages.attention_device(obs.rgb, info_prime, info)
     plan = stages.plan(keys, state.data, state.belief, state.occupancy, state.warm_start)
     calls = {
         "render": (stages.render, (model, state.data)),
         "detection": (stages.detection, (keys, state.data, obs.geom, state.found, info)),
         "attention (host AIM)": (stages.attention_host, (obs.rgb, active)),
-        "attention (device)": (stages.attention_device, (obs.rgb, info_prime)),
+        "attention (device)": (stages.attention_device, (obs.rgb, info_prime, info)),
         "belief update": (
             stages.belief,
             (state.belief, state.inhibition, state.occupancy, obs, f, state.data, new, info),
@@ -1160,6 +1164,8 @@ def run_study(config: Config, options: StudyOptions, runner=None) -> StudyResult
     started = time.perf_counter()
     captured: list = []
     env = keys = None
+    if runner is not None and runner.static != static:
+        raise ValueError("run_study: the runner was built for another config")
     if o.search_trials > 0:
         runner = runner or _runner_for(config)
         env, keys = _search_batch(runner, o.search_trials)
