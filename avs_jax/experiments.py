@@ -164,19 +164,30 @@ class Runner:
         trials: list[Trial],
         pad_to: int | None = None,
         on_cycle: Callable[[int, int], None] | None = None,
+        mesh: jax.sharding.Mesh | None = None,
     ) -> list[dict]:
         """Run trials of one method as one batch, padded to ``pad_to`` (default: the chunk
         size) by repeating the last trial, so that every run of a trial uses the same
-        compiled batch shape and so gives the same record."""
+        compiled batch shape and so gives the same record.
+
+        With a ``mesh`` (see :func:`avs_jax.sharding.world_mesh`) the batch is padded further
+        to a multiple of its devices and its worlds are split over them."""
         pad_to = pad_to or self.config.trials.chunk_size
         methods = {t.method for t in trials}
         if len(methods) != 1:
             raise ValueError(f"a batch runs one method, got {sorted(methods)}")
-        padded = trials + [trials[-1]] * max(0, pad_to - len(trials))
+        from avs_jax import sharding
+
+        size = sharding.padded_size(len(trials), pad_to, sharding.mesh_size(mesh))
+        padded = trials + [trials[-1]] * (size - len(trials))
         batch = self.batch(padded)
         keys = jax.numpy.stack([trial_key(self.config.trials.seed, t) for t in padded])
         method = trials[0].method
-        final = run_batch(self.search_for(method), batch, keys, self.params, method, on_cycle)
+        params = self.params
+        if sharding.mesh_size(mesh) > 1:  # one device: exactly the unsplit batch
+            batch, keys = sharding.shard_batch(batch, mesh), sharding.shard_worlds(keys, mesh)
+            params = sharding.replicate(params, mesh)
+        final = run_batch(self.search_for(method), batch, keys, params, method, on_cycle)
         rec = records(final, batch.info)
         rows = []
         for i, trial in enumerate(trials):
@@ -245,13 +256,23 @@ def run_experiment(
     out: str | Path,
     resume: bool = False,
     progress: bool = True,
+    mesh: jax.sharding.Mesh | None = None,
+    process: tuple[int, int] = (0, 1),
 ) -> list[dict]:
     """Run (or resume) the config's whole trial grid into ``out``; returns all rows.
 
     Args:
       resume: continue a run in ``out`` made with the same config, skipping finished chunks.
+      mesh: local devices to split each chunk's worlds over (see
+        :func:`avs_jax.sharding.world_mesh`); None runs on JAX's default device.
+      process: (k, n) with n > 1: run only the chunks i with i % n == k, into the run folder
+        ``out/shard-{k}-of-{n}`` (same config.toml text, chunks/ and trials.csv of its own
+        trials); returns this process's rows. See :func:`merge_shards`.
     """
-    out = Path(out)
+    from avs_jax import sharding
+
+    k, n = sharding.check_processes(*process)
+    out = _run_folder(Path(out), k, n)
     resolved = dump_toml(config)
     config_file = out / "config.toml"
     if config_file.exists():
@@ -266,10 +287,11 @@ def run_experiment(
     (out / "chunks").mkdir(parents=True, exist_ok=True)
     _write_atomic(config_file, resolved)
     chunks = chunk_trials(trial_grid(config), config.trials.chunk_size)
+    mine = sharding.process_chunks(len(chunks), k, n)
     finished = collect(out, len(chunks))
     rows = {r["trial_id"]: r for r in finished}
-    todo = [i for i in range(len(chunks)) if not _chunk_path(out, i).exists()]
-    total = sum(len(c) for c in chunks)
+    todo = [i for i in mine if not _chunk_path(out, i).exists()]
+    total = sum(len(chunks[i]) for i in mine)
     started = time.perf_counter()
     ran_trials = 0
     for i in todo:
@@ -285,7 +307,9 @@ def run_experiment(
                     flush=True,
                 )
 
-        new = runner.run_trials(chunk, pad_to=config.trials.chunk_size, on_cycle=on_cycle)
+        new = runner.run_trials(
+            chunk, pad_to=config.trials.chunk_size, on_cycle=on_cycle, mesh=mesh
+        )
         _write_atomic(_chunk_path(out, i), rows_to_csv(new))
         rows.update((r["trial_id"], r) for r in new)
         _write_atomic(out / "trials.csv", rows_to_csv(sorted(rows.values(), key=_trial_id)))
@@ -307,6 +331,73 @@ def run_experiment(
 
 def _trial_id(row: dict) -> int:
     return row["trial_id"]
+
+
+def _run_folder(out: Path, k: int, n: int) -> Path:
+    """The folder process k of n writes into: ``out`` itself for n = 1, else its shard folder;
+    refuses an ``out`` that holds the other kind of run, or shards of another process count."""
+    from avs_jax import sharding
+
+    shards = sharding.shard_dirs(out)
+    if n == 1:
+        if shards:
+            raise ConfigError(
+                f"--out {out} holds the shards of a multi-process run; use another --out"
+            )
+        return out
+    if (out / "config.toml").exists():
+        raise ConfigError(f"--out {out} holds a single-process run; use another --out")
+    counts = sorted({c for _, c in shards} - {n})
+    if counts:
+        raise ConfigError(
+            f"--out {out} holds the shards of a run with --process-count {counts[0]}, not {n}; "
+            "use the same process count or another --out"
+        )
+    return sharding.shard_dir(out, k, n)
+
+
+def merge_shards(out: Path) -> list[dict]:
+    """The rows of a multi-process run in ``out``: every ``out/shard-{k}-of-{n}/trials.csv``
+    (k = 0..n-1) read and merged, sorted by trial_id.
+
+    A shard holds the rows its process has finished so far (like the trials.csv of a killed
+    single-process run); every shard must exist.
+
+    Raises:
+      ConfigError: no shard folders; shards of different process counts; a shard (or its
+        config.toml or trials.csv) missing; config.toml texts that differ between shards; a
+        trial in two shards.
+    """
+    from avs_jax import sharding
+
+    out = Path(out)
+    shards = sharding.shard_dirs(out)
+    if not shards:
+        raise ConfigError(f"{out} holds no trials.csv and no shard-K-of-N folders")
+    counts = sorted({c for _, c in shards})
+    if len(counts) > 1:
+        raise ConfigError(f"{out} mixes the shards of runs with {counts} processes")
+    n = counts[0]
+    extra = sorted(p.name for (k, _), p in shards.items() if k >= n)
+    if extra:
+        raise ConfigError(f"{out}: {', '.join(extra)} is not a shard of a {n}-process run")
+    texts, rows = {}, {}
+    for k in range(n):
+        folder = sharding.shard_dir(out, k, n)
+        for name in ("config.toml", "trials.csv"):
+            if not (folder / name).exists():
+                raise ConfigError(f"{out}: shard {k} of {n} is missing ({folder / name} not found)")
+        texts[k] = (folder / "config.toml").read_text()
+        if texts[k] != texts[0]:
+            raise ConfigError(
+                f"{out}: {folder.name}/config.toml differs from shard-0-of-{n}/config.toml; "
+                "the shards were made with different configs"
+            )
+        for row in read_csv(folder / "trials.csv"):
+            if row["trial_id"] in rows:
+                raise ConfigError(f"{out}: trial {row['trial_id']} is in two shards")
+            rows[row["trial_id"]] = row
+    return sorted(rows.values(), key=_trial_id)
 
 
 def collect(out: Path, n_chunks: int) -> list[dict]:

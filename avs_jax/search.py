@@ -25,6 +25,7 @@ from avs_jax.config import Params, Static
 from avs_jax.planner import PlanProblem, plan_optax
 from avs_jax.sensing.camera import Observation, render
 from avs_jax.sensing.detection import detect
+from avs_jax.sharding import per_device, worlds_mesh
 from avs_jax.world.batch import BATCHED_FIELDS, WorldBatch, WorldInfo
 from avs_jax.world.physics import execute_action, place_robot, pose_of
 from avs_jax.world.scene import SceneTemplate
@@ -104,7 +105,11 @@ class Search:
     """The jitted, vmapped search functions for one template and one static config.
 
     Methods take the batched model and world info of a :class:`WorldBatch`, a
-    :class:`SearchState` (or PRNG keys), and :class:`Params`; compiled once per shape.
+    :class:`SearchState` (or PRNG keys), and :class:`Params`; compiled once per shape. When the
+    batch's worlds are split over a device mesh (:func:`avs_jax.sharding.shard_batch`), the
+    state and further arguments are split likewise and each device runs the same vmapped
+    function on its own worlds (:func:`avs_jax.sharding.per_device`), compiled once per shape
+    and mesh.
     """
 
     template: SceneTemplate
@@ -134,11 +139,19 @@ class Search:
             return jax.vmap(fn, in_axes=axes)(batch_model, info, x, params, *rest)
 
         jitted = jax.jit(run)
+        split: dict = {}
 
         def call(batch: WorldBatch, x, params: Params, *rest):
-            return jitted(batch.model, batch.info, x, params, *rest)
+            fn, mesh = jitted, worlds_mesh(batch.info.start)
+            if mesh is not None:
+                if mesh not in split:
+                    split[mesh] = jax.jit(per_device(run, mesh, self._in_axes, len(rest)))
+                fn = split[mesh]
+                x, rest = jax.device_put((x, rest), batch.info.start.sharding)
+            return fn(batch.model, batch.info, x, params, *rest)
 
         call.jitted = jitted
+        call.split = split
         call.__name__ = name
         return call
 
