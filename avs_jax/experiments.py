@@ -34,7 +34,8 @@ from avs_jax.attention.templates import target_histogram
 from avs_jax.config import Config, ConfigError, dump_toml, params_of, static_of
 from avs_jax.search import RECORD_FIELDS, Search, records, run_batch
 from avs_jax.world.batch import WorldBatch, make_batch
-from avs_jax.world.room import Layout, make_layout
+from avs_jax.world.families import check_trials, family_of, scene_file
+from avs_jax.world.layout import Layout
 from avs_jax.world.scene import SceneTemplate, build_template
 
 ID_FIELDS = ("trial_id", "method", "layout", "target", "start", "seed")
@@ -94,17 +95,17 @@ class Runner:
         self.config = config
         self.static = static_of(config)
         self.params = params_of(config)
-        sc, rc = config.scene, config.robot
+        self.family = family_of(config)
+        check_trials(config)
+        rc = config.robot
         self.template: SceneTemplate = build_template(
-            sc.scene_file,
-            sc.robot_file,
-            sc.furniture,
-            1,
+            scene_file(config),
+            config.scene.robot_file,
+            self.family.inventory(config),
             rc.timestep_s,
             rc.radius_m,
-            sc.distractors,
         )
-        self._layouts: dict[tuple[int, int], Layout] = {}
+        self._layouts: dict[tuple[int, int, int], Layout] = {}
         self._searches: dict[str, Search] = {}
         self._aim: HostAim | None = None
         self._hist: jax.Array | None = None
@@ -130,33 +131,40 @@ class Runner:
         return self._aim
 
     def _template_histogram(self) -> jax.Array:
+        """(K, bins, bins, bins) templates: one per target index where the family's targets
+        differ (office), else one (K = 1), indexed by :func:`template_index`."""
         if self._hist is None:
-            self._hist = target_histogram(self.template, self.layout(0, 0), self.static)
+            count = self.config.trials.targets if self.family.template_per_target else 1
+            hists = []
+            for k in range(count):
+                lay = self.layout(0, k, 0)
+                target = int(np.argmax(lay.target_active))
+                hists.append(
+                    target_histogram(
+                        self.template, lay, self.static, target, self.family.template_label
+                    )
+                )
+            self._hist = jax.numpy.stack(hists)
         return self._hist
 
-    def layout(self, layout: int, target: int) -> Layout:
-        """The (cached) layout of a (layout, target placement) pair, with all its starts."""
-        key = (layout, target)
+    def template_index(self, trial: Trial) -> int:
+        """Which of the :meth:`_template_histogram` templates a trial's world uses."""
+        return trial.target if self.family.template_per_target else 0
+
+    def layout(self, layout: int, target: int, start: int) -> Layout:
+        """The (cached) world of a (layout, target, start) triple, its start pose included."""
+        key = (layout, target, start)
         if key not in self._layouts:
-            sc = self.config.scene
-            self._layouts[key] = make_layout(
-                sc.seed,
-                layout,
-                target,
-                self.config.trials.starts,
-                sc.furniture,
-                sc.target_size_m,
-                self.config.robot.radius_m,
-                n_distractors=sc.distractors,
-            )
+            self._layouts[key] = self.family.world(self.config, layout, target, start)
         return self._layouts[key]
 
     def batch(self, trials: list[Trial]) -> WorldBatch:
         """The batched worlds of these trials."""
         return make_batch(
             self.template,
-            [self.layout(t.layout, t.target) for t in trials],
-            [t.start for t in trials],
+            [self.layout(t.layout, t.target, t.start) for t in trials],
+            [0] * len(trials),
+            [self.template_index(t) for t in trials],
         )
 
     def run_trials(
@@ -182,11 +190,11 @@ class Runner:
         padded = trials + [trials[-1]] * (size - len(trials))
         batch = self.batch(padded)
         keys = jax.numpy.stack([trial_key(self.config.trials.seed, t) for t in padded])
-        method = trials[0].method
         params = self.params
         if sharding.mesh_size(mesh) > 1:  # one device: exactly the unsplit batch
             batch, keys = sharding.shard_batch(batch, mesh), sharding.shard_worlds(keys, mesh)
             params = sharding.replicate(params, mesh)
+        method = trials[0].method
         final = run_batch(self.search_for(method), batch, keys, params, method, on_cycle)
         rec = records(final, batch.info)
         rows = []

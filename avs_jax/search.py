@@ -109,7 +109,8 @@ class Search:
     batch's worlds are split over a device mesh (:func:`avs_jax.sharding.shard_batch`), the
     state and further arguments are split likewise and each device runs the same vmapped
     function on its own worlds (:func:`avs_jax.sharding.per_device`), compiled once per shape
-    and mesh.
+    and mesh. ``hist``: (K, bins, bins, bins) float32 top-down templates, one per
+    :attr:`WorldInfo.template_index` (TD modes).
     """
 
     template: SceneTemplate
@@ -187,7 +188,7 @@ class Search:
             ok_clear &= ~new[t] | ok | all_found
         inhibition, f, ok_stim = state.inhibition, state.saliency, jnp.asarray(True)
         if self.mode != "none":
-            f = self._saliency(obs, ~state.done & ~all_found, params)
+            f = self._saliency(obs, ~state.done & ~all_found, params, info.template_index)
             stimulus = bel.project_saliency(
                 f, obs.points, obs.geom, self.template.floor_id, s.grid_side, s.cell_m
             )
@@ -229,8 +230,11 @@ class Search:
             saliency=f,
         )
 
-    def _saliency(self, obs: Observation, active: jax.Array, params: Params) -> jax.Array:
-        """f for one image; AIM (if the mode needs it) crosses to the host, once per batch."""
+    def _saliency(
+        self, obs: Observation, active: jax.Array, params: Params, template: jax.Array
+    ) -> jax.Array:
+        """f for one image; AIM (if the mode needs it) crosses to the host, once per batch.
+        ``template`` () int32 picks the world's row of a (K, bins, bins, bins) ``hist``."""
         s = self.static
         info = None
         if needs_aim(self.mode):
@@ -240,7 +244,7 @@ class Search:
             self.mode,
             obs.rgb,
             info,
-            self.hist,
+            None if self.hist is None else self.hist[template],
             params.omega_a,
             params.omega_b,
             s.bp_binarize,
