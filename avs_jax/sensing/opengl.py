@@ -31,9 +31,10 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from avs_jax.config import Static  # noqa: E402
+from avs_jax.world.scene import ROBOT_BODY, ROBOT_PREFIX  # noqa: E402
 
-ROBOT_BODY_NAME = "robot/robot"
-"""The robot's body in a template (``scene.ROBOT_PREFIX + scene.ROBOT_BODY``)."""
+ROBOT_BODY_NAME = ROBOT_PREFIX + ROBOT_BODY
+"""The robot's body in a template's model."""
 HIDDEN_GROUP = mujoco.mjNGROUP - 1
 """Geom group the robot's geoms are moved to; the renderer hides it."""
 NEAR_M = 0.05
