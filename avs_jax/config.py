@@ -66,6 +66,13 @@ class CameraConfig:
     height: int = _f(120, ge=4, le=4096)
     fov_deg: float = _f(110.0, gt=0.0, lt=180.0)
     max_range_m: float = _f(30.0, gt=0.0)
+    culling: bool = _f(True)  # per-tile culling in front of mjx.ray (sensing/culling.py)
+    tiles_x: int = _f(8, ge=1)
+    tiles_y: int = _f(6, ge=1)
+    quota_box: int = _f(64, ge=0)  # candidates kept per tile and geom type
+    quota_ellipsoid: int = _f(16, ge=0)
+    quota_capsule: int = _f(16, ge=0)
+    quota_sphere: int = _f(8, ge=0)
 
 
 @dataclass(frozen=True)
@@ -417,6 +424,10 @@ class Static:
     bp_bins: int
     bp_chromaticity: bool
     bp_binarize: bool
+    camera_culling: bool = False
+    cull_tiles: tuple[int, int] = (8, 6)
+    cull_quotas: tuple[int, int, int, int] = (64, 16, 16, 8)
+    """Per tile: boxes, ellipsoids, capsules, spheres (avs_jax.sensing.culling)."""
 
     @property
     def n_cells(self) -> int:
@@ -485,6 +496,14 @@ def static_of(config: Config) -> Static:
         bp_bins=c.attention.bp_bins,
         bp_chromaticity=c.attention.bp_chromaticity,
         bp_binarize=c.attention.bp_binarize,
+        camera_culling=c.camera.culling,
+        cull_tiles=(c.camera.tiles_x, c.camera.tiles_y),
+        cull_quotas=(
+            c.camera.quota_box,
+            c.camera.quota_ellipsoid,
+            c.camera.quota_capsule,
+            c.camera.quota_sphere,
+        ),
     )
 
 
