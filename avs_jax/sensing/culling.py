@@ -51,11 +51,14 @@ class CullStats(NamedTuple):
     candidate is nearer than one of the tile's hits (or than the camera's range, for a ray
     that missed), so that it might have been hit. ``overflow == 0`` means the image
     equals the plain ``render``; a crowded tile without overflow is still exact.
+    unsure: (T,) bool, the overflowing tiles (pixel p is in tile
+    ``make_tiles(static).slot_of_pixel[p] // P``).
     """
 
     counts: jax.Array
     crowded: jax.Array
     overflow: jax.Array
+    unsure: jax.Array
 
 
 class Tiles(NamedTuple):
@@ -292,7 +295,12 @@ def render_culled_stats(
         points=points.reshape(h, w, 3),
     )
     crowded = jnp.sum(jnp.any(counts > quotas, axis=1), dtype=jnp.int32)
-    return obs, CullStats(counts=counts, crowded=crowded, overflow=jnp.sum(unsure, dtype=jnp.int32))
+    return obs, CullStats(
+        counts=counts,
+        crowded=crowded,
+        overflow=jnp.sum(unsure, dtype=jnp.int32),
+        unsure=unsure,
+    )
 
 
 def render_culled(
