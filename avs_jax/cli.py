@@ -74,8 +74,14 @@ def _parser() -> argparse.ArgumentParser:
     rep = sub.add_parser("replay", help="re-run one trial of a run and draw it step by step")
     rep.add_argument("run_dir", help="folder of a run (holds config.toml)")
     rep.add_argument("--trial", type=int, required=True, help="trial_id in trials.csv")
-    rep.add_argument("--out", required=True, help="PNG file to write")
+    rep.add_argument("--out", default=None, help="PNG file to write")
     rep.add_argument("--steps", type=int, default=6, help="columns (moments) in the figure")
+    rep.add_argument(
+        "--compare",
+        action="store_true",
+        help="one block per method of the run, on this trial's configuration and seed",
+    )
+    rep.add_argument("--video", default=None, help="MP4 file to write (one frame per step)")
 
     show = sub.add_parser("config", help="print the resolved config as TOML")
     show.add_argument("config")
@@ -93,7 +99,10 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "replay":
             from avs_jax.viz import replay
 
-            print(replay(args.run_dir, args.trial, args.out, args.steps))
+            for path in replay(
+                args.run_dir, args.trial, args.out, args.steps, args.video, args.compare
+            ):
+                print(path)
             return 0
         config = load_config(args.config, args.overrides)
         if args.command == "config":

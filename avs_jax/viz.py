@@ -148,20 +148,95 @@ def trial_figure(runner: Runner, trial: Trial, frames: list[Frame], steps: int =
     return np.hstack(columns)
 
 
-def replay(run_dir: str | Path, trial_id: int, out: str | Path, steps: int = 6) -> Path:
-    """Re-run trial ``trial_id`` of the run in ``run_dir`` and write its figure to ``out``."""
+def video_frame(runner: Runner, trial: Trial, frames: list[Frame], i: int) -> np.ndarray:
+    """(TILE + 24, 4·TILE, 3) uint8 BGR: top-down map, view, saliency and belief at frame i."""
+    path = np.array([f.pose for f in frames[: i + 1]])
+    f = frames[i]
+    size = (TILE, TILE * 3 // 4)
+    pad = TILE - size[1]
+    view = cv2.resize(f.rgb[:, :, ::-1], size, interpolation=cv2.INTER_AREA)
+    panels = [
+        _top_down(runner, trial, path),
+        cv2.copyMakeBorder(view, 0, pad, 0, 0, cv2.BORDER_CONSTANT, value=(255, 255, 255)),
+        cv2.copyMakeBorder(
+            _colour(f.saliency, size), 0, pad, 0, 0, cv2.BORDER_CONSTANT, value=(255, 255, 255)
+        ),
+        _colour(f.belief[::-1], (TILE, TILE)),
+    ]
+    label = np.full((24, 4 * TILE, 3), 255, np.uint8)
+    text = f"{trial.method}, trial {trial.trial_id}: {f.actions} actions" + (
+        " (done)" if f.done else ""
+    )
+    cv2.putText(label, text, (4, 17), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (0, 0, 0), 1, cv2.LINE_AA)
+    return np.vstack([label, np.hstack(panels)])
+
+
+def write_video(
+    runner: Runner, trial: Trial, frames: list[Frame], out: Path, fps: float = 2.0
+) -> Path:
+    """An MP4 (OpenCV's mp4v codec) of a trial, one video frame per recorded moment."""
+    images = [video_frame(runner, trial, frames, i) for i in range(len(frames))]
+    h, w = images[0].shape[:2]
+    writer = cv2.VideoWriter(str(out), cv2.VideoWriter_fourcc(*"mp4v"), fps, (w, h))
+    if not writer.isOpened():
+        raise ConfigError(f"--video {out}: cannot write a video there")
+    for image in images:
+        writer.write(image)
+    writer.release()
+    return out
+
+
+def _run_of(run_dir: str | Path) -> tuple:
     run_dir = Path(run_dir)
     config_file = run_dir / "config.toml"
     if not config_file.is_file():
         raise ConfigError(f"replay: {run_dir} holds no run (no config.toml)")
     config = load_config(config_file)
-    trials = trial_grid(config)
+    return config, trial_grid(config)
+
+
+def replay(
+    run_dir: str | Path,
+    trial_id: int,
+    out: str | Path | None = None,
+    steps: int = 6,
+    video: str | Path | None = None,
+    compare: bool = False,
+) -> list[Path]:
+    """Re-run trial ``trial_id`` of the run in ``run_dir``; write its figure to ``out`` (with
+    ``compare``: one block of rows per method of the run, all on this trial's configuration
+    and seed) and/or an MP4 of it to ``video``. Returns the paths written."""
+    config, trials = _run_of(run_dir)
     if not 0 <= trial_id < len(trials):
         raise ConfigError(f"--trial {trial_id}: this run has trials 0 to {len(trials) - 1}")
+    if out is None and video is None:
+        raise ConfigError("replay: give --out PNG, --video MP4 or both")
     trial = trials[trial_id]
     runner = Runner(config)
-    figure = trial_figure(runner, trial, record_trial(runner, trial), steps)
-    out = Path(out)
-    if not cv2.imwrite(str(out), figure):
-        raise ConfigError(f"--out {out}: cannot write an image there")
-    return out
+    written = []
+    frames = record_trial(runner, trial)
+    if out is not None:
+        same = [
+            t
+            for t in trials
+            if (t.layout, t.target, t.start, t.seed)
+            == (trial.layout, trial.target, trial.start, trial.seed)
+        ]
+        chosen = same if compare else [trial]
+        blocks = [
+            trial_figure(runner, t, frames if t == trial else record_trial(runner, t), steps)
+            for t in chosen
+        ]
+        width = max(b.shape[1] for b in blocks)
+        blocks = [
+            cv2.copyMakeBorder(
+                b, 0, 0, 0, width - b.shape[1], cv2.BORDER_CONSTANT, value=(255,) * 3
+            )
+            for b in blocks
+        ]
+        if not cv2.imwrite(str(out), np.vstack(blocks)):
+            raise ConfigError(f"--out {out}: cannot write an image there")
+        written.append(Path(out))
+    if video is not None:
+        written.append(write_video(runner, trial, frames, Path(video)))
+    return written

@@ -235,7 +235,7 @@ def test_replay_reproduces_a_trial_and_draws_it(tmp_path):
     from .conftest import tiny_with
 
     config = tiny_with(
-        "trials.methods=['TD']",
+        "trials.methods=['TD', 'PRIOR']",
         "trials.layouts=1",
         "trials.starts=1",
         "trials.seeds=2",
@@ -253,3 +253,14 @@ def test_replay_reproduces_a_trial_and_draws_it(tmp_path):
     assert figure.shape[2] == 3 and figure.shape[1] == 3 * 204
     assert cv2.imwrite(str(tmp_path / "fig.png"), figure)
     assert read_csv(tmp_path / "run" / "trials.csv") == rows
+
+    from avs_jax.cli import main
+
+    png, mp4 = tmp_path / "compare.png", tmp_path / "trial.mp4"
+    args = ["replay", str(tmp_path / "run"), "--trial", "1", "--steps", "3"]
+    assert main(args + ["--out", str(png), "--compare", "--video", str(mp4)]) == 0
+    both = cv2.imread(str(png))
+    assert both.shape[0] == 2 * figure.shape[0]  # TD and PRIOR on trial 1's configuration
+    video = cv2.VideoCapture(str(mp4))
+    assert int(video.get(cv2.CAP_PROP_FRAME_COUNT)) == len(frames)
+    assert main(args) == 2  # neither --out nor --video
