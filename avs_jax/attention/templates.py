@@ -9,6 +9,7 @@ target, and with 64 bins per C1C2C3 channel that moves its colour by several bin
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import jax
 import jax.numpy as jnp
@@ -26,6 +27,14 @@ from avs_jax.world.scene import SceneTemplate
 VIEW_DISTANCES_M = (1.2, 2.5, 4.0, 6.0, 8.0, 11.0, 15.0, 20.0)
 HEADINGS = 4
 TEMPLATE_WIDTH, TEMPLATE_HEIGHT = 320, 240
+
+
+@functools.partial(jax.jit, static_argnums=(2, 3, 4))
+def _shoot(model, pose: jax.Array, static: Static, floor_id: int, robot_body: int):
+    """One image of a world (the model is an argument, so every world of a template shares
+    one compile)."""
+    data = place_robot(model, mjx.make_data(model), pose)
+    return render(model, data, pose, static, floor_id, robot_body)
 
 
 def render_target(
@@ -48,14 +57,9 @@ def render_target(
     angle, dist = angle.ravel(), dist.ravel()
     poses = np.stack([10.0 - dist * np.cos(angle), 10.0 - dist * np.sin(angle), angle], axis=1)
 
-    @jax.jit
-    def shoot(pose):
-        data = place_robot(model, mjx.make_data(model), pose)
-        return render(model, data, pose, static, template.floor_id, template.robot_body)
-
     images, masks = [], []
     for pose in jnp.asarray(poses, jnp.float32):
-        obs = shoot(pose)
+        obs = _shoot(model, pose, static, template.floor_id, template.robot_body)
         images.append(np.asarray(obs.rgb))
         masks.append(np.isin(np.asarray(obs.geom), parts))
     return np.stack(images), np.stack(masks)
