@@ -8,10 +8,13 @@ forward. A plan is (N, 2) float32. The utility of a plan from pose s_0 (paper eq
 minus smooth penalties for poses in known-occupied cells and near or outside the map edge.
 
 Planners (all maximise the same J):
-- :func:`plan_optax`: autodiff gradients, optax, K restarts (one warm) in a vmap, M
-  iterations in a ``lax.scan``, best restart wins (the default).
+- :func:`plan_optax`: autodiff gradients, optax (Adam, SGD with momentum or L-BFGS, see
+  :data:`OPTIMIZERS`), K restarts (one warm) in a vmap, M iterations in a ``lax.scan``, best
+  restart wins (the default). :func:`plan_optax_grid` gives its answers for several K and M
+  from one run; :func:`fd_value_and_grad` swaps in finite-difference gradients.
 - :func:`plan_lattice`: exhaustive search over a discretised action lattice.
-- :func:`plan_greedy`: the best single action on the lattice (one-step look-ahead).
+- :func:`plan_greedy`: the best single action on the lattice (one-step look-ahead);
+  :func:`plan_greedy_sequence` chains N such steps on the N-step J.
 - :func:`plan_scipy_fd`: interior point (``trust-constr``) with finite differences, the paper's.
 """
 

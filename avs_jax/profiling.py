@@ -1153,9 +1153,18 @@ def capture_problem_set(
     return ProblemSet(batched_problems(pose, belief, occ, static), warm.astype(np.float32), source)
 
 
-def run_study(config: Config, options: StudyOptions, runner=None) -> StudyResult:
-    """Run the planner study (see :class:`StudyOptions`); ``runner`` reuses compiled searches."""
+def run_study(
+    config: Config, options: StudyOptions, runner=None, progress: bool = False
+) -> StudyResult:
+    """Run the planner study (see :class:`StudyOptions`); ``runner`` reuses compiled searches;
+    ``progress`` prints each part's elapsed time to stderr."""
     check_study_options(options)
+    t0 = time.perf_counter()
+
+    def log(text: str) -> None:
+        if progress:
+            print(f"[{time.perf_counter() - t0:7.1f} s] {text}", file=sys.stderr, flush=True)
+
     config = dataclasses.replace(
         config, trials=dataclasses.replace(config.trials, methods=("NOSAL",))
     )
@@ -1182,20 +1191,26 @@ def run_study(config: Config, options: StudyOptions, runner=None) -> StudyResult
     count = o.problems if captured else 0
     ps = capture_problem_set(captured, count, o.synthetic, static, o.seed)
     study.set_problems(ps)
+    log(f"{len(captured)} decision problems captured, {len(ps.source)} in the study")
 
     _, _, n0 = study.home()
     horizons = sorted(set(o.horizons) | {n0})
     for n in horizons:
         study.run_lattice(n, timed=o.time_grid != "none" and n == n0)
+        log(f"lattice N={n}")
     for opt in o.optimizers:
         for n in horizons if opt in o.horizon_optimizers else [n0]:
             if n in o.horizons or n == n0:
                 study.run_grid(opt, n)
+                log(f"{opt} grid N={n}")
     study.run_grid("adam", n0, fd_step=o.fd_rel_step)
+    log("adam with finite differences")
     for b0 in o.anneal_from:
         study.run_anneal(b0)
+        log(f"annealed from beta {b0:g}")
     study.run_reference_planners()
     study.run_scipy()
+    log("greedy, seeds, scipy")
 
     if env is not None:
         for name in o.search_planners:
@@ -1205,6 +1220,7 @@ def run_study(config: Config, options: StudyOptions, runner=None) -> StudyResult
             study.searches.append(
                 _search_row(name, state, env.batch.info, decisions, time.perf_counter() - t)
             )
+            log(f"searches with {name}")
         study.searches.insert(0, first)
     meta = {
         "device": device_description(),
@@ -1479,7 +1495,7 @@ def study_main(argv: list[str]) -> int:
     except (UsageError, ConfigError, TypeError) as e:
         print(f"avs-jax bench planner-study: error: {e}", file=sys.stderr)
         return 2
-    result = run_study(config, options)
+    result = run_study(config, options, progress=True)
     command = "avs-jax bench planner-study " + " ".join(argv)
     print(study_markdown(result, command))
     if args.out:
