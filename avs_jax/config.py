@@ -69,9 +69,9 @@ class CameraConfig:
     culling: bool = _f(True)  # per-tile culling in front of mjx.ray (sensing/culling.py)
     tiles_x: int = _f(8, ge=1)
     tiles_y: int = _f(6, ge=1)
-    quota_box: int = _f(64, ge=0)  # candidates kept per tile and geom type
-    quota_ellipsoid: int = _f(16, ge=0)
-    quota_capsule: int = _f(16, ge=0)
+    quota_box: int = _f(96, ge=0)  # candidates kept per tile and geom type
+    quota_ellipsoid: int = _f(24, ge=0)
+    quota_capsule: int = _f(24, ge=0)
     quota_sphere: int = _f(8, ge=0)
 
 
@@ -426,7 +426,7 @@ class Static:
     bp_binarize: bool
     camera_culling: bool = False
     cull_tiles: tuple[int, int] = (8, 6)
-    cull_quotas: tuple[int, int, int, int] = (64, 16, 16, 8)
+    cull_quotas: tuple[int, int, int, int] = (96, 24, 24, 8)
     """Per tile: boxes, ellipsoids, capsules, spheres (avs_jax.sensing.culling)."""
 
     @property
