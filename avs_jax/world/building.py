@@ -266,3 +266,20 @@ class Floor:
                 self.take(c, w, gap)
                 return c, yaw
         return None
+
+
+def place_piece(
+    builder: LayoutBuilder,
+    rng: np.random.Generator,
+    floor: Floor,
+    label: str,
+    half,
+    against_wall: bool = False,
+    gap: float = PASSAGE,
+) -> Piece | None:
+    """A :class:`Piece` on a free spot of ``floor`` for local half-size (2,) ``half`` (see
+    :meth:`Floor.place`), or None where there is no room."""
+    spot = floor.place(rng, half, against_wall=against_wall, gap=gap)
+    if spot is None:
+        return None
+    return Piece(builder, label, spot[0], spot[1])

@@ -26,6 +26,7 @@ from avs_jax.world.building import (
     jitter,
     outer_walls,
     partition_segments,
+    place_piece,
     wall,
     window_poses,
 )
@@ -126,25 +127,21 @@ def broken_partitions(b: LayoutBuilder, rng, plan, floor: Floor) -> None:
 
 def wall_fragment(b: LayoutBuilder, rng, floor: Floor) -> None:
     half = np.array([rng.uniform(0.3, 0.8), WALL_HALF_T, rng.uniform(0.25, 0.5)])
-    spot = floor.place(rng, (half[0] + 0.1, half[2] + 0.1), gap=0.5)
-    if spot is None:
+    p = place_piece(b, rng, floor, "fragment", (half[0] + 0.1, half[2] + 0.1), gap=0.5)
+    if p is None:
         return
-    c, yaw = spot
-    p = Piece(b, "fragment", c, yaw)
     tilt = rng.uniform(1.2, 1.5)  # nearly flat, one edge propped up
     q = axis_quat((1, 0, 0), tilt)
-    z = _resting_z("box", half, quat_mul(yaw_quat(yaw), q))
+    z = _resting_z("box", half, quat_mul(yaw_quat(p.yaw), q))
     p.add("slab", "box", (0, 0, z), half, _colour(rng, [WALL_COLOURS[0], *DEBRIS[:3]]), q)
     p.proxy((0, 0), (half[0] + 0.05, half[2] + 0.05), 2 * z)
 
 
 def rubble_pile(b: LayoutBuilder, rng, floor: Floor) -> None:
     radius = rng.uniform(0.5, 1.1)
-    spot = floor.place(rng, (radius, radius), gap=0.6)
-    if spot is None:
+    p = place_piece(b, rng, floor, "rubble", (radius, radius), gap=0.6)
+    if p is None:
         return
-    c, yaw = spot
-    p = Piece(b, "rubble", c, yaw)
     height = rng.uniform(0.3, 0.7)
     for _ in range(int(rng.integers(8, 16))):
         r, a = radius * np.sqrt(rng.random()) * 0.8, rng.uniform(0, 2 * np.pi)
@@ -158,11 +155,9 @@ def rubble_pile(b: LayoutBuilder, rng, floor: Floor) -> None:
 
 def overturned_desk(b: LayoutBuilder, rng, floor: Floor) -> None:
     hx, hy = rng.uniform(0.6, 0.8), rng.uniform(0.35, 0.42)
-    spot = floor.place(rng, (hx, hy), gap=0.7)
-    if spot is None:
+    p = place_piece(b, rng, floor, "desk", (hx, hy), gap=0.7)
+    if p is None:
         return
-    c, yaw = spot
-    p = Piece(b, "desk", c, yaw)
     top = _colour(rng, [WOOD[0], (0.92, 0.92, 0.9), (0.55, 0.56, 0.58)])
     p.box("top", (0, 0, 0.015), (hx, hy, 0.015), top)
     for sx in (-1, 1):
@@ -180,11 +175,9 @@ def overturned_desk(b: LayoutBuilder, rng, floor: Floor) -> None:
 
 def fallen_bookcase(b: LayoutBuilder, rng, floor: Floor) -> None:
     hx, hz, hy = rng.uniform(0.4, 0.6), rng.uniform(0.8, 1.0), 0.17
-    spot = floor.place(rng, (hx + 0.45, hz + 0.45), gap=0.6)
-    if spot is None:
+    p = place_piece(b, rng, floor, "bookcase", (hx + 0.45, hz + 0.45), gap=0.6)
+    if p is None:
         return
-    c, yaw = spot
-    p = Piece(b, "bookcase", c, yaw)
     wood = _colour(rng, WOOD)
     p.box("carcass", (0, 0, hy), (hx, hz, hy), wood)  # lying on its back
     for _ in range(int(rng.integers(6, 14))):
@@ -202,11 +195,9 @@ def fallen_bookcase(b: LayoutBuilder, rng, floor: Floor) -> None:
 
 
 def tipped_chair(b: LayoutBuilder, rng, floor: Floor) -> None:
-    spot = floor.place(rng, (0.5, 0.45), gap=0.5)
-    if spot is None:
+    p = place_piece(b, rng, floor, "chair", (0.5, 0.45), gap=0.5)
+    if p is None:
         return
-    c, yaw = spot
-    p = Piece(b, "chair", c, yaw)
     colour = _colour(rng, [(0.12, 0.12, 0.13), (0.12, 0.25, 0.7), (0.45, 0.45, 0.48)])
     p.box("seat", (0, 0, 0.23), (0.04, 0.22, 0.23), colour)  # on its back
     p.box("back", (0.32, 0, 0.03), (0.22, 0.22, 0.03), colour)
@@ -223,11 +214,9 @@ def tipped_chair(b: LayoutBuilder, rng, floor: Floor) -> None:
 
 def tipped_cabinet(b: LayoutBuilder, rng, floor: Floor) -> None:
     hx, hy, hz = rng.uniform(0.3, 0.45), rng.uniform(0.22, 0.3), rng.uniform(0.4, 0.55)
-    spot = floor.place(rng, (hz + 0.1, hx), gap=0.6)
-    if spot is None:
+    p = place_piece(b, rng, floor, "cabinet", (hz + 0.1, hx), gap=0.6)
+    if p is None:
         return
-    c, yaw = spot
-    p = Piece(b, "cabinet", c, yaw)
     colour = _colour(rng, [(0.6, 0.6, 0.62), WOOD[1]])
     p.box("body", (0, 0, hy), (hz, hx, hy), colour)
     p.box("drawer", (hz + 0.12, 0, 0.1), (0.12, hx - 0.05, 0.1), jitter(rng, colour, 0.1))

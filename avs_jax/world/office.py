@@ -27,6 +27,7 @@ from avs_jax.world.building import (
     jitter,
     outer_walls,
     partition_segments,
+    place_piece,
     wall,
 )
 from avs_jax.world.layout import (
@@ -95,11 +96,9 @@ def _down(rng, colour, amount: float = 0.08):
 
 def desk_unit(b: LayoutBuilder, rng, floor: Floor, supports: list[Support]) -> bool:
     hx, hy, h = rng.uniform(0.6, 0.8), rng.uniform(0.35, 0.42), 0.74
-    spot = floor.place(rng, (hx, hy + 0.55))
-    if spot is None:
+    p = place_piece(b, rng, floor, "desk", (hx, hy + 0.55))
+    if p is None:
         return False
-    c, yaw = spot
-    p = Piece(b, "desk", c, yaw)
     top = _down(rng, TOP_COLOURS[rng.integers(len(TOP_COLOURS))])
     dy = 0.275  # the desk sits at the back of the footprint, the chair in front
     p.box("top", (0, dy, h - 0.015), (hx, hy, 0.015), top)
@@ -247,11 +246,11 @@ def bookcase(b, rng, floor: Floor, supports: list[Support], low: bool = False) -
     levels = 3 if low else int(rng.integers(4, 6))
     spacing = 0.38
     height = 0.08 + levels * spacing
-    spot = floor.place(rng, (hx, hy), against_wall=True, gap=PASSAGE)
-    if spot is None:
+    p = place_piece(
+        b, rng, floor, "bookcase" if not low else "shelf", (hx, hy), against_wall=True, gap=PASSAGE
+    )
+    if p is None:
         return False
-    c, yaw = spot
-    p = Piece(b, "bookcase" if not low else "shelf", c, yaw)
     wood = _down(rng, WOOD[rng.integers(len(WOOD))] if rng.random() < 0.7 else (0.9, 0.9, 0.88))
     t = 0.018
     for sx in (-1, 1):
@@ -312,11 +311,9 @@ def storage_bin(b, rng, s: Support) -> None:
 
 def cabinet(b, rng, floor: Floor, supports: list[Support]) -> bool:
     hx, hy, h = rng.uniform(0.3, 0.45), rng.uniform(0.22, 0.3), rng.uniform(0.75, 1.1)
-    spot = floor.place(rng, (hx, hy), against_wall=True)
-    if spot is None:
+    p = place_piece(b, rng, floor, "cabinet", (hx, hy), against_wall=True)
+    if p is None:
         return False
-    c, yaw = spot
-    p = Piece(b, "cabinet", c, yaw)
     colour = _down(rng, [(0.6, 0.6, 0.62), WOOD[1], (0.85, 0.85, 0.82)][rng.integers(3)])
     p.box("body", (0, 0, h / 2), (hx, hy, h / 2), colour)
     drawers = int(rng.integers(2, 4))
@@ -340,11 +337,9 @@ def cabinet(b, rng, floor: Floor, supports: list[Support]) -> bool:
 
 
 def plant(b, rng, floor: Floor) -> bool:
-    spot = floor.place(rng, (0.25, 0.25), gap=0.6)
-    if spot is None:
+    p = place_piece(b, rng, floor, "plant", (0.25, 0.25), gap=0.6)
+    if p is None:
         return False
-    c, yaw = spot
-    p = Piece(b, "plant", c, yaw)
     pot = _down(rng, [(0.7, 0.35, 0.2), (0.5, 0.5, 0.52), (0.9, 0.9, 0.88)][rng.integers(3)])
     p.add("pot", "box" if rng.random() < 0.5 else "ellipsoid", (0, 0, 0.2), (0.18, 0.18, 0.2), pot)
     p.add("soil", "ellipsoid", (0, 0, 0.38), (0.15, 0.15, 0.03), (0.25, 0.17, 0.1))
@@ -366,11 +361,9 @@ def plant(b, rng, floor: Floor) -> bool:
 
 
 def floor_lamp(b, rng, floor: Floor) -> bool:
-    spot = floor.place(rng, (0.2, 0.2), gap=0.6)
-    if spot is None:
+    p = place_piece(b, rng, floor, "lamp", (0.2, 0.2), gap=0.6)
+    if p is None:
         return False
-    c, yaw = spot
-    p = Piece(b, "lamp", c, yaw)
     colour = _down(rng, [DARK, (0.85, 0.85, 0.8), (0.7, 0.55, 0.2)][rng.integers(3)])
     p.add("base", "ellipsoid", (0, 0, 0.025), (0.18, 0.18, 0.025), colour)
     p.add("pole", "capsule", (0, 0, 0.8), (0.015, 0.75), colour)
@@ -380,11 +373,9 @@ def floor_lamp(b, rng, floor: Floor) -> bool:
 
 
 def cardboard_stack(b, rng, floor: Floor, supports: list[Support]) -> bool:
-    spot = floor.place(rng, (0.35, 0.3), gap=0.6)
-    if spot is None:
+    p = place_piece(b, rng, floor, "boxes", (0.35, 0.3), gap=0.6)
+    if p is None:
         return False
-    c, yaw = spot
-    p = Piece(b, "boxes", c, yaw)
     z = 0.0
     for _k in range(int(rng.integers(1, 4))):
         half = np.array([rng.uniform(0.2, 0.33), rng.uniform(0.18, 0.28), rng.uniform(0.12, 0.25)])
@@ -411,11 +402,9 @@ def cardboard_stack(b, rng, floor: Floor, supports: list[Support]) -> bool:
 
 
 def bin_or_vase(b, rng, floor: Floor) -> bool:
-    spot = floor.place(rng, (0.18, 0.18), gap=0.6)
-    if spot is None:
+    p = place_piece(b, rng, floor, "bin", (0.18, 0.18), gap=0.6)
+    if p is None:
         return False
-    c, yaw = spot
-    p = Piece(b, "bin", c, yaw)
     if rng.random() < 0.6:
         p.box("body", (0, 0, 0.2), (0.16, 0.16, 0.2), _down(rng, BLUE))
         p.box("rim", (0, 0, 0.41), (0.17, 0.17, 0.012), _down(rng, (0.1, 0.18, 0.6)))
@@ -428,11 +417,9 @@ def bin_or_vase(b, rng, floor: Floor) -> bool:
 
 def table(b, rng, floor: Floor, supports: list[Support], chairs: int) -> bool:
     hx, hy, h = rng.uniform(0.9, 1.4), rng.uniform(0.5, 0.7), 0.74
-    spot = floor.place(rng, (hx + 0.5, hy + 0.5))
-    if spot is None:
+    p = place_piece(b, rng, floor, "table", (hx + 0.5, hy + 0.5))
+    if p is None:
         return False
-    c, yaw = spot
-    p = Piece(b, "table", c, yaw)
     top = _down(rng, TOP_COLOURS[rng.integers(len(TOP_COLOURS))])
     p.box("top", (0, 0, h - 0.02), (hx, hy, 0.02), top)
     for sx in (-1, 1):
@@ -463,16 +450,14 @@ def table(b, rng, floor: Floor, supports: list[Support], chairs: int) -> bool:
 
 
 def sofa_set(b, rng, floor: Floor, supports: list[Support]) -> bool:
-    spot = floor.place(rng, (1.8, 1.6))
-    if spot is None:
+    p = place_piece(b, rng, floor, "sofas", (1.8, 1.6))
+    if p is None:
         return False
-    c, yaw = spot
-    p = Piece(b, "sofas", c, yaw)
     green = _down(rng, SOFA_GREEN)
     for k, (x, y, turn) in enumerate(
         ((0, -1.1, 0.0), (-1.35, 0.2, -np.pi / 2), (1.35, 0.2, np.pi / 2))
     ):
-        s = Piece(b, "sofa", p.world((x, y, 0))[:2], yaw + turn)
+        s = Piece(b, "sofa", p.world((x, y, 0))[:2], p.yaw + turn)
         w = 0.9 if k == 0 else 0.7
         s.box("base", (0, 0, 0.22), (w, 0.4, 0.2), green)
         s.box("back", (0, -0.32, 0.6), (w, 0.09, 0.2), _down(rng, green))
@@ -486,7 +471,7 @@ def sofa_set(b, rng, floor: Floor, supports: list[Support]) -> bool:
                 _down(rng, green, 0.1),
             )
         s.proxy((0, 0), (w + 0.16, 0.42), 0.8)
-    t = Piece(b, "coffee table", p.world((0, 0.1, 0))[:2], yaw)
+    t = Piece(b, "coffee table", p.world((0, 0.1, 0))[:2], p.yaw)
     wood = _down(rng, WOOD[rng.integers(len(WOOD))])
     t.box("top", (0, 0, 0.43), (0.55, 0.35, 0.025), wood)
     for sx in (-1, 1):
