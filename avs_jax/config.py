@@ -119,7 +119,7 @@ class PlannerConfig:
     seed_turns: int = _f(8, ge=1, le=360)
     seed_steps: int = _f(1, ge=1, le=100)
     iterations: int = _f(100, ge=1, le=100000)
-    optimizer: str = _f("adam", choices=("adam", "sgd"))
+    optimizer: str = _f("adam", choices=("adam", "sgd", "lbfgs"))
     learning_rate: float = _f(0.05, gt=0.0)
     heuristic_lambda: float = _f(0.9, ge=0.0, le=1.0)
     heuristic_speed_mps: float = _f(0.7, gt=0.0)
