@@ -34,9 +34,9 @@ from avs_jax.attention.templates import target_histogram
 from avs_jax.config import Config, ConfigError, dump_toml, params_of, static_of
 from avs_jax.search import RECORD_FIELDS, Search, records, run_batch
 from avs_jax.world.batch import WorldBatch, make_batch
-from avs_jax.world.families import check_trials, family_of, scene_file
+from avs_jax.world.families import check_trials, family_of, family_template
 from avs_jax.world.layout import Layout
-from avs_jax.world.scene import SceneTemplate, build_template
+from avs_jax.world.scene import SceneTemplate
 
 ID_FIELDS = ("trial_id", "method", "layout", "target", "start", "seed")
 CSV_FIELDS = ID_FIELDS + RECORD_FIELDS
@@ -97,14 +97,7 @@ class Runner:
         self.params = params_of(config)
         self.family = family_of(config)
         check_trials(config)
-        rc = config.robot
-        self.template: SceneTemplate = build_template(
-            scene_file(config),
-            config.scene.robot_file,
-            self.family.inventory(config),
-            rc.timestep_s,
-            rc.radius_m,
-        )
+        self.template: SceneTemplate = family_template(config)
         self._layouts: dict[tuple[int, int, int], Layout] = {}
         self._searches: dict[str, Search] = {}
         self._aim: HostAim | None = None

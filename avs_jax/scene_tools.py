@@ -42,9 +42,9 @@ from avs_jax.sensing.opengl import GLCamera, GLUnavailableError
 from avs_jax.viz import draw_layout
 from avs_jax.world.batch import make_batch, world_mj_model, world_model
 from avs_jax.world.disaster import START_POSES
-from avs_jax.world.families import FAMILIES, Family, family_of, scene_file
+from avs_jax.world.families import FAMILIES, Family, family_of, family_template
 from avs_jax.world.layout import Layout, colliding_boxes, free_pose, rng_of
-from avs_jax.world.scene import SceneTemplate, build_template
+from avs_jax.world.scene import SceneTemplate
 
 PROG = "avs-jax scene"
 CHUNK_VIEWS = 8
@@ -166,16 +166,7 @@ class Scene:
 def make_scene(config: Config) -> Scene:
     """Build the family's template (MuJoCo compile; no JAX compile yet)."""
 
-    family = family_of(config)
-    rc = config.robot
-    template = build_template(
-        scene_file(config),
-        config.scene.robot_file,
-        family.inventory(config),
-        rc.timestep_s,
-        rc.radius_m,
-    )
-    return Scene(config, family, template, static_of(config))
+    return Scene(config, family_of(config), family_template(config), static_of(config))
 
 
 def view_shooter(scene: Scene):

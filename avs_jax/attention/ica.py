@@ -154,21 +154,14 @@ def render_training_images(
         (count, camera.height, camera.width, 3) uint8 RGB.
     """
     from avs_jax.world.batch import make_batch, world_model
-    from avs_jax.world.families import family_of, scene_file
+    from avs_jax.world.families import family_of, family_template
     from avs_jax.world.layout import colliding_boxes, free_pose
-    from avs_jax.world.scene import build_template
 
     count = _check_int("count", count, 1)
     seed = _check_int("seed", seed, 0)
     layouts = _check_int("layouts", layouts, 1, MAX_LAYOUTS)
     rc, family = config.robot, family_of(config)
-    template = build_template(
-        scene_file(config),
-        config.scene.robot_file,
-        family.inventory(config),
-        rc.timestep_s,
-        rc.radius_m,
-    )
+    template = family_template(config)
     per_layout = [n for n in _split(count, layouts) if n > 0]
     indices = training_layout_indices(seed, len(per_layout))
     drawn = [family.world(config, i, 0, 0) for i in indices]

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from avs_jax.config import Config, ConfigError
 from avs_jax.world import disaster, office, room
 from avs_jax.world.layout import Inventory, Layout
+from avs_jax.world.scene import SceneTemplate, build_template
 
 
 @dataclass(frozen=True)
@@ -124,3 +125,15 @@ def check_trials(config: Config) -> None:
             f"trials.targets = {config.trials.targets}: the {fam.name} family has "
             f"{fam.max_targets} targets (allowed: 1 to {fam.max_targets})"
         )
+
+
+def family_template(config: Config) -> SceneTemplate:
+    """The config's family template: its scene file, its inventory's slots and the robot."""
+    rc = config.robot
+    return build_template(
+        scene_file(config),
+        config.scene.robot_file,
+        family_of(config).inventory(config),
+        rc.timestep_s,
+        rc.radius_m,
+    )
