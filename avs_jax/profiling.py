@@ -39,7 +39,8 @@ from avs_jax import belief as bel
 from avs_jax.attention.saliency import mode_of, needs_aim, saliency_map
 from avs_jax.config import METHODS, Config, ConfigError, load_config
 from avs_jax.planner import PlanProblem, plan_optax
-from avs_jax.sensing.camera import Observation, render
+from avs_jax.sensing.camera import Observation
+from avs_jax.sensing.culling import renderer
 from avs_jax.sensing.detection import detect
 from avs_jax.world.batch import BATCHED_FIELDS
 from avs_jax.world.physics import execute_action, pose_of
@@ -159,7 +160,7 @@ def make_stages(search, batch, params) -> StepStages:
 
     def render_one(model, data):
         with jax.named_scope("render"):
-            return render(model, data, pose_of(data), s, tpl.floor_id, tpl.robot_body)
+            return renderer(s)(model, data, pose_of(data), s, tpl.floor_id, tpl.robot_body)
 
     def detect_one(key, data, geom, found, info):
         with jax.named_scope("detection"):

@@ -23,8 +23,8 @@ from avs_jax import belief as bel
 from avs_jax.attention.saliency import needs_aim, saliency_map
 from avs_jax.config import Params, Static
 from avs_jax.planner import PlanProblem, plan_optax
-from avs_jax.sensing.camera import Observation, render
-from avs_jax.sensing.culling import render_culled
+from avs_jax.sensing.camera import Observation
+from avs_jax.sensing.culling import renderer
 from avs_jax.sensing.detection import detect
 from avs_jax.sharding import per_device, worlds_mesh
 from avs_jax.world.batch import BATCHED_FIELDS, WorldBatch, WorldInfo
@@ -164,8 +164,9 @@ class Search:
         s = self.static
         key, k_detect = jax.random.split(state.key)
         pose = pose_of(state.data)
-        shoot = render_culled if s.camera_culling else render
-        obs = shoot(model, state.data, pose, s, self.template.floor_id, self.template.robot_body)
+        obs = renderer(s)(
+            model, state.data, pose, s, self.template.floor_id, self.template.robot_body
+        )
         detected, pixels = detect(
             k_detect,
             pose,

@@ -30,7 +30,13 @@ from mujoco import mjx
 from mujoco.mjx._src.ray import ray_geom
 
 from avs_jax.config import Static
-from avs_jax.sensing.camera import Observation, camera_frame, pixel_directions, shade
+from avs_jax.sensing.camera import (
+    Observation,
+    camera_frame,
+    pixel_directions,
+    render,
+    shade,
+)
 
 CULL_TYPES = (mjx.GeomType.SPHERE, mjx.GeomType.CAPSULE, mjx.GeomType.ELLIPSOID, mjx.GeomType.BOX)
 """Culled primitive types, in the order mjx.ray concatenates them (planes come first)."""
@@ -316,6 +322,12 @@ def render_culled(
     Equal to it while :attr:`CullStats.overflow` is 0 (see :func:`render_culled_stats`).
     """
     return render_culled_stats(model, data, pose, static, floor_id, robot_body)[0]
+
+
+def renderer(static: Static):
+    """The camera ``static`` asks for: :func:`render_culled` if ``camera_culling`` is set,
+    else the plain :func:`avs_jax.sensing.camera.render` (same signature)."""
+    return render_culled if static.camera_culling else render
 
 
 def candidate_counts(
