@@ -1,7 +1,8 @@
 """Batch experiments: the trial grid, chunked and resumable runs, per-trial records.
 
 A run expands ``layouts x targets x starts x methods x seeds`` into trials, groups them
-by method into chunks of ``trials.chunk_size`` worlds, and runs each chunk as one batch.
+by method into chunks of ``trials.chunk_size`` worlds, and runs each chunk as one batch,
+taking the methods' chunks in turn (:func:`run_order`).
 Every finished chunk is written atomically to ``OUT/chunks/`` and ``OUT/trials.csv`` is
 rebuilt from all finished chunks, so a killed run loses at most the chunk in flight;
 ``resume=True`` skips the chunks already on disk. A trial's PRNG key depends only on the
@@ -55,14 +56,16 @@ class Trial:
 
 
 def trial_grid(config: Config) -> list[Trial]:
-    """All trials, method-major (so chunks hold one method), ids numbered in that order."""
+    """All trials, ids numbered in order: method-major (so chunks hold one method), then
+    seed, layout, target, start (so a chunk of ``layouts x targets x starts`` trials holds
+    every configuration once)."""
     t = config.trials
     trials = []
     for method in t.methods:
-        for layout in range(t.layouts):
-            for target in range(t.targets):
-                for start in range(t.starts):
-                    for seed in range(t.seeds):
+        for seed in range(t.seeds):
+            for layout in range(t.layouts):
+                for target in range(t.targets):
+                    for start in range(t.starts):
                         trials.append(Trial(len(trials), method, layout, target, start, seed))
     return trials
 
@@ -76,6 +79,19 @@ def trial_key(run_seed: int, trial: Trial) -> jax.Array:
     for value in (trial.layout, trial.target, trial.start, trial.seed):
         key = jax.random.fold_in(key, value)
     return key
+
+
+def run_order(chunks: list[list[Trial]]) -> list[int]:
+    """Chunk indices in the order a run takes them: the first chunk of every method, then
+    the second of every method, and so on. A run stopped early then holds about as many
+    trials of each method, on the same configurations and seeds (so they stay paired)."""
+    taken: dict[str, int] = {}
+    keyed = []
+    for i, chunk in enumerate(chunks):
+        rank = taken.get(chunk[0].method, 0)
+        taken[chunk[0].method] = rank + 1
+        keyed.append((rank, i))
+    return [i for _, i in sorted(keyed)]
 
 
 def chunk_trials(trials: list[Trial], size: int) -> list[list[Trial]]:
@@ -291,7 +307,8 @@ def run_experiment(
     mine = sharding.process_chunks(len(chunks), k, n)
     finished = collect(out, len(chunks))
     rows = {r["trial_id"]: r for r in finished}
-    todo = [i for i in mine if not _chunk_path(out, i).exists()]
+    mine = set(mine)
+    todo = [i for i in run_order(chunks) if i in mine and not _chunk_path(out, i).exists()]
     total = sum(len(chunks[i]) for i in mine)
     started = time.perf_counter()
     ran_trials = 0

@@ -31,8 +31,12 @@ def test_killed_run_resumes_with_every_trial_exactly_once(tmp_path, monkeypatch,
     with pytest.raises(KeyboardInterrupt):
         run_experiment(config, tmp_path, progress=False)
     partial = read_csv(tmp_path / "trials.csv")
-    first_two = experiments.chunk_trials(experiments.trial_grid(config), 10)[:2]
-    assert len(partial) == sum(len(c) for c in first_two) == 16
+    chunks = experiments.chunk_trials(experiments.trial_grid(config), 10)
+    first_two = [chunks[i] for i in experiments.run_order(chunks)[:2]]
+    assert [c[0].method for c in first_two] == ["NOSAL", "PRIOR"]  # methods take turns
+    assert len(partial) == sum(len(c) for c in first_two) == 20
+    paired = {(r["layout"], r["target"], r["start"], r["seed"]) for r in partial}
+    assert len(paired) == 10  # both methods ran the same configurations and seeds
     (tmp_path / "chunks" / ".chunk_00002.csv.tmp123").write_text("torn write")
 
     with pytest.raises(ConfigError, match="already holds a run; pass --resume"):
@@ -45,7 +49,8 @@ def test_killed_run_resumes_with_every_trial_exactly_once(tmp_path, monkeypatch,
     assert len(rows) == expected_trials(config) == 32
     assert sorted(ids) == list(range(32)) and len(set(ids)) == 32
     assert read_csv(tmp_path / "trials.csv") == rows
-    assert rows[: len(partial)] == partial
+    by_id = {r["trial_id"]: r for r in rows}
+    assert [by_id[r["trial_id"]] for r in partial] == partial
     assert (tmp_path / "config.toml").read_text().startswith("[grid]")
 
 
