@@ -74,8 +74,9 @@ def test_batch_equals_single_runs_and_same_seed_same_records(runner, tiny_config
 
 def test_one_world_compiled_alone_starts_exactly_like_in_a_batch(runner, tiny_config):
     """A batch of one (its own compile) gives the same first observation, and the same belief
-    up to float32 rounding (XLA may fuse differently for another batch shape; such last-bit
-    differences can grow over a search, which is why every run pads to the chunk size)."""
+    and hit points up to float32 rounding at each array's scale (XLA may fuse differently for
+    another batch shape; such last-bit differences can grow over a search, which is why every
+    run pads to the chunk size)."""
     trials = chunk_trials(trial_grid(tiny_config), tiny_config.trials.chunk_size)[0]
     keys = jnp.stack([trial_key(0, t) for t in trials])
     many = SearchEnv(runner.search, runner.batch(trials), runner.params).reset(keys)
@@ -84,7 +85,8 @@ def test_one_world_compiled_alone_starts_exactly_like_in_a_batch(runner, tiny_co
         if jnp.issubdtype(a.dtype, jax.dtypes.prng_key):
             a, b = jax.random.key_data(a), jax.random.key_data(b)
         if jnp.issubdtype(a.dtype, jnp.floating):
-            np.testing.assert_allclose(np.asarray(a), np.asarray(b), rtol=1e-6, atol=1e-9)
+            scale = max(1.0, float(np.max(np.abs(np.asarray(b)), initial=0.0)))
+            np.testing.assert_allclose(np.asarray(a), np.asarray(b), rtol=1e-6, atol=1e-6 * scale)
         else:
             np.testing.assert_array_equal(np.asarray(a), np.asarray(b))
 
