@@ -49,6 +49,12 @@ def test_experiment_configs_are_the_papers():
     assert two.scene.family == "disaster" and two.trials.starts == 7
     assert two.trials.methods == ("NOSAL", "BU", "TD", "BU+TD", "BU+BU*TD")
     assert (two.planner.horizon, two.planner.execute) == (3, 2)
+    for full, cpu in ((one, "exp1_office_cpu.toml"), (two, "exp2_disaster_cpu.toml")):
+        small = load_config(cpu)  # same grid and methods, a smaller camera and planner
+        assert small.scene == full.scene and small.belief == full.belief
+        assert small.trials.methods == full.trials.methods
+        assert expected_trials(small) == expected_trials(full)
+        assert (small.camera.width, small.trials.max_actions) == (64, 100)
 
 
 @pytest.mark.parametrize("name", sorted(MINIATURES))
