@@ -14,6 +14,8 @@ import scipy.io
 from avs_jax.attention.aim import (
     AimPool,
     aim_saliency,
+    filter_responses,
+    filter_responses_fft,
     load_basis,
     save_basis,
     threshold_percentile,
@@ -119,6 +121,26 @@ def test_matches_float64_reference(scaling: str, bins: int) -> None:
     got = aim_saliency(image, basis, bins=bins, scaling=scaling)
     assert got.shape == (13, 16) and got.dtype == np.float32
     np.testing.assert_allclose(got, expected, rtol=1e-6, atol=0)
+
+
+@pytest.mark.parametrize("shape", [(13, 16), (13, 17), (37, 53), (48, 64)])
+def test_fft_correlation_equals_direct(shape: tuple[int, int]) -> None:
+    """The FFT path (used by AIM) equals the per-filter loop and cv2.filter2D, odd and
+    padded DFT sizes included."""
+    rng = np.random.default_rng(5)
+    image = rng.random((*shape, 3))
+    basis = rng.standard_normal((4, 5, 5, 3))
+    got = filter_responses_fft(image, basis)
+    h, w = shape[0] - 4, shape[1] - 4
+    direct = np.array(
+        [
+            [[np.sum(image[y : y + 5, x : x + 5] * basis[f]) for x in range(w)] for y in range(h)]
+            for f in range(4)
+        ]
+    )
+    assert got.shape == (4, h, w) and got.dtype == np.float64
+    np.testing.assert_allclose(got, direct, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(filter_responses(image, basis), direct, rtol=0, atol=1e-12)
 
 
 def test_uint8_is_scaled_by_1_over_255() -> None:
