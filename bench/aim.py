@@ -1,5 +1,6 @@
-"""Attention speed: AIM maps per second on the host (1 worker vs all cores) for the robot's
-image size, and the backprojection's rate on the default device.
+"""Attention speed: AIM maps per second on the host (1 worker vs all cores; FFT vs direct
+cv2.filter2D correlation, side by side) for the robot's image size, and the backprojection's
+rate on the default device.
 
     python bench/aim.py [--width 160 --height 120] [--images 32]
 """
@@ -7,6 +8,7 @@ image size, and the backprojection's rate on the default device.
 from __future__ import annotations
 
 import argparse
+import itertools
 import os
 import sys
 import time
@@ -20,7 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from common import append_rows, device_name, median_seconds, print_table  # noqa: E402
 
-from avs_jax.attention.aim import AimPool, load_basis  # noqa: E402
+from avs_jax.attention.aim import CORRELATIONS, AimPool, load_basis  # noqa: E402
 from avs_jax.attention.backprojection import backproject, template_histogram  # noqa: E402
 from avs_jax.attention.saliency import BUILTIN_BASIS  # noqa: E402
 
@@ -39,8 +41,8 @@ def main() -> None:
     size = f"{args.width}x{args.height}"
     host = f"{os.cpu_count()} host cores"
     rows = []
-    for workers in sorted({1, os.cpu_count() or 1}):
-        with AimPool(basis, workers=workers) as pool:
+    for correlation, workers in itertools.product(CORRELATIONS, sorted({1, os.cpu_count() or 1})):
+        with AimPool(basis, workers=workers, correlation=correlation) as pool:
             pool(images[:2])
             times = []
             for _ in range(args.repeats):
@@ -57,7 +59,7 @@ def main() -> None:
                 median=args.images / t,
                 unit="1/s",
                 repeats=args.repeats,
-                note=f"{size}, workers={workers}, 25 filters 21x21x3",
+                note=f"{size}, workers={workers}, {correlation} correlation, 25 filters 21x21x3",
             )
         )
     hist = template_histogram(np.full((4, 4, 3), [220, 20, 15], np.uint8))

@@ -141,6 +141,10 @@ def test_fft_correlation_equals_direct(shape: tuple[int, int]) -> None:
     assert got.shape == (4, h, w) and got.dtype == np.float64
     np.testing.assert_allclose(got, direct, rtol=0, atol=1e-12)
     np.testing.assert_allclose(filter_responses(image, basis), direct, rtol=0, atol=1e-12)
+    maps = [aim_saliency(image, basis, bins=7, correlation=c) for c in ("fft", "direct")]
+    np.testing.assert_allclose(maps[0], maps[1], rtol=1e-6)
+    with pytest.raises(ValueError, match="correlation: 'dft'; allowed: 'fft', 'direct'"):
+        aim_saliency(image, basis, correlation="dft")
 
 
 def test_uint8_is_scaled_by_1_over_255() -> None:

@@ -46,6 +46,9 @@ EPS = 1e-6
 SCALINGS = ("per_filter", "global")
 """Allowed ``scaling`` values of :func:`aim_saliency`."""
 
+CORRELATIONS = ("fft", "direct")
+"""Allowed ``correlation`` values: :func:`filter_responses_fft` or :func:`filter_responses`."""
+
 BASIS_MAT_VARIABLE = "B"
 BASIS_NPZ_KEY = "basis"
 
@@ -212,11 +215,14 @@ def as_float_image(image: np.ndarray, name: str = "image_rgb") -> np.ndarray:
     return image
 
 
-def _check_options(bins: int, scaling: str) -> None:
+def _check_options(bins: int, scaling: str, correlation: str = "fft") -> None:
     if isinstance(bins, bool) or not isinstance(bins, (int, np.integer)) or bins < 2:
         raise ValueError(f"bins: {bins!r}; expected an integer >= 2 (reference: 1000)")
     if scaling not in SCALINGS:
         raise ValueError(f"scaling: {scaling!r}; allowed: {', '.join(map(repr, SCALINGS))}")
+    if correlation not in CORRELATIONS:
+        allowed = ", ".join(map(repr, CORRELATIONS))
+        raise ValueError(f"correlation: {correlation!r}; allowed: {allowed}")
 
 
 def _check_fits(image_shape: tuple[int, ...], p: int, name: str) -> None:
@@ -380,10 +386,13 @@ def pad_to_image(info: np.ndarray, p: int, height: int, width: int) -> np.ndarra
     return out
 
 
-def _saliency(image: np.ndarray, basis: np.ndarray, bins: int, scaling: str) -> np.ndarray:
+def _saliency(
+    image: np.ndarray, basis: np.ndarray, bins: int, scaling: str, correlation: str = "fft"
+) -> np.ndarray:
     """AIM on a validated float64 image (H, W, 3) and float64 basis; (H, W) float32."""
     p = basis.shape[1]
-    responses = scale_responses(filter_responses_fft(image, basis), scaling)
+    correlate = filter_responses_fft if correlation == "fft" else filter_responses
+    responses = scale_responses(correlate(image, basis), scaling)
     info = self_information(responses, bins)
     return pad_to_image(info, p, image.shape[0], image.shape[1]).astype(np.float32)
 
@@ -393,6 +402,7 @@ def aim_saliency(
     basis: np.ndarray,
     bins: int = 1000,
     scaling: str = "per_filter",
+    correlation: str = "fft",
 ) -> np.ndarray:
     """AIM self-information saliency of one RGB image.
 
@@ -402,6 +412,8 @@ def aim_saliency(
         bins: histogram bins per filter (reference: 1000).
         scaling: ``"per_filter"`` (reference: each response scaled by its own min/max) or
             ``"global"`` (all responses scaled by one common min/max).
+        correlation: ``"fft"`` (default) or ``"direct"`` (``cv2.filter2D`` per filter and
+            channel, the slower reference); equal up to float64 rounding.
 
     Returns:
         (H, W) float32 saliency (self-information, nats); the border not covered by the valid
@@ -411,11 +423,11 @@ def aim_saliency(
         ValueError: bad image (shape, dtype, NaN, range, smaller than the filters), bad basis,
             bins or scaling; the message names the argument, the value seen and what is allowed.
     """
-    _check_options(bins, scaling)
+    _check_options(bins, scaling, correlation)
     basis64 = _check_basis(np.asarray(basis), "basis").astype(np.float64)
     image = as_float_image(image_rgb, "image_rgb")
     _check_fits(image.shape, basis64.shape[1], "image_rgb")
-    return _saliency(image, basis64, int(bins), scaling)
+    return _saliency(image, basis64, int(bins), scaling, correlation)
 
 
 def threshold_percentile(saliency: np.ndarray, q: float = 0.95) -> np.ndarray:
@@ -449,12 +461,13 @@ def threshold_percentile(saliency: np.ndarray, q: float = 0.95) -> np.ndarray:
 class AimPool:
     """AIM over batches of images on a thread pool.
 
-    ``cv2.filter2D`` and numpy's large array operations release the GIL, so threads run in
-    parallel. OpenCV has its own process-wide thread pool; with several workers each calling it,
-    that oversubscribes the cores, so during each call this class sets ``cv2.setNumThreads`` to
-    ``cv2_threads`` (default: 1 when ``workers > 1``, else OpenCV's setting is left alone) and
-    restores the previous value afterwards. That setting is process-wide: do not run OpenCV
-    elsewhere concurrently with a call if its thread count matters there.
+    numpy's FFTs and large array operations (and ``cv2.filter2D``) release the GIL, so threads
+    run in parallel. OpenCV has its own process-wide thread pool; with several workers each
+    calling it, that oversubscribes the cores, so during each call this class sets
+    ``cv2.setNumThreads`` to ``cv2_threads`` (default: 1 when ``workers > 1``, else OpenCV's
+    setting is left alone) and restores the previous value afterwards. That setting is
+    process-wide: do not run OpenCV elsewhere concurrently with a call if its thread count
+    matters there.
 
     Results equal per-image :func:`aim_saliency` calls exactly (same code, same float64 order).
 
@@ -469,14 +482,15 @@ class AimPool:
         bins: int = 1000,
         scaling: str = "per_filter",
         cv2_threads: int | None = None,
+        correlation: str = "fft",
     ) -> None:
         """Args:
         basis: (n_filters, p, p, 3) filters.
         workers: threads; default min(4, os.cpu_count()).
-        bins, scaling: as in :func:`aim_saliency`.
+        bins, scaling, correlation: as in :func:`aim_saliency`.
         cv2_threads: OpenCV threads during a call (see the class docstring); None = default.
         """
-        _check_options(bins, scaling)
+        _check_options(bins, scaling, correlation)
         if workers is None:
             workers = min(4, os.cpu_count() or 1)
         if isinstance(workers, bool) or not isinstance(workers, (int, np.integer)) or workers < 1:
@@ -489,6 +503,7 @@ class AimPool:
         self.workers = int(workers)
         self.bins = int(bins)
         self.scaling = scaling
+        self.correlation = correlation
         self.cv2_threads = cv2_threads
         self._executor = ThreadPoolExecutor(max_workers=self.workers, thread_name_prefix="aim")
 
@@ -496,7 +511,7 @@ class AimPool:
         name = f"images[{index}]"
         image = as_float_image(image, name)
         _check_fits(image.shape, self.basis.shape[1], name)
-        return _saliency(image, self.basis, self.bins, self.scaling)
+        return _saliency(image, self.basis, self.bins, self.scaling, self.correlation)
 
     def __call__(self, images: np.ndarray | Iterable[np.ndarray]) -> np.ndarray:
         """AIM of every image.
