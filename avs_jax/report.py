@@ -13,7 +13,7 @@ For a finished (or partly finished) run folder this computes, in float64:
   paired difference in actions, the Wilcoxon signed-rank p-value (normal approximation with
   the tie correction, zero differences dropped) and a sign-flip permutation p-value (exact
   for few pairs, seeded Monte Carlo otherwise);
-- found %, truncated and error counts.
+- found % (every target found), mean targets found, truncated and error counts.
 
 It writes ``DIR/report.md`` (also printed), ``DIR/report.csv``, ``DIR/report.json`` and,
 unless ``--no-figures``, ``DIR/figures/*.png`` (:mod:`avs_jax.figures`, needs matplotlib).
@@ -341,6 +341,9 @@ def method_block(
         "expected": expected,
         "missing": max(0, expected - len(rows)),
         "found_pct": 100.0 * float(np.mean([r["found"] for r in rows])) if rows else math.nan,
+        "targets_found_mean": (
+            float(np.mean([int(r["targets_found"]) for r in rows])) if rows else math.nan
+        ),
         "truncated": int(sum(bool(r["truncated"]) for r in rows)),
         "errors": int(sum(int(r["error"]) != 0 for r in rows)),
     }
@@ -447,13 +450,13 @@ def _scope_markdown(scope: dict) -> list[str]:
         )
     lines += [
         "",
-        "| Method | trials | missing | found % | truncated | errors |",
-        "| --- | --- | --- | --- | --- | --- |",
+        "| Method | trials | missing | found % | targets found (mean) | truncated | errors |",
+        "| --- | --- | --- | --- | --- | --- | --- |",
     ]
     for m, b in scope["methods"].items():
         lines.append(
             f"| {m} | {b['trials']} | {b['missing']} | {_num(b['found_pct'], 1)} "
-            f"| {b['truncated']} | {b['errors']} |"
+            f"| {_num(b['targets_found_mean'], 2)} | {b['truncated']} | {b['errors']} |"
         )
     tested = {m: b["vs_baseline"] for m, b in scope["methods"].items() if b["vs_baseline"]}
     if tested:
@@ -521,6 +524,7 @@ CSV_COLUMNS = (
     "expected",
     "missing",
     "found_pct",
+    "targets_found_mean",
     "truncated",
     "errors",
     *(
@@ -545,6 +549,7 @@ def csv_rows(report: dict) -> list[dict]:
         for m, b in scope["methods"].items():
             row = {"scope": scope["scope"], "method": m}
             row.update({k: b[k] for k in ("trials", "expected", "missing", "found_pct")})
+            row["targets_found_mean"] = b["targets_found_mean"]
             row.update({k: b[k] for k in ("truncated", "errors")})
             for q in ("actions", "time"):
                 row.update({f"{q}_mean": b[q]["mean"], f"{q}_std": b[q]["std"]})

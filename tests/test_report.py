@@ -146,6 +146,9 @@ def check_against_csv(rep: dict, trials_csv: Path, target_names: dict) -> None:
             assert block["found_pct"] == pytest.approx(
                 100.0 * np.mean([r["found"] == "True" for r in sel]), rel=1e-12
             )
+            assert block["targets_found_mean"] == pytest.approx(
+                np.mean([int(r["targets_found"]) for r in sel]), rel=1e-12
+            )
             assert block["truncated"] == sum(r["truncated"] == "True" for r in sel)
             assert block["errors"] == sum(int(r["error"]) != 0 for r in sel)
             if method == "NOSAL":
