@@ -85,7 +85,8 @@ def test_one_world_compiled_alone_starts_exactly_like_in_a_batch(runner, tiny_co
         if jnp.issubdtype(a.dtype, jax.dtypes.prng_key):
             a, b = jax.random.key_data(a), jax.random.key_data(b)
         if jnp.issubdtype(a.dtype, jnp.floating):
-            scale = max(1.0, float(np.max(np.abs(np.asarray(b)), initial=0.0)))
+            finite = np.abs(np.asarray(b)[np.isfinite(b)])  # misses have range inf
+            scale = max(1.0, float(np.max(finite, initial=0.0)))
             np.testing.assert_allclose(np.asarray(a), np.asarray(b), rtol=1e-6, atol=1e-6 * scale)
         else:
             np.testing.assert_array_equal(np.asarray(a), np.asarray(b))
