@@ -304,10 +304,9 @@ def run_experiment(
     (out / "chunks").mkdir(parents=True, exist_ok=True)
     _write_atomic(config_file, resolved)
     chunks = chunk_trials(trial_grid(config), config.trials.chunk_size)
-    mine = sharding.process_chunks(len(chunks), k, n)
+    mine = set(sharding.process_chunks(len(chunks), k, n))
     finished = collect(out, len(chunks))
     rows = {r["trial_id"]: r for r in finished}
-    mine = set(mine)
     todo = [i for i in run_order(chunks) if i in mine and not _chunk_path(out, i).exists()]
     total = sum(len(chunks[i]) for i in mine)
     started = time.perf_counter()

@@ -7,7 +7,7 @@ Host-side numpy + OpenCV implementation of the reference procedure in
 2. response of filter f = sum over channels of the 2-D *correlation* of the channel with the
    filter's slice, valid region only, size (H - p + 1, W - p + 1): computed through the FFT
    (:func:`filter_responses_fft`, equal to the direct ``cv2.filter2D`` correlation of
-   :func:`filter_responses` up to float64 rounding, about 3x faster at 160 x 120);
+   :func:`filter_responses` up to float64 rounding and faster: ``bench/aim.py`` times both);
 3. each response scaled to [0, 1] (``scaling="per_filter"``, the reference);
 4. per filter a histogram of ``bins`` bins, value v in bin round(v * (bins - 1)) (halves round
    up, as MATLAB's ``round``), density p = count / number of pixels;
@@ -302,7 +302,7 @@ def filter_spectra(basis: np.ndarray, height: int, width: int) -> np.ndarray:
 
 
 def filter_responses_fft(image: np.ndarray, basis: np.ndarray) -> np.ndarray:
-    """:func:`filter_responses` through the FFT (about 4x faster at 160 x 120, 25 filters).
+    """:func:`filter_responses` through the FFT (``bench/aim.py`` times the two side by side).
 
     The image is zero-padded to the filters' DFT size and correlated circularly; the valid
     region never wraps, so it equals the direct correlation up to float64 rounding (~1e-14

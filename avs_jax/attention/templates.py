@@ -18,8 +18,7 @@ from mujoco import mjx
 
 from avs_jax.attention.backprojection import template_histogram
 from avs_jax.config import Static
-from avs_jax.sensing.camera import render
-from avs_jax.sensing.culling import render_culled
+from avs_jax.sensing.culling import renderer
 from avs_jax.world.batch import make_batch, world_model
 from avs_jax.world.layout import Layout, world_corners
 from avs_jax.world.physics import place_robot
@@ -35,8 +34,7 @@ def _shoot(model, pose: jax.Array, static: Static, floor_id: int, robot_body: in
     """One image of a world (the model is an argument, so every world of a template shares
     one compile)."""
     data = place_robot(model, mjx.make_data(model), pose)
-    shoot = render_culled if static.camera_culling else render
-    return shoot(model, data, pose, static, floor_id, robot_body)
+    return renderer(static)(model, data, pose, static, floor_id, robot_body)
 
 
 def render_target(
