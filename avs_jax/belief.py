@@ -53,8 +53,11 @@ def negative_update(
     params,
     peak_one: bool = False,
     hidden: jax.Array | None = None,
+    range_cutoff: bool = False,
 ) -> tuple[jax.Array, jax.Array]:
     """b ← η P(D̄ | s, τ) b after an observation without detection.
+
+    With ``range_cutoff`` cells beyond d_max keep P(D̄) = 1 (the detector cannot see them).
 
     Args:
       belief: (G,) float32.
@@ -64,7 +67,9 @@ def negative_update(
     Returns:
       ((G,) float32 updated belief, () bool ok).
     """
-    pnd = non_detection(pose, centres, params, peak_one)
+    pnd = non_detection(
+        pose, centres, params, peak_one, range_cutoff="hard" if range_cutoff else "off"
+    )
     if hidden is not None:
         pnd = jnp.where(hidden, 1.0, pnd)
     return normalise(pnd * belief)

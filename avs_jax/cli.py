@@ -1,16 +1,33 @@
 """The ``avs-jax`` command: ``run`` a search experiment, ``config`` to show a resolved one,
 ``replay`` a trial; ``ica``, ``scene``, ``report`` and ``bench`` are handled by their own
-modules (see :data:`SUBCOMMANDS`)."""
+modules (see :data:`SUBCOMMANDS`).
+
+Every input error, of every subcommand, ends the command with one line on stderr,
+``avs-jax COMMAND: error: MESSAGE``, and exit status 2, before any folder or file is made
+(:func:`error_line`).
+"""
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
+import io
+import re
+import shlex
 import sys
 import time
 from pathlib import Path
 
-from avs_jax.config import ConfigError, dump_toml, load_config
+from avs_jax.config import Config, ConfigError, config_files, dump_toml, load_config
+
+DESCRIPTION = (
+    "Attention-based active visual search, vectorised in JAX and MuJoCo MJX. "
+    "'run' runs a batch of search trials from a TOML config, 'config' prints a resolved "
+    "config, 'replay' draws one trial of a run; 'ica', 'scene', 'report' and 'bench' have "
+    "options of their own (avs-jax COMMAND -h)."
+)
+"""The top-level ``--help`` text (plain: argparse prints it as it is)."""
 
 SUBCOMMANDS = {
     "ica": ("avs_jax.attention.ica", "train or show the AIM ICA basis"),
@@ -20,13 +37,64 @@ SUBCOMMANDS = {
 }
 """Subcommands whose module has its own ``main(argv) -> int`` (imported only when used)."""
 
+USER_ERRORS = (ConfigError, OSError)
+"""Errors that are the input's fault (a bad value, file or folder): one line and exit 2."""
+
+WARP_NOISE = ("Failed to import warp:", "Failed to import mujoco_warp:")
+"""The starts of the lines ``mujoco.mjx`` prints on stdout at import when the optional Warp
+backend is not installed. avs_jax never uses Warp; on stdout these lines would end up in
+``avs-jax report DIR > table.md``."""
+
+
+def import_mjx_quietly(module: str = "mujoco.mjx") -> None:
+    """Import ``mujoco.mjx`` (or ``module``) without the :data:`WARP_NOISE` lines.
+
+    ``mujoco.mjx.warp`` reports a missing ``warp`` package with ``print`` to stdout (not
+    with :mod:`warnings`) when it is first imported. stdout alone is captured, for this one
+    import only, and every captured line but those is written back, so nothing else is
+    hidden; warnings and errors go to stderr and are left alone. Later imports of
+    ``mujoco.mjx`` find the module loaded and print nothing.
+    """
+    if module in sys.modules:
+        return
+    captured = io.StringIO()
+    try:
+        with contextlib.redirect_stdout(captured):
+            importlib.import_module(module)
+    finally:
+        for line in captured.getvalue().splitlines(keepends=True):
+            if not line.startswith(WARP_NOISE):
+                sys.stdout.write(line)
+
+
+def error_line(command: str, error: BaseException) -> str:
+    """``avs-jax COMMAND: error: MESSAGE`` on one line: newlines in the message become
+    spaces, a message that starts with ``COMMAND:`` loses it (no doubled prefix), and an
+    OSError reads ``FILE: REASON``."""
+    if isinstance(error, OSError) and error.strerror:
+        message = f"{error.filename}: {error.strerror}" if error.filename else error.strerror
+    else:
+        message = str(error)
+    message = re.sub(r"\s*\n\s*", " ", message.strip())
+    if message.startswith(f"{command}:"):
+        message = message[len(command) + 1 :].lstrip()
+    return f"avs-jax {command}: error: {message}"
+
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="avs-jax", description=__doc__)
+    p = argparse.ArgumentParser(prog="avs-jax", description=DESCRIPTION)
     sub = p.add_subparsers(dest="command", required=True)
 
-    run = sub.add_parser("run", help="run a batch of search trials from a TOML config")
-    run.add_argument("config", help="config file (or the name of a shipped one, e.g. smoke.toml)")
+    run = sub.add_parser(
+        "run",
+        help="run a batch of search trials from a TOML config",
+        description="Run a batch of search trials from a TOML config into a run folder.",
+    )
+    run.add_argument(
+        "config",
+        help="config file; a bare name (smoke.toml) means the file in the working folder, "
+        "else the shipped one; a path with a folder part must exist",
+    )
     run.add_argument(
         "--set",
         dest="overrides",
@@ -36,7 +104,9 @@ def _parser() -> argparse.ArgumentParser:
         help="override a config value (repeatable)",
     )
     run.add_argument("--out", default=None, help="output folder (default: runs/<config name>)")
-    run.add_argument("--resume", action="store_true", help="continue a run in --out")
+    run.add_argument(
+        "--resume", action="store_true", help="continue the run in --out (which must exist)"
+    )
     run.add_argument("--quiet", action="store_true", help="no progress display")
     run.add_argument(
         "--devices",
@@ -71,7 +141,11 @@ def _parser() -> argparse.ArgumentParser:
     for name, (_, help_text) in SUBCOMMANDS.items():
         sub.add_parser(name, help=f"{help_text} (see avs-jax {name} -h)", add_help=False)
 
-    rep = sub.add_parser("replay", help="re-run one trial of a run and draw it step by step")
+    rep = sub.add_parser(
+        "replay",
+        help="re-run one trial of a run and draw it step by step",
+        description="Re-run one trial of a run and draw it step by step (PNG and/or MP4).",
+    )
     rep.add_argument("run_dir", help="folder of a run (holds config.toml)")
     rep.add_argument("--trial", type=int, required=True, help="trial_id in trials.csv")
     rep.add_argument("--out", default=None, help="PNG file to write")
@@ -83,57 +157,125 @@ def _parser() -> argparse.ArgumentParser:
     )
     rep.add_argument("--video", default=None, help="MP4 file to write (one frame per step)")
 
-    show = sub.add_parser("config", help="print the resolved config as TOML")
-    show.add_argument("config")
-    show.add_argument("--set", dest="overrides", action="append", default=[])
+    show = sub.add_parser(
+        "config",
+        help="print the resolved config as TOML",
+        description="Print the resolved config as TOML, after comments naming its files.",
+    )
+    show.add_argument("config", help="config file (as for avs-jax run)")
+    show.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="SECTION.KEY=VALUE",
+        help="override a config value (repeatable)",
+    )
     return p
 
 
-def main(argv: list[str] | None = None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
-    if argv[:1] and argv[0] in SUBCOMMANDS:
-        module = importlib.import_module(SUBCOMMANDS[argv[0]][0])
-        return module.main(argv[1:])
-    args = _parser().parse_args(argv)
-    try:
-        if args.command == "replay":
-            from avs_jax.viz import replay
+def files_used(path: str, overrides: list[str], config: Config) -> list[tuple[str, str]]:
+    """(what, which) of everything a run of ``path`` with ``overrides`` reads: the config
+    file and its bases and the scene and robot files, as absolute paths, and the overrides.
+    ConfigError if a scene file does not exist."""
+    from avs_jax.world.families import scene_file
+    from avs_jax.world.scene import resolve_scene_path
 
-            for path in replay(
-                args.run_dir, args.trial, args.out, args.steps, args.video, args.compare
-            ):
-                print(path)
-            return 0
-        config = load_config(args.config, args.overrides)
-        if args.command == "config":
-            print(dump_toml(config), end="")
-            return 0
-        from avs_jax import sharding
-        from avs_jax.experiments import expected_trials, run_experiment, summarise
+    files = config_files(path)
+    used = [("config", str(files[0]))] + [("base", str(f)) for f in files[1:]]
+    if overrides:
+        used.append(("overrides", " ".join(f"--set {shlex.quote(o)}" for o in overrides)))
+    used.append(("scene file", str(resolve_scene_path(scene_file(config), "scene.scene_file"))))
+    robot = resolve_scene_path(config.scene.robot_file, "scene.robot_file")
+    used.append(("robot file", str(robot)))
+    return used
 
-        k, n = sharding.resolve_processes(args.process_index, args.process_count, args.coordinator)
-        mesh = sharding.world_mesh(args.devices)
-        out = Path(args.out or Path("runs") / Path(args.config).stem)
-        folder = sharding.shard_dir(out, k, n) if n > 1 else out
-        share = f", process {k} of {n} (chunks i % {n} == {k})" if n > 1 else ""
+
+def _show(args: argparse.Namespace) -> int:
+    config = load_config(args.config, args.overrides)
+    used = files_used(args.config, args.overrides, config)
+    print("".join(f"# {what}: {which}\n" for what, which in used), end="")
+    print(dump_toml(config), end="")
+    return 0
+
+
+def _replay(args: argparse.Namespace) -> int:
+    from avs_jax.viz import replay
+
+    for path in replay(args.run_dir, args.trial, args.out, args.steps, args.video, args.compare):
+        print(path)
+    return 0
+
+
+def _run(args: argparse.Namespace) -> int:
+    config = load_config(args.config, args.overrides)
+    used = files_used(args.config, args.overrides, config)
+    from avs_jax import sharding
+    from avs_jax.experiments import expected_trials, run_experiment, summarise
+
+    k, n = sharding.resolve_processes(args.process_index, args.process_count, args.coordinator)
+    mesh = sharding.world_mesh(args.devices)
+    out = Path(args.out or Path("runs") / Path(args.config).stem)
+    folder = sharding.shard_dir(out, k, n) if n > 1 else out
+    share = f", process {k} of {n} (chunks i % {n} == {k})" if n > 1 else ""
+
+    def announce() -> None:  # once every input is checked, before anything is written
         print(
             f"avs-jax run: {expected_trials(config)} trials{share} on "
-            f"{sharding.mesh_size(mesh)} {mesh.devices.flat[0].platform} device(s) -> {folder}",
+            f"{sharding.mesh_size(mesh)} {mesh.devices.flat[0].platform} device(s) -> {folder}"
+            f"{' (resumed)' if args.resume else ''}\n"
+            "avs-jax run: "
+            + "; ".join(f"{what} {which}" for what, which in used if what != "overrides"),
             file=sys.stderr,
         )
-        started = time.perf_counter()
-        rows = run_experiment(
-            config, out, resume=args.resume, progress=not args.quiet, mesh=mesh, process=(k, n)
-        )
-    except ConfigError as e:
-        print(f"avs-jax: error: {e}", file=sys.stderr)
-        return 2
+
+    note = "Resolved by avs-jax run from:\n" + "".join(
+        f"  {what}: {which}\n" for what, which in used
+    )
+    started = time.perf_counter()
+    rows = run_experiment(
+        config,
+        out,
+        resume=args.resume,
+        progress=not args.quiet,
+        mesh=mesh,
+        process=(k, n),
+        note=note,
+        on_ready=announce,
+    )
     print(summarise(rows))
     print(
         f"\n{len(rows)} trials in {folder / 'trials.csv'} "
         f"({time.perf_counter() - started:.1f} s wall)"
     )
     return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the ``avs-jax`` command with ``argv`` (default ``sys.argv[1:]``); returns the exit
+    status: 0, 2 for bad input (one ``avs-jax COMMAND: error: ...`` line on stderr), 130
+    when interrupted."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    command = argv[0] if argv else ""
+    if command in SUBCOMMANDS or command in ("run", "replay"):
+        import_mjx_quietly()
+    try:
+        if command in SUBCOMMANDS:
+            module = importlib.import_module(SUBCOMMANDS[command][0])
+            return module.main(argv[1:])
+        args = _parser().parse_args(argv)
+        if args.command == "replay":
+            return _replay(args)
+        if args.command == "config":
+            return _show(args)
+        return _run(args)
+    except USER_ERRORS as e:
+        print(error_line(command, e), file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        done = "; the finished chunks are kept: continue with --resume" if command == "run" else ""
+        print(f"\navs-jax {command}: interrupted{done}", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

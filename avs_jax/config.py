@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, get_type_hints
@@ -21,11 +22,7 @@ import jax
 import jax.numpy as jnp
 import tomllib
 
-METHODS = ("NOSAL", "PRIOR", "BU", "TD", "BU+TD", "BU+BU*TD")
-"""Search methods. ``BU+BU*TD`` is the paper's BU+BU⊙TD."""
-
-DEVICE_METHODS = ("NOSAL", "PRIOR", "TD")
-"""Methods that run entirely on device (no host round trip); the others call AIM on the host."""
+from avs_jax.methods import METHOD_NAMES as METHODS
 
 
 class ConfigError(ValueError):
@@ -56,6 +53,8 @@ class SensorConfig:
     beta: float = _f(100.0, gt=0.0)
     p_dmax: float = _f(0.9, ge=0.0, le=1.0)
     angle_peak_one: bool = _f(False)
+    range_cutoff: bool = _f(True)  # P(D̄) = 1 beyond d_max (DESIGN §4 "Range")
+    range_cutoff_width_m: float = _f(0.03, gt=0.0)  # the planner's smooth cut-off
 
 
 @dataclass(frozen=True)
@@ -129,6 +128,28 @@ class PlannerConfig:
     bounds_penalty: float = _f(1.0, ge=0.0)
     margin_m: float = _f(0.4, ge=0.0)
     beta_anneal_from: float = _f(0.0, ge=0.0)
+    heuristic_distance: str = _f("euclidean", choices=("euclidean", "geodesic"))
+
+
+@dataclass(frozen=True)
+class NavConfig:
+    """The navigation stack: laser scan, navigation map, cost-to-go field, path following."""
+
+    enabled: bool = _f(True)  # false: the robot turns, then drives straight until contact
+    beams: int = _f(271, ge=3, le=4096)
+    fov_deg: float = _f(270.0, gt=0.0, le=360.0)
+    range_m: float = _f(30.0, gt=0.0)
+    height_m: float = _f(0.3, gt=0.0)
+    cell_m: float = _f(0.1, gt=0.0)
+    unknown_free: bool = _f(True)
+    inflation_m: float = _f(0.1, ge=0.0)
+    cost_radius_m: float = _f(1.0, gt=0.0)
+    cost_weight: float = _f(3.0, ge=0.0)
+    goal_tolerance_m: float = _f(0.1, gt=0.0)
+    lookahead_m: float = _f(0.5, gt=0.0)
+    replan_s: float = _f(2.0, gt=0.0)
+    max_iterations: int = _f(4000, ge=1, le=1_000_000)
+    timeout_s_per_m: float = _f(3.0, gt=0.0)
 
 
 @dataclass(frozen=True)
@@ -184,6 +205,7 @@ class Config:
     attention: AttentionConfig = field(default_factory=AttentionConfig)
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     robot: RobotConfig = field(default_factory=RobotConfig)
+    nav: NavConfig = field(default_factory=NavConfig)
     scene: SceneConfig = field(default_factory=SceneConfig)
     trials: TrialsConfig = field(default_factory=TrialsConfig)
 
@@ -200,22 +222,50 @@ def package_dir(name: str) -> Path:
     raise FileNotFoundError(f"cannot find the '{name}' folder next to {here}")
 
 
+def has_folder_part(path: str | Path) -> bool:
+    """Whether ``path`` names a folder as well as a file (``configs/smoke.toml``,
+    ``./smoke.toml``, an absolute path), unlike a bare name (``smoke.toml``)."""
+    text = os.fspath(path)
+    return os.path.basename(text) != text or text in (".", "..")
+
+
 def find_file(path: str | Path, folder: str) -> tuple[Path | None, Path]:
-    """(the file as given, else the file of that name in the shipped ``folder``, or None;
-    the shipped folder searched)."""
+    """(the file ``path`` means, or None; the shipped ``folder`` searched).
+
+    A path with a folder part means exactly that file. A bare name means the file of that
+    name in the working folder if there is one, else the one in the shipped ``folder``
+    (``configs`` or ``scenes``). A folder is never a file.
+    """
     p = Path(path)
     shipped = package_dir(folder)
-    for candidate in (p, shipped / p.name):
+    candidates = (p,) if has_folder_part(path) else (p, shipped / p.name)
+    for candidate in candidates:
         if candidate.is_file():
-            return candidate, shipped
+            return Path(os.path.abspath(candidate)), shipped
     return None, shipped
 
 
+def missing_reason(path: str | Path, shipped: Path) -> str:
+    """Why :func:`find_file` found no file for ``path``: "is a folder, not a file" or
+    "not found (...)" with what was searched and what is shipped."""
+    p = Path(path)
+    if p.is_dir():
+        return "is a folder, not a file"
+    names = sorted(f.name for f in shipped.iterdir() if f.is_file() and f.suffix == p.suffix)
+    if has_folder_part(path):
+        hint = (
+            f"; for the shipped {p.name} give its bare name '{p.name}'" if p.name in names else ""
+        )
+        return f"not found (a path with a folder part must exist{hint})"
+    return f"not found, here nor in {shipped} (shipped: {', '.join(names) or 'none'})"
+
+
 def resolve_config_path(path: str | Path) -> Path:
-    """A config path as given, else a file of that name in the shipped ``configs``."""
+    """The config file ``path`` means (see :func:`find_file`), as an absolute path;
+    ConfigError naming it if there is none."""
     found, shipped = find_file(path, "configs")
     if found is None:
-        raise ConfigError(f"config file '{path}' not found (nor '{Path(path).name}' in {shipped})")
+        raise ConfigError(f"config file '{path}' {missing_reason(path, shipped)}")
     return found
 
 
@@ -232,7 +282,10 @@ def _coerce(section: str, name: str, hint: Any, value: Any) -> Any:
     if hint is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ConfigError(f"{where} = {value!r}: expected a number")
-        return float(value)
+        try:
+            return float(value)
+        except OverflowError:  # an integer beyond the float range
+            raise ConfigError(f"{where} = {value!r} is not allowed: too large") from None
     if hint is str:
         if not isinstance(value, str):
             raise ConfigError(f"{where} = {value!r}: expected a string")
@@ -304,6 +357,38 @@ def _check_field(where: str, value: Any, rules: dict[str, Any]) -> None:
                 raise ConfigError(f"{where} contains {v!r}; allowed: {', '.join(rules['each'])}")
 
 
+MAX_TRIALS = 1_000_000
+"""The most trials a run's grid may hold (layouts x targets x starts x methods x seeds)."""
+
+MAX_CHUNK = 65_536
+"""The most worlds ``trials.chunk_size`` may batch."""
+
+MAX_SEED = 2**32 - 1
+"""The largest ``trials.seed`` and ``scene.seed``: JAX keys take 32 bits of the seed (a larger
+one would silently equal a smaller one)."""
+
+
+def _check_trials(t: Any) -> None:
+    """Bounds of the trial grid: its size, the chunk size, the seed and distinct methods."""
+    for i, m in enumerate(t.methods):
+        if m in t.methods[:i]:
+            raise ConfigError(f"trials.methods = {list(t.methods)!r} lists {m!r} twice")
+    counts = (t.layouts, t.targets, t.starts, len(t.methods), t.seeds)
+    size = math.prod(counts)
+    if size > MAX_TRIALS:
+        raise ConfigError(
+            f"the trial grid would hold {size:,} trials (layouts {t.layouts} x targets "
+            f"{t.targets} x starts {t.starts} x methods {len(t.methods)} x seeds {t.seeds}); "
+            f"allowed: at most {MAX_TRIALS:,}"
+        )
+    if t.chunk_size > MAX_CHUNK:
+        raise ConfigError(
+            f"trials.chunk_size = {t.chunk_size} is not allowed: must be <= {MAX_CHUNK}"
+        )
+    if t.seed > MAX_SEED:
+        raise ConfigError(f"trials.seed = {t.seed} is not allowed: must be <= {MAX_SEED} (32 bits)")
+
+
 def validate(config: Config) -> None:
     """Check every field's range and the cross-field constraints; raise ConfigError."""
     for section in dataclasses.fields(config):
@@ -322,6 +407,25 @@ def validate(config: Config) -> None:
     cells = g.size_m / g.cell_m
     if abs(cells - round(cells)) > 1e-6 or round(cells) < 2:
         raise ConfigError(f"grid.size_m / grid.cell_m = {cells:g} must be a whole number >= 2")
+    _check_trials(config.trials)
+    if config.scene.seed > MAX_SEED:
+        raise ConfigError(
+            f"scene.seed = {config.scene.seed} is not allowed: must be <= {MAX_SEED} (32 bits)"
+        )
+    n = config.nav
+    nav_cells = g.size_m / n.cell_m
+    if abs(nav_cells - round(nav_cells)) > 1e-6 or round(nav_cells) < 4:
+        raise ConfigError(f"grid.size_m / nav.cell_m = {nav_cells:g} must be a whole number >= 4")
+    if round(nav_cells) > 2000:
+        raise ConfigError(f"nav.cell_m = {n.cell_m}: {round(nav_cells)} cells a side; at most 2000")
+    lethal = r.radius_m + n.inflation_m
+    if n.cost_radius_m <= lethal:
+        raise ConfigError(
+            f"nav.cost_radius_m = {n.cost_radius_m} must be > robot.radius_m + nav.inflation_m "
+            f"= {lethal:g}"
+        )
+    if n.lookahead_m < n.cell_m:
+        raise ConfigError(f"nav.lookahead_m = {n.lookahead_m} must be >= nav.cell_m = {n.cell_m}")
 
 
 def parse_override(text: str) -> tuple[str, str, Any]:
@@ -349,17 +453,48 @@ def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def load_toml(path: str | Path) -> dict[str, Any]:
-    """Read a config TOML, following its optional top-level ``base = "other.toml"``."""
+def _load_chain(path: str | Path, chain: tuple[Path, ...] = ()) -> tuple[dict, tuple[Path, ...]]:
+    """(the merged TOML data of ``path`` and its bases, the files read: ``path`` first, then
+    its base, its base's base, ...). ``chain``: the files that named ``path`` as their base.
+
+    A base with a folder part is relative to the file naming it; a bare base name is the
+    file of that name beside it, else the shipped one.
+    """
     p = resolve_config_path(path)
+    if p in chain:
+        cycle = " -> ".join(str(f) for f in (*chain[chain.index(p) :], p))
+        raise ConfigError(f"config file '{chain[0]}': its bases form a cycle: {cycle}")
     try:
-        data = tomllib.loads(p.read_text())
+        text = p.read_text(encoding="utf-8")
+    except UnicodeDecodeError as e:
+        raise ConfigError(f"config file '{p}' is not UTF-8 text: {e}") from None
+    except OSError as e:
+        raise ConfigError(f"config file '{p}' cannot be read: {e.strerror}") from None
+    try:
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise ConfigError(f"config file '{p}' is not valid TOML: {e}") from e
     base = data.pop("base", None)
-    if base is not None:
-        data = _merge(load_toml(p.parent / base), data)
-    return data
+    if base is None:
+        return data, (p,)
+    if not isinstance(base, str) or not base:
+        raise ConfigError(f"config file '{p}': base = {base!r}: expected a config file name")
+    beside = p.parent / base
+    if not has_folder_part(base) and not beside.is_file():
+        beside = Path(base)  # a bare name: the shipped file of that name
+    base_data, files = _load_chain(beside, (*chain, p))
+    return _merge(base_data, data), (p, *files)
+
+
+def load_toml(path: str | Path) -> dict[str, Any]:
+    """Read a config TOML, following its optional top-level ``base = "other.toml"``."""
+    return _load_chain(path)[0]
+
+
+def config_files(path: str | Path) -> tuple[Path, ...]:
+    """The absolute paths of the files a config is read from: ``path`` (resolved as by
+    :func:`resolve_config_path`), then its base, its base's base, ..."""
+    return _load_chain(path)[1]
 
 
 def load_config(path: str | Path | None = None, overrides: list[str] | tuple = ()) -> Config:
@@ -424,6 +559,21 @@ class Static:
     bp_bins: int
     bp_chromaticity: bool
     bp_binarize: bool
+    range_cutoff: bool = False
+    heuristic_distance: str = "euclidean"
+    nav_enabled: bool = False
+    nav_side: int = 200
+    nav_cell_m: float = 0.1
+    nav_beams: int = 271
+    nav_fov_rad: float = 4.71238898
+    nav_range_m: float = 30.0
+    nav_height_m: float = 0.3
+    nav_unknown_free: bool = True
+    nav_replan_steps: int = 40
+    nav_lookahead_cells: int = 5
+    nav_max_iterations: int = 4000
+    nav_cost_cells: int = 11
+    """Cells of the distance transform's reach (nav.cost_radius_m, rounded up, plus one)."""
     camera_culling: bool = False
     cull_tiles: tuple[int, int] = (8, 6)
     cull_quotas: tuple[int, int, int, int] = (96, 24, 24, 8)
@@ -464,6 +614,13 @@ class Params:
     omega_max: jax.Array
     accel_max: jax.Array
     robot_radius: jax.Array
+    range_cutoff_width: jax.Array
+    nav_inflation: jax.Array
+    nav_cost_radius: jax.Array
+    nav_cost_weight: jax.Array
+    nav_goal_tolerance: jax.Array
+    nav_timeout_per_m: jax.Array
+    action_timeout: jax.Array
 
 
 def static_of(config: Config) -> Static:
@@ -496,6 +653,20 @@ def static_of(config: Config) -> Static:
         bp_bins=c.attention.bp_bins,
         bp_chromaticity=c.attention.bp_chromaticity,
         bp_binarize=c.attention.bp_binarize,
+        range_cutoff=c.sensor.range_cutoff,
+        heuristic_distance=c.planner.heuristic_distance,
+        nav_enabled=c.nav.enabled,
+        nav_side=round(c.grid.size_m / c.nav.cell_m),
+        nav_cell_m=c.nav.cell_m,
+        nav_beams=c.nav.beams,
+        nav_fov_rad=math.radians(c.nav.fov_deg),
+        nav_range_m=c.nav.range_m,
+        nav_height_m=c.nav.height_m,
+        nav_unknown_free=c.nav.unknown_free,
+        nav_replan_steps=max(1, math.ceil(c.nav.replan_s / c.robot.timestep_s)),
+        nav_lookahead_cells=max(1, round(c.nav.lookahead_m / c.nav.cell_m)),
+        nav_max_iterations=c.nav.max_iterations,
+        nav_cost_cells=math.ceil(c.nav.cost_radius_m / c.nav.cell_m) + 1,
         camera_culling=c.camera.culling,
         cull_tiles=(c.camera.tiles_x, c.camera.tiles_y),
         cull_quotas=(
@@ -536,5 +707,12 @@ def params_of(config: Config) -> Params:
         omega_max=math.radians(c.robot.omega_max_dps),
         accel_max=c.robot.accel_max_mps2,
         robot_radius=c.robot.radius_m,
+        range_cutoff_width=c.sensor.range_cutoff_width_m,
+        nav_inflation=c.nav.inflation_m,
+        nav_cost_radius=c.nav.cost_radius_m,
+        nav_cost_weight=c.nav.cost_weight,
+        nav_goal_tolerance=c.nav.goal_tolerance_m,
+        nav_timeout_per_m=c.nav.timeout_s_per_m,
+        action_timeout=c.robot.action_timeout_s,
     )
     return Params(**{k: jnp.asarray(v, jnp.float32) for k, v in values.items()})

@@ -28,11 +28,10 @@ from avs_jax.attention.saliency import (
     HostAim,
     check_camera_fits,
     load_attention_basis,
-    mode_of,
-    needs_aim,
 )
 from avs_jax.attention.templates import target_histogram
-from avs_jax.config import Config, ConfigError, dump_toml, params_of, static_of
+from avs_jax.config import MAX_TRIALS, Config, ConfigError, dump_toml, params_of, static_of
+from avs_jax.methods import method_named
 from avs_jax.search import RECORD_FIELDS, Search, records, run_batch
 from avs_jax.world.batch import WorldBatch, make_batch
 from avs_jax.world.families import check_trials, family_of, family_template
@@ -58,8 +57,14 @@ class Trial:
 def trial_grid(config: Config) -> list[Trial]:
     """All trials, ids numbered in order: method-major (so chunks hold one method), then
     seed, layout, target, start (so a chunk of ``layouts x targets x starts`` trials holds
-    every configuration once)."""
+    every configuration once). ConfigError for a grid of more than
+    :data:`~avs_jax.config.MAX_TRIALS` trials, before any is built."""
     t = config.trials
+    if expected_trials(config) > MAX_TRIALS:
+        raise ConfigError(
+            f"the trial grid would hold {expected_trials(config):,} trials; "
+            f"allowed: at most {MAX_TRIALS:,}"
+        )
     trials = []
     for method in t.methods:
         for seed in range(t.seeds):
@@ -115,7 +120,7 @@ class Runner:
         check_trials(config)
         self.template: SceneTemplate = family_template(config)
         self._layouts: dict[tuple[int, int, int], Layout] = {}
-        self._searches: dict[str, Search] = {}
+        self._searches: dict[tuple, Search] = {}
         self._aim: HostAim | None = None
         self._hist: jax.Array | None = None
         for method in config.trials.methods:  # basis, camera and template checked up front
@@ -123,13 +128,13 @@ class Runner:
         self.search = self.search_for("NOSAL")
 
     def search_for(self, method: str) -> Search:
-        """The (cached) search functions of a method's attention mode."""
-        mode = mode_of(method)
-        if mode not in self._searches:
-            aim = self._host_aim() if needs_aim(mode) else None
-            hist = self._template_histogram() if mode not in ("none", "BU") else None
-            self._searches[mode] = Search(self.template, self.static, mode, aim, hist)
-        return self._searches[mode]
+        """The (cached) search of a method; methods that attend alike share one."""
+        m = method_named(method)
+        if m.attention not in self._searches:
+            aim = self._host_aim() if m.bottom_up else None
+            hist = self._template_histogram() if m.top_down else None
+            self._searches[m.attention] = Search(self.template, self.static, m, aim, hist)
+        return self._searches[m.attention]
 
     def _host_aim(self) -> HostAim:
         if self._aim is None:
@@ -237,7 +242,21 @@ def rows_to_csv(rows: Iterable[dict]) -> str:
 
 
 def read_csv(path: Path) -> list[dict]:
-    """Rows of a trials CSV with numbers and booleans parsed back."""
+    """Rows of a trials CSV with numbers and booleans parsed back (see :func:`read_rows`)."""
+    return [row for _, row in read_rows(path)]
+
+
+BOOLS = {"True": True, "False": False, "true": True, "false": False, "1": True, "0": False}
+
+
+def read_rows(path: Path) -> list[tuple[int, dict]]:
+    """(line number, row) of every row of a trials CSV, numbers and booleans parsed back.
+
+    Raises:
+      ConfigError naming the file and the line: a header without the columns of
+      :data:`ID_FIELDS`, a row with fewer or more values than the header, or a value that
+      does not parse as its column's type.
+    """
     ints = {
         "trial_id",
         "layout",
@@ -253,15 +272,35 @@ def read_csv(path: Path) -> list[dict]:
     bools = {"found", "truncated"}
     rows = []
     with open(path, newline="") as f:
-        for row in csv.DictReader(f):
-            for k in ints & row.keys():
-                row[k] = int(row[k])
-            for k in floats & row.keys():
-                row[k] = float(row[k])
-            for k in bools & row.keys():
-                row[k] = row[k] == "True"
-            rows.append(row)
+        reader = csv.DictReader(f)
+        missing = [k for k in ID_FIELDS if k not in (reader.fieldnames or ())]
+        if missing:
+            raise ConfigError(f"{path}: the header lacks the column(s) {', '.join(missing)}")
+        for row in reader:
+            where = f"{path}, line {reader.line_num}"
+            if None in row or None in row.values():  # too many values, or too few
+                extra = row.pop(None, None) or []
+                got = sum(v is not None for v in row.values()) + len(extra)
+                raise ConfigError(
+                    f"{where}: {got} values where the header has {len(reader.fieldnames)}"
+                )
+            for k in row.keys() & (ints | floats | bools):
+                row[k] = _parse(row[k], k, ints, floats, where)
+            rows.append((reader.line_num, row))
     return rows
+
+
+def _parse(text: str, column: str, ints: set, floats: set, where: str) -> int | float | bool:
+    """A CSV cell as its column's type; ConfigError naming the line, column and value."""
+    try:
+        if column in ints:
+            return int(text)
+        if column in floats:
+            return float(text)
+        return BOOLS[text]
+    except (KeyError, ValueError):
+        kind = "an integer" if column in ints else "a number" if column in floats else "True/False"
+        raise ConfigError(f"{where}: {column} = {text!r} is not {kind}") from None
 
 
 def _chunk_path(out: Path, index: int) -> Path:
@@ -275,35 +314,56 @@ def run_experiment(
     progress: bool = True,
     mesh: jax.sharding.Mesh | None = None,
     process: tuple[int, int] = (0, 1),
+    note: str = "",
+    on_ready: Callable[[], None] | None = None,
 ) -> list[dict]:
     """Run (or resume) the config's whole trial grid into ``out``; returns all rows.
 
+    Everything is checked (the ``out`` folder, ``resume``, the scene, basis and templates)
+    before any folder or file is made; a bad one raises ConfigError.
+
     Args:
-      resume: continue a run in ``out`` made with the same config, skipping finished chunks.
+      resume: continue a run in ``out`` made with the same config, skipping finished chunks;
+        ConfigError if ``out`` holds no run.
       mesh: local devices to split each chunk's worlds over (see
         :func:`avs_jax.sharding.world_mesh`); None runs on JAX's default device.
       process: (k, n) with n > 1: run only the chunks i with i % n == k, into the run folder
         ``out/shard-{k}-of-{n}`` (same config.toml text, chunks/ and trials.csv of its own
         trials); returns this process's rows. See :func:`merge_shards`.
+      note: text written after the resolved config in ``config.toml``, each line made a
+        TOML comment (which files the config came from, say); ignored by ``resume``.
+      on_ready: called once everything is checked, before anything is written.
     """
     from avs_jax import sharding
 
     k, n = sharding.check_processes(*process)
-    out = _run_folder(Path(out), k, n)
+    root = Path(out)
+    _check_out(root)
+    out = _run_folder(root, k, n)
+    _check_out(out)
     resolved = dump_toml(config)
     config_file = out / "config.toml"
     if config_file.exists():
         if not resume:
             raise ConfigError(f"--out {out} already holds a run; pass --resume or another --out")
-        if config_file.read_text() != resolved:
+        if config_body(config_file.read_text()) != config_body(resolved):
             raise ConfigError(
                 f"--resume: {config_file} was made with another config; "
                 "use the same config and overrides, or another --out"
             )
+    elif resume and (n == 1 or not any(c == n for _, c in sharding.shard_dirs(root))):
+        held = "does not exist" if not root.exists() else "holds no run (no config.toml)"
+        raise ConfigError(f"--resume: {root} {held}; there is nothing to resume")
     runner = Runner(config)  # scene, basis and template errors surface before any output
-    (out / "chunks").mkdir(parents=True, exist_ok=True)
-    _write_atomic(config_file, resolved)
     chunks = chunk_trials(trial_grid(config), config.trials.chunk_size)
+    if on_ready is not None:
+        on_ready()
+    comment = "".join(f"# {line}".rstrip() + "\n" for line in note.splitlines())
+    try:
+        (out / "chunks").mkdir(parents=True, exist_ok=True)
+        _write_atomic(config_file, resolved + ("\n" + comment if comment else ""))
+    except OSError as e:
+        raise ConfigError(f"--out {out}: cannot write there: {e.strerror}") from None
     mine = set(sharding.process_chunks(len(chunks), k, n))
     finished = collect(out, len(chunks))
     rows = {r["trial_id"]: r for r in finished}
@@ -348,6 +408,26 @@ def run_experiment(
 
 def _trial_id(row: dict) -> int:
     return row["trial_id"]
+
+
+def config_body(text: str) -> str:
+    """A saved ``config.toml`` without its comment lines and trailing blank lines: the
+    resolved config itself, as :func:`~avs_jax.config.dump_toml` wrote it."""
+    kept = "".join(line for line in text.splitlines(keepends=True) if not line.startswith("#"))
+    return kept.rstrip("\n") + "\n"
+
+
+def _check_out(out: Path) -> None:
+    """ConfigError unless ``out`` is a folder, or can be made one, that can be written."""
+    if out.exists() and not out.is_dir():
+        raise ConfigError(f"--out {out} is a file, not a folder")
+    existing = out
+    while not existing.exists() and existing != existing.parent:
+        existing = existing.parent
+    if not existing.is_dir():
+        raise ConfigError(f"--out {out}: {existing} is a file, not a folder")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise ConfigError(f"--out {out}: {existing} is not writable")
 
 
 def _run_folder(out: Path, k: int, n: int) -> Path:
@@ -398,22 +478,28 @@ def merge_shards(out: Path) -> list[dict]:
     extra = sorted(p.name for (k, _), p in shards.items() if k >= n)
     if extra:
         raise ConfigError(f"{out}: {', '.join(extra)} is not a shard of a {n}-process run")
-    texts, rows = {}, {}
+    texts, rows, seen = {}, {}, {}
     for k in range(n):
         folder = sharding.shard_dir(out, k, n)
         for name in ("config.toml", "trials.csv"):
             if not (folder / name).exists():
                 raise ConfigError(f"{out}: shard {k} of {n} is missing ({folder / name} not found)")
-        texts[k] = (folder / "config.toml").read_text()
+        texts[k] = config_body((folder / "config.toml").read_text())
         if texts[k] != texts[0]:
             raise ConfigError(
                 f"{out}: {folder.name}/config.toml differs from shard-0-of-{n}/config.toml; "
                 "the shards were made with different configs"
             )
-        for row in read_csv(folder / "trials.csv"):
-            if row["trial_id"] in rows:
-                raise ConfigError(f"{out}: trial {row['trial_id']} is in two shards")
-            rows[row["trial_id"]] = row
+        for line, row in read_rows(folder / "trials.csv"):
+            i = row["trial_id"]
+            if i in rows and seen[i][0] == k:
+                raise ConfigError(
+                    f"{out}: trial {i} is twice in {folder.name}/trials.csv "
+                    f"(lines {seen[i][1]} and {line})"
+                )
+            if i in rows:
+                raise ConfigError(f"{out}: trial {i} is in two shards")
+            rows[i], seen[i] = row, (k, line)
     return sorted(rows.values(), key=_trial_id)
 
 

@@ -601,7 +601,7 @@ def _lattice_shape(horizon: int, budget: int, steps: int) -> tuple[int, int]:
 
 
 def _single_lattice(params, turns: int, steps: int) -> np.ndarray:
-    from avs_jax.planner import action_lattice
+    from avs_jax.study import action_lattice
 
     return action_lattice(float(params.turn_max), float(params.step_max), turns, steps)
 
@@ -625,6 +625,7 @@ def _optax_fn(static, fd_step: float | None, batched: bool):
 
 def _grid_one(static, restarts, checkpoints, fd_step):
     from avs_jax import planner as pl
+    from avs_jax import study as st
 
     def one(key, problem, warm, params):
         grad_fn, cost = None, 1
@@ -633,9 +634,9 @@ def _grid_one(static, restarts, checkpoints, fd_step):
             def objective(z):
                 return pl.utility(pl.to_actions(z, params), problem, params, static)
 
-            grad_fn = pl.fd_value_and_grad(objective, fd_step)
-            cost = pl.fd_evaluations(static.horizon)
-        return pl.plan_optax_grid(
+            grad_fn = st.fd_value_and_grad(objective, fd_step)
+            cost = st.fd_evaluations(static.horizon)
+        return st.plan_optax_grid(
             key, problem, warm, params, static, restarts, checkpoints, grad_fn, cost
         )
 
@@ -644,34 +645,34 @@ def _grid_one(static, restarts, checkpoints, fd_step):
 
 @functools.cache
 def _grid_fn(static, restarts, checkpoints, fd_step):
-    """Batched :func:`avs_jax.planner.plan_optax_grid` over problems (params shared)."""
+    """Batched :func:`avs_jax.study.plan_optax_grid` over problems (params shared)."""
     one = _grid_one(static, restarts, checkpoints, fd_step)
     return jax.jit(jax.vmap(one, in_axes=(0, 0, 0, None)))
 
 
 @functools.cache
 def _lattice_fn(static):
-    from avs_jax import planner as pl
+    from avs_jax import study as st
 
-    return jax.jit(lambda problem, plans, params: pl.plan_lattice(problem, plans, params, static))
+    return jax.jit(lambda problem, plans, params: st.plan_lattice(problem, plans, params, static))
 
 
 @functools.cache
 def _greedy_fn(static, batched: bool):
-    from avs_jax import planner as pl
+    from avs_jax import study as st
 
     def one(problem, single, params):
-        return pl.plan_greedy_sequence(problem, single, params, static)
+        return st.plan_greedy_sequence(problem, single, params, static)
 
     return jax.jit(jax.vmap(one, in_axes=(0, None, None)) if batched else one)
 
 
 @functools.cache
 def _greedy_step_fn(static):
-    from avs_jax import planner as pl
+    from avs_jax import study as st
 
     def one(problem, single, params):
-        return pl.plan_greedy(problem, single, params, static)
+        return st.plan_greedy(problem, single, params, static)
 
     return jax.jit(jax.vmap(one, in_axes=(0, None, None)))
 
@@ -884,7 +885,7 @@ class _Study:
                 )
 
     def run_anneal(self, anneal_from: float) -> None:
-        from avs_jax import planner as pl
+        from avs_jax import study as st
 
         k0, _, n0 = self.home()
         params = dataclasses.replace(self.params, beta_anneal_from=jnp.float32(anneal_from))
@@ -901,14 +902,14 @@ class _Study:
                     self.o.repeats,
                     f"anneal M={m}",
                 )
-            evals = pl.seed_evaluations(static) + k0 * (2 * m + 1)
+            evals = st.seed_evaluations(static) + k0 * (2 * m + 1)
             fields = dict(method="optax", optimizer="adam", gradient="autodiff", K=k0, M=m)
             fields.update(beta=self.beta_label(anneal_from), evals=float(evals), grads=k0 * m)
             label = f"adam beta {anneal_from:g}->{float(self.params.beta):g} K={k0} M={m} N={n0}"
             self.add(label, fields, plan.actions, plan.utility, slice(None), t)
 
     def run_reference_planners(self) -> None:
-        from avs_jax import planner as pl
+        from avs_jax import study as st
 
         k0, _, n0 = self.home()
         o = self.o
@@ -941,14 +942,14 @@ class _Study:
                 "seeds",
             )
         fields = dict(method="seeds only", optimizer="-", gradient="-", K=k0, M=0)
-        evals = pl.seed_evaluations(static) + k0
+        evals = st.seed_evaluations(static) + k0
         fields.update(beta=self.beta_label(None), evals=float(evals), grads=0.0)
         self.add(
             f"seed lattice K={k0} M=0 N={n0}", fields, seeds.actions, seeds.utility, slice(None), t
         )
 
     def run_scipy(self) -> None:
-        from avs_jax import planner as pl
+        from avs_jax import study as st
 
         o = self.o
         _, _, n0 = self.home()
@@ -960,14 +961,14 @@ class _Study:
         keys, probs, warm = self.problem_args(n0)
         starts = np.asarray(_restarts_fn(static)(keys, probs, warm, self.params))
         # compile the float32 J once before anything is timed
-        pl._utility_jit(jnp.asarray(starts[0, 0]), take(probs, 0), self.params, static)
+        st.utility_jit(jnp.asarray(starts[0, 0]), take(probs, 0), self.params, static)
         per = []  # per problem, per start: (actions, J, evals, seconds)
         for p in range(count):
             prob = take(probs, p)
             runs = []
             for i in range(kmax):
                 t = time.perf_counter()
-                plan, evals = pl.plan_scipy_fd(
+                plan, evals = st.plan_scipy_fd(
                     prob, starts[p, i : i + 1], self.params, static, o.fd_rel_step, o.scipy_maxiter
                 )
                 runs.append(
@@ -1006,6 +1007,7 @@ def search_planner(name: str, params, static, options: StudyOptions):
     """(plan, execute) for whole searches: ``plan(keys (B,), problems, warm (B, N, 2))`` gives
     (B, N', 2) actions, of which the first ``execute`` run (greedy plans and runs one)."""
     from avs_jax import planner as pl
+    from avs_jax import study as st
 
     if name in ("adam", "sgd", "lbfgs"):
         fn = _optax_fn(dataclasses.replace(static, optimizer=name), None, True)
@@ -1039,7 +1041,7 @@ def search_planner(name: str, params, static, options: StudyOptions):
         def scipy_plan(k, p, w):
             starts = np.asarray(starts_fn(k, p, w, params))
             out = [
-                pl.plan_scipy_fd(
+                st.plan_scipy_fd(
                     take(p, i), starts[i], params, s, options.fd_rel_step, options.scipy_maxiter
                 )[0].actions
                 for i in range(p.pose.shape[0])

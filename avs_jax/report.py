@@ -16,7 +16,13 @@ For a finished (or partly finished) run folder this computes, in float64:
 - found % (every target found), mean targets found, truncated and error counts.
 
 It writes ``DIR/report.md`` (also printed), ``DIR/report.csv``, ``DIR/report.json`` and,
-unless ``--no-figures``, ``DIR/figures/*.png`` (:mod:`avs_jax.figures`, needs matplotlib).
+unless ``--no-figures``, ``DIR/figures/*.png`` (:mod:`avs_jax.figures`). The figures need
+matplotlib, the ``plots`` extra; without it the tables are written all the same and the
+figures are skipped with a note on stderr.
+
+Every row of trials.csv must be a trial of the run's config, each at most once: a row that
+is not (a duplicate, an id outside the grid, identity columns that differ from the grid's,
+too few or too many values, a value that does not parse) is refused, naming its line.
 
 Standard deviations are population ones (``ddof = 0``), as in ``avs-jax run``'s summary.
 """
@@ -37,7 +43,7 @@ from pathlib import Path
 import numpy as np
 
 from avs_jax.config import Config, ConfigError, load_config
-from avs_jax.experiments import ID_FIELDS, expected_trials, read_csv, trial_grid
+from avs_jax.experiments import ID_FIELDS, expected_trials, read_rows, trial_grid
 from avs_jax.figures import MatplotlibMissingError, require_matplotlib, write_figures
 from avs_jax.world.families import target_names
 
@@ -55,6 +61,24 @@ QUANTITIES = (("actions", "actions"), ("time", "sim_time_s"))
 
 EXACT_SIGN_FLIPS = 12
 """Up to this many pairs the sign-flip test enumerates all 2^n sign patterns."""
+
+NEEDED_COLUMNS = (
+    *ID_FIELDS,
+    "actions",
+    "sim_time_s",
+    "found",
+    "targets_found",
+    "truncated",
+    "error",
+)
+"""The columns of trials.csv the report reads."""
+
+DESCRIPTION = (
+    "The paper's results tables, bootstrap intervals, paired tests and figures of a run "
+    "folder: DIR/report.md (also printed), report.csv, report.json and figures/*.png "
+    "(figures need matplotlib: pip install 'avs-jax[plots]')."
+)
+"""The ``--help`` text (plain: argparse prints it as it is)."""
 
 
 class ReportError(ConfigError):
@@ -83,13 +107,55 @@ def _shard_dirs(run_dir: Path) -> list[Path]:
     return sorted(p for p in run_dir.iterdir() if SHARD_NAME.fullmatch(p.name) and p.is_dir())
 
 
-def _check_identities(rows: list[dict], config: Config, run_dir: Path) -> None:
-    """Refuse rows whose identity is not the config's trial of that id."""
+Entry = tuple[Path, int, dict]
+"""A row of trials.csv with where it is: (file, line number, row as ``read_csv`` gives it)."""
+
+
+def read_entries(path: Path) -> list[Entry]:
+    """The rows of one trials.csv with their file and line; ConfigError naming the line of a
+    row that does not parse, or the columns the report needs that the header lacks."""
+    entries = [(path, line, row) for line, row in read_rows(path)]
+    with open(path, newline="") as f:
+        header = next(csv.reader(f), [])
+    missing = [c for c in NEEDED_COLUMNS if c not in header]
+    if missing:
+        raise ReportError(f"{path}: the header lacks the column(s) {', '.join(missing)}")
+    return entries
+
+
+def check_rows(entries: list[Entry], config: Config) -> None:
+    """Refuse any row that is not a trial of the config's grid, or a trial twice.
+
+    Raises:
+      ReportError naming the file and line: a trial_id outside the grid, identity columns
+      (:data:`~avs_jax.experiments.ID_FIELDS`) that differ from the grid's trial of that id,
+      or a trial_id seen before (both lines named).
+    """
     grid = trial_grid(config)
-    for row in rows:
+    seen: dict[int, Entry] = {}
+    for path, line, row in entries:
         i = row["trial_id"]
-        if not 0 <= i < len(grid) or any(row[k] != getattr(grid[i], k) for k in ID_FIELDS):
-            raise ReportError(f"report: {run_dir}: trial {i} is not the config's trial {i}")
+        where = f"{path}, line {line}"
+        if not 0 <= i < len(grid):
+            raise ReportError(
+                f"{where}: trial_id {i} is not in the config's grid (trial ids 0 to "
+                f"{len(grid) - 1})"
+            )
+        wrong = [k for k in ID_FIELDS if row[k] != getattr(grid[i], k)]
+        if wrong:
+            got = ", ".join(f"{k} {row[k]!r}" for k in wrong)
+            want = ", ".join(f"{k} {getattr(grid[i], k)!r}" for k in wrong)
+            raise ReportError(
+                f"{where}: trial {i} is not the config's trial {i} (it has {got}; the "
+                f"config's has {want})"
+            )
+        if i in seen:
+            first = seen[i]
+            at = f"line {first[1]}" if first[0] == path else f"{first[0]}, line {first[1]}"
+            raise ReportError(
+                f"{where}: trial {i} again (first at {at}); each trial may appear once"
+            )
+        seen[i] = (path, line, row)
 
 
 def load_run(run_dir: str | Path) -> Run:
@@ -98,28 +164,33 @@ def load_run(run_dir: str | Path) -> Run:
     :func:`avs_jax.experiments.merge_shards`.
 
     Raises:
-      ConfigError: no config.toml, no finished trials, trials that are not the config's, or
-        (from ``merge_shards``) shards that are missing or made with different configs.
+      ConfigError: no folder, no config.toml, no finished trials, a row of trials.csv that
+        is not one of the config's trials or is one twice (:func:`check_rows`) or does not
+        parse, or (from ``merge_shards``) shards that are missing or made with different
+        configs.
     """
     run_dir = Path(run_dir)
+    if not run_dir.exists():
+        raise ReportError(f"{run_dir} does not exist")
     if not run_dir.is_dir():
-        raise ReportError(f"report: {run_dir} is not a folder")
+        raise ReportError(f"{run_dir} is not a folder")
     shards = _shard_dirs(run_dir)
     if (run_dir / "trials.csv").is_file() or not shards:
         folder, files = run_dir, [run_dir / "trials.csv"]
         if not (folder / "config.toml").is_file():
-            raise ReportError(f"report: {run_dir} holds no run (no config.toml)")
-        rows = read_csv(files[0]) if files[0].is_file() else []
+            raise ReportError(f"{run_dir} holds no run (no config.toml)")
     else:
         from avs_jax.experiments import merge_shards
 
-        rows = merge_shards(run_dir)  # every shard's config.toml exists and is the same
+        merge_shards(run_dir)  # every shard and its config.toml exist, the configs are equal
         folder, files = shards[0], [s / "trials.csv" for s in shards]
-    if not rows:
-        raise ReportError(f"report: {run_dir} holds no finished trials")
     config_text = (folder / "config.toml").read_text()
     config = load_config(folder / "config.toml")
-    _check_identities(rows, config, run_dir)
+    entries = [e for f in files if f.is_file() for e in read_entries(f)]
+    if not entries:
+        raise ReportError(f"{run_dir} holds no finished trials")
+    check_rows(entries, config)
+    rows = sorted((row for _, _, row in entries), key=lambda r: r["trial_id"])
     return Run(run_dir, config, config_text, rows, tuple(files))
 
 
@@ -605,7 +676,7 @@ def to_json(report: dict) -> str:
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="avs-jax report", description=__doc__.split("\n\n")[0])
+    p = argparse.ArgumentParser(prog="avs-jax report", description=DESCRIPTION)
     p.add_argument("run_dir", help="folder of a run (config.toml, trials.csv or shard-*-of-*/)")
     p.add_argument("--bootstrap", type=int, default=2000, help="bootstrap resamples")
     p.add_argument("--permutations", type=int, default=10_000, help="sign-flip patterns drawn")
@@ -614,27 +685,40 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+FIGURES_SKIPPED = (
+    "avs-jax report: note: figures skipped: matplotlib is not installed; install the "
+    "'plots' extra (pip install 'avs-jax[plots]') for them, or pass --no-figures"
+)
+"""The one note printed (on stderr) when the figures are asked for without matplotlib."""
+
+
 def main(argv: list[str]) -> int:
     """``avs-jax report DIR [--bootstrap N] [--permutations N] [--seed S] [--no-figures]``;
-    returns the exit code (2 for a folder that cannot be reported on)."""
+    returns the exit code: 0, or 2 with one ``avs-jax report: error: ...`` line on stderr
+    (nothing written) for a folder that cannot be reported on."""
+    from avs_jax.cli import error_line
+
     args = _parser().parse_args(argv)
     try:
         if args.bootstrap < 1 or args.permutations < 1:
-            raise ReportError("report: --bootstrap and --permutations must be >= 1")
-        if not args.no_figures:
-            require_matplotlib()
+            raise ReportError("--bootstrap and --permutations must be >= 1")
         run = load_run(args.run_dir)
         report = build_report(run, args.bootstrap, args.seed, args.permutations)
+        text = to_markdown(report)
+        (run.path / "report.md").write_text(text)
+        (run.path / "report.csv").write_text(to_csv(report))
+        (run.path / "report.json").write_text(to_json(report))
         figures = []
         if not args.no_figures:
-            figures = write_figures(report, run.rows, run.path / "figures", args.seed)
-    except (ConfigError, MatplotlibMissingError) as e:
-        print(f"avs-jax report: error: {e}", file=sys.stderr)
+            try:
+                require_matplotlib()
+            except MatplotlibMissingError:
+                print(FIGURES_SKIPPED, file=sys.stderr)
+            else:
+                figures = write_figures(report, run.rows, run.path / "figures", args.seed)
+    except (ConfigError, OSError) as e:
+        print(error_line("report", e), file=sys.stderr)
         return 2
-    text = to_markdown(report)
-    (run.path / "report.md").write_text(text)
-    (run.path / "report.csv").write_text(to_csv(report))
-    (run.path / "report.json").write_text(to_json(report))
     print(text, end="")
     written = ["report.md", "report.csv", "report.json"] + [
         str(f.relative_to(run.path)) for f in figures

@@ -1,9 +1,17 @@
-"""The search: state, one observation, one action, one plan-and-act cycle, the batched loop.
+"""The search, built of stages: state, the stage functions, and their composition.
 
-All functions here are written for one world and vmapped over the world axis by
-:class:`Search`. A step of the search is: execute an action in physics, observe (render,
-detect), and, if the trial goes on, update the belief; a cycle plans N actions and executes
-the first E of them. NOSAL and PRIOR run entirely on device.
+Every stage is a public function of one world over its own small state: :meth:`Search.render`
+(camera → :class:`Observation`), :meth:`Search.detect`, :meth:`Search.attend` (saliency f),
+:meth:`Search.update_belief`, :meth:`Search.scan` and :meth:`Search.update_map` (laser scan
+→ navigation map), :meth:`Search.plan` and :meth:`Search.act` (navigate to a goal pose in
+physics). :meth:`Search.observe`, :meth:`Search.step` and :meth:`Search.cycle` only compose
+them; :meth:`Search.batched` wraps any of them (vmap over worlds, jit, and the device mesh
+when the batch is sharded), and the profiler times the very same functions.
+
+A step executes one action (navigate to its goal, or with ``nav.enabled = false`` turn and
+drive straight), then observes: render, detect, and if the trial goes on, attend and update
+the belief; scan and update the map. A cycle plans N actions and executes the first E.
+Methods without bottom-up attention run entirely on device.
 """
 
 from __future__ import annotations
@@ -20,44 +28,71 @@ import numpy as np
 from mujoco import mjx
 
 from avs_jax import belief as bel
-from avs_jax.attention.saliency import needs_aim, saliency_map
+from avs_jax.attention.saliency import saliency_map
 from avs_jax.config import Params, Static
-from avs_jax.planner import PlanProblem, plan_optax
+from avs_jax.methods import Method, method_named
+from avs_jax.navigation.controller import navigate
+from avs_jax.navigation.costmap import Costmap, empty_map, inflate, update_map
+from avs_jax.navigation.field import belief_cell_geodesic
+from avs_jax.navigation.scan import Scan, collision_geoms, laser_scan
+from avs_jax.planner import Plan, PlanProblem, plan_optax, rollout
 from avs_jax.sensing.camera import Observation
 from avs_jax.sensing.culling import renderer
 from avs_jax.sensing.detection import detect
 from avs_jax.sharding import per_device, worlds_mesh
-from avs_jax.world.batch import BATCHED_FIELDS, WorldBatch, WorldInfo
+from avs_jax.world.batch import WorldBatch, WorldInfo
 from avs_jax.world.physics import execute_action, place_robot, pose_of
 from avs_jax.world.scene import SceneTemplate
 
 ERROR_NONE = 0
 ERROR_BELIEF = 1
-"""Error codes in :attr:`SearchState.error`: the belief summed to 0 or was not finite."""
+"""Error codes in :attr:`Progress.error`: the belief summed to 0 or was not finite."""
 
 OCCUPANCY_MAX_HEIGHT_M = 1.2
 OCCUPANCY_MIN_HEIGHT_M = 0.05
 
 
+def _replace(self, **changes):
+    return dataclasses.replace(self, **changes)
+
+
 @jax.tree_util.register_dataclass
 @dataclass(frozen=True)
-class SearchState:
-    """Everything that changes during one world's search (leading world axis when batched).
+class BeliefState:
+    """belief: (G,) float32 sums to 1; inhibition: (G,) float32 the inhibition map I
+    (starts at 1); saliency: (H, W) float32 the last f (zeros without attention)."""
 
-    data: mjx.Data of the world; belief: (G,) float32; occupancy: (n, n) float32 in [0, 1]
-    (cells seen occupied below robot height); warm_start: (N, 2) float32 next plan's warm
-    start; found: (T,) bool; found_at: (T,) int32 actions taken when found (-1: not yet);
-    done, truncated: () bool; error: () int32 (ERROR_*); actions: () int32 executed actions;
-    sim_time_s, path_length_m: () float32; stalls: () int32 actions ended by contact;
-    key: PRNG key; obs: the last :class:`Observation`; pixels: (T,) int32 last visible
-    target pixels; inhibition: (G,) float32 inhibition map I (starts at 1); saliency: (H, W)
-    float32 the last saliency map f (zeros without attention).
+    belief: jax.Array
+    inhibition: jax.Array
+    saliency: jax.Array
+    replace = _replace
+
+
+@jax.tree_util.register_dataclass
+@dataclass(frozen=True)
+class NavState:
+    """The robot's maps. log_odds: (S, S) float32 navigation map (``nav_side`` cells; (0, 0)
+    with navigation off); occupancy: (n, n) float32 in [0, 1] the camera's occupancy of the
+    belief cells below robot height, which the planner reads with navigation off ((0, 0)
+    otherwise)."""
+
+    log_odds: jax.Array
+    occupancy: jax.Array
+    replace = _replace
+
+
+@jax.tree_util.register_dataclass
+@dataclass(frozen=True)
+class Progress:
+    """The trial's bookkeeping (scalars unless noted).
+
+    found: (T,) bool; found_at: (T,) int32 actions taken when found (-1: not yet); done,
+    truncated: bool; error: int32 (ERROR_*); actions: int32 executed actions; sim_time_s,
+    path_length_m (driven), planned_path_m (sum of the executed actions' lengths ℓ):
+    float32; stalls: int32 actions ended by contact; unreachable: int32 actions whose goal
+    had no path.
     """
 
-    data: mjx.Data
-    belief: jax.Array
-    occupancy: jax.Array
-    warm_start: jax.Array
     found: jax.Array
     found_at: jax.Array
     done: jax.Array
@@ -66,17 +101,41 @@ class SearchState:
     actions: jax.Array
     sim_time_s: jax.Array
     path_length_m: jax.Array
+    planned_path_m: jax.Array
     stalls: jax.Array
-    key: jax.Array
+    unreachable: jax.Array
+    replace = _replace
+
+
+@jax.tree_util.register_dataclass
+@dataclass(frozen=True)
+class SearchState:
+    """Everything that changes during one world's search (leading world axis when batched).
+
+    data: mjx.Data; belief: :class:`BeliefState`; nav: :class:`NavState`; progress:
+    :class:`Progress`; warm_start: (N, 2) float32 the next plan's warm start; obs: the last
+    :class:`Observation`; pixels: (T,) int32 last visible target pixels; key: PRNG key.
+    """
+
+    data: mjx.Data
+    belief: BeliefState
+    nav: NavState
+    progress: Progress
+    warm_start: jax.Array
     obs: Observation
     pixels: jax.Array
-    inhibition: jax.Array
-    saliency: jax.Array
+    key: jax.Array
+    replace = _replace
+
+    @property
+    def done(self) -> jax.Array:
+        """() bool (per world when batched): the trial has ended."""
+        return self.progress.done
 
     @property
     def terminated(self) -> jax.Array:
         """() bool: all targets found, or the trial ended in error."""
-        return self.done & ~self.truncated
+        return self.progress.done & ~self.progress.truncated
 
     @property
     def pose(self) -> jax.Array:
@@ -101,150 +160,100 @@ def occupancy_update(
     return jnp.maximum(occupancy, hits.reshape(static.grid_side, static.grid_side))
 
 
-@dataclass(frozen=True)
-class Search:
-    """The jitted, vmapped search functions for one template and one static config.
+class Motion:
+    """What one action did (scalars): elapsed_s, path_m, stalled, unreachable."""
 
-    Methods take the batched model and world info of a :class:`WorldBatch`, a
-    :class:`SearchState` (or PRNG keys), and :class:`Params`; compiled once per shape. When the
-    batch's worlds are split over a device mesh (:func:`avs_jax.sharding.shard_batch`), the
-    state and further arguments are split likewise and each device runs the same vmapped
-    function on its own worlds (:func:`avs_jax.sharding.per_device`), compiled once per shape
-    and mesh. ``hist``: (K, bins, bins, bins) float32 top-down templates, one per
-    :attr:`WorldInfo.template_index` (TD modes).
+    def __init__(self, elapsed_s, path_m, stalled, unreachable):
+        self.elapsed_s, self.path_m = elapsed_s, path_m
+        self.stalled, self.unreachable = stalled, unreachable
+
+
+@dataclass(frozen=True, eq=False)
+class Search:
+    """The stages of one search for one template, static config and attention.
+
+    Stage and composition methods are written for one world; :meth:`batched` turns any of
+    them into a jitted function over a :class:`WorldBatch` (``reset``, ``step`` and
+    ``cycle`` are ready-made). ``method``: whose attention flags the search uses (its prior
+    is the initial belief given to ``reset``, so NOSAL and PRIOR share one search);
+    ``aim``: the host AIM callback (bottom-up methods); ``hist``:
+    (K, bins, bins, bins) float32 top-down templates, one per
+    :attr:`WorldInfo.template_index` (top-down methods).
     """
 
     template: SceneTemplate
     static: Static
-    mode: str = "none"
+    method: Method = method_named("NOSAL")
     aim: Callable | None = None
     hist: jax.Array | None = None
 
     def __post_init__(self):
-        if needs_aim(self.mode) and self.aim is None:
-            raise ValueError(f"attention mode {self.mode!r} needs a host AIM function")
-        if self.mode in ("TD", "BU+TD", "BU+BU*TD") and self.hist is None:
-            raise ValueError(f"attention mode {self.mode!r} needs a template histogram")
-        centres = bel.cell_centres(self.static.grid_side, self.static.cell_m)
-        object.__setattr__(self, "_centres", centres)
-        object.__setattr__(self, "_geom_target", jnp.asarray(self.template.geom_target))
-        base = mjx.put_model(self.template.model, impl="jax")
-        in_axes = jax.tree.map(lambda _: None, base).tree_replace({k: 0 for k in BATCHED_FIELDS})
-        object.__setattr__(self, "_in_axes", in_axes)
-        for name in ("reset", "step", "cycle"):
-            fn = getattr(self, f"_{name}_one")
-            object.__setattr__(self, name, self._batched(fn, name))
+        method = method_named(self.method)
+        object.__setattr__(self, "method", method)
+        if method.bottom_up and self.aim is None:
+            raise ValueError(f"method {method.name!r} needs a host AIM function")
+        if method.top_down and self.hist is None:
+            raise ValueError(f"method {method.name!r} needs a template histogram")
 
-    def _batched(self, fn: Callable, name: str) -> Callable:
-        def run(batch_model, info, x, params, *rest):
-            axes = (self._in_axes, 0, 0, None) + (0,) * len(rest)
-            return jax.vmap(fn, in_axes=axes)(batch_model, info, x, params, *rest)
+        # constants of the template, numpy so that no trace can capture them
+        centres = np.asarray(bel.cell_centres(self.static.grid_side, self.static.cell_m))
+        object.__setattr__(self, "cell_centres", centres)
+        geoms = collision_geoms(self.template.model, self.template.robot_body)
+        object.__setattr__(self, "laser_geoms", geoms)
 
-        jitted = jax.jit(run)
-        split: dict = {}
+    cell_centres: np.ndarray = dataclasses.field(init=False, repr=False)
+    """(G, 2) float32 belief cell centres (numpy)."""
+    laser_geoms: tuple = dataclasses.field(init=False, repr=False)
+    """The geoms the laser sees (:func:`avs_jax.navigation.scan.collision_geoms`)."""
 
-        def call(batch: WorldBatch, x, params: Params, *rest):
-            fn, mesh = jitted, worlds_mesh(batch.info.start)
-            if mesh is not None:
-                if mesh not in split:
-                    split[mesh] = jax.jit(per_device(run, mesh, self._in_axes, len(rest)))
-                fn = split[mesh]
-                x, rest = jax.device_put((x, rest), batch.info.start.sharding)
-            return fn(batch.model, batch.info, x, params, *rest)
+    @property
+    def centres(self) -> jax.Array:
+        """(G, 2) float32 belief cell centres."""
+        return jnp.asarray(self.cell_centres)
 
-        call.jitted = jitted
-        call.split = split
-        call.__name__ = name
-        return call
+    @property
+    def geom_target(self) -> jax.Array:
+        """(ngeom,) int32 the target each geom belongs to, or -1."""
+        return jnp.asarray(self.template.geom_target)
 
-    # --- one world -------------------------------------------------------------------------
+    # --- stages (one world) ----------------------------------------------------------------
 
-    def _observe(self, model, info: WorldInfo, state: SearchState, params: Params) -> SearchState:
-        """Render, detect, and update found flags, belief and occupancy."""
-        s = self.static
-        key, k_detect = jax.random.split(state.key)
-        pose = pose_of(state.data)
-        obs = renderer(s)(
-            model, state.data, pose, s, self.template.floor_id, self.template.robot_body
+    def render(self, model: mjx.Model, data: mjx.Data) -> Observation:
+        """The robot camera's :class:`Observation` at the pose in ``data``."""
+        t = self.template
+        return renderer(self.static)(
+            model, data, pose_of(data), self.static, t.floor_id, t.robot_body
         )
-        detected, pixels = detect(
-            k_detect,
+
+    def detect(
+        self, key: jax.Array, obs: Observation, pose: jax.Array, info: WorldInfo, params: Params
+    ) -> tuple[jax.Array, jax.Array]:
+        """((T,) bool detected now, (T,) int32 visible target pixels)."""
+        return detect(
+            key,
             pose,
             obs.geom,
-            self._geom_target,
+            self.geom_target,
             info.target_xyz,
             info.target_active,
             params,
-            s,
-        )
-        new = detected & ~state.found
-        found = state.found | detected
-        found_at = jnp.where(new, state.actions, state.found_at)
-        all_found = jnp.all(found | ~info.target_active)
-
-        b, ok_clear = state.belief, jnp.asarray(True)
-        for t in range(info.target_xyz.shape[0]):
-            cleared, ok = bel.clear_around(
-                b, self._centres, info.target_xyz[t, :2], params.found_clear_radius
-            )
-            b = jnp.where(new[t], cleared, b)
-            ok_clear &= ~new[t] | ok | all_found
-        inhibition, f, ok_stim = state.inhibition, state.saliency, jnp.asarray(True)
-        if self.mode != "none":
-            f = self._saliency(obs, ~state.done & ~all_found, params, info.template_index)
-            stimulus = bel.project_saliency(
-                f, obs.points, obs.geom, self.template.floor_id, s.grid_side, s.cell_m
-            )
-            inhibited = bel.inhibit(
-                inhibition, stimulus, pose, self._centres, params.d_max, params.d_min
-            )
-            fused, ok_stim = bel.fuse_stimulus(b, stimulus, inhibited, params.epsilon)
-            b = jnp.where(all_found, b, fused)
-            inhibition = jnp.where(all_found, inhibition, inhibited)
-        hidden = None
-        if s.occlusion_aware:
-            middle = obs.range_m[s.image_height // 2]
-            hidden = bel.hidden_cells(middle, pose, self._centres, s.fov_rad, s.cell_m)
-        updated, ok_neg = bel.negative_update(
-            b, pose, self._centres, params, s.angle_peak_one, hidden
-        )
-        ok = ok_clear & ((ok_neg & ok_stim) | all_found)
-        b = jnp.where(all_found, b, updated)
-        error = jnp.where(ok, state.error, ERROR_BELIEF)
-        occupancy = occupancy_update(state.occupancy, obs, self.template.floor_id, s)
-        return SearchState(
-            data=state.data,
-            belief=b,
-            occupancy=occupancy,
-            warm_start=state.warm_start,
-            found=found,
-            found_at=found_at,
-            done=state.done | all_found | ~ok,
-            truncated=state.truncated,
-            error=error,
-            actions=state.actions,
-            sim_time_s=state.sim_time_s,
-            path_length_m=state.path_length_m,
-            stalls=state.stalls,
-            key=key,
-            obs=obs,
-            pixels=pixels,
-            inhibition=inhibition,
-            saliency=f,
+            self.static,
         )
 
-    def _saliency(
+    def attend(
         self, obs: Observation, active: jax.Array, params: Params, template: jax.Array
     ) -> jax.Array:
-        """f for one image; AIM (if the mode needs it) crosses to the host, once per batch.
-        ``template`` () int32 picks the world's row of a (K, bins, bins, bins) ``hist``."""
+        """(H, W) float32 saliency f of the method; AIM (bottom-up) crosses to the host once
+        per batch. ``template`` () int32 picks the world's row of ``hist``."""
         s = self.static
+        if not self.method.attends:
+            return jnp.zeros((s.image_height, s.image_width), jnp.float32)
         info = None
-        if needs_aim(self.mode):
+        if self.method.bottom_up:
             shape = jax.ShapeDtypeStruct((s.image_height, s.image_width), jnp.float32)
             info = jax.pure_callback(self.aim, shape, obs.rgb, active, vmap_method="expand_dims")
         return saliency_map(
-            self.mode,
+            self.method,
             obs.rgb,
             info,
             None if self.hist is None else self.hist[template],
@@ -254,84 +263,322 @@ class Search:
             s.bp_chromaticity,
         )
 
-    def _reset_one(
-        self, model, info: WorldInfo, key: jax.Array, params: Params, belief: jax.Array
+    def update_belief(
+        self,
+        state: BeliefState,
+        obs: Observation,
+        saliency: jax.Array,
+        pose: jax.Array,
+        new: jax.Array,
+        all_found: jax.Array,
+        info: WorldInfo,
+        params: Params,
+    ) -> tuple[BeliefState, jax.Array]:
+        """Clear around newly found targets, fuse the stimuli (attending methods), apply the
+        negative observation. ``new``: (T,) bool found at this observation. Returns the new
+        state (unchanged but for the clearing once all are found) and () bool ok."""
+        s = self.static
+        b, ok_clear = state.belief, jnp.asarray(True)
+        for t in range(info.target_xyz.shape[0]):
+            cleared, ok = bel.clear_around(
+                b, self.centres, info.target_xyz[t, :2], params.found_clear_radius
+            )
+            b = jnp.where(new[t], cleared, b)
+            ok_clear &= ~new[t] | ok | all_found
+        inhibition, f, ok_stim = state.inhibition, state.saliency, jnp.asarray(True)
+        if self.method.attends:
+            f = saliency
+            stimulus = bel.project_saliency(
+                f, obs.points, obs.geom, self.template.floor_id, s.grid_side, s.cell_m
+            )
+            inhibited = bel.inhibit(
+                inhibition, stimulus, pose, self.centres, params.d_max, params.d_min
+            )
+            fused, ok_stim = bel.fuse_stimulus(b, stimulus, inhibited, params.epsilon)
+            b = jnp.where(all_found, b, fused)
+            inhibition = jnp.where(all_found, inhibition, inhibited)
+        hidden = None
+        if s.occlusion_aware:
+            middle = obs.range_m[s.image_height // 2]
+            hidden = bel.hidden_cells(middle, pose, self.centres, s.fov_rad, s.cell_m)
+        updated, ok_neg = bel.negative_update(
+            b, pose, self.centres, params, s.angle_peak_one, hidden, s.range_cutoff
+        )
+        ok = ok_clear & ((ok_neg & ok_stim) | all_found)
+        b = jnp.where(all_found, b, updated)
+        return BeliefState(b, inhibition, f), ok
+
+    def scan(self, model: mjx.Model, data: mjx.Data) -> Scan:
+        """The laser :class:`Scan` at the pose in ``data``."""
+        return laser_scan(model, data, pose_of(data), self.laser_geoms, self.static)
+
+    def update_map(
+        self, nav: NavState, scan: Scan | None, obs: Observation, pose: jax.Array
+    ) -> NavState:
+        """Fold the scan into the navigation map (or, with navigation off, the image into the
+        camera occupancy)."""
+        if self.static.nav_enabled:
+            return nav.replace(log_odds=update_map(nav.log_odds, scan, pose, self.static))
+        occupancy = occupancy_update(nav.occupancy, obs, self.template.floor_id, self.static)
+        return nav.replace(occupancy=occupancy)
+
+    def costmap(self, nav: NavState, params: Params) -> Costmap:
+        """The inflated navigation map (navigation on)."""
+        return inflate(nav.log_odds, params, self.static)
+
+    def plan_problem(self, state: SearchState, params: Params) -> PlanProblem:
+        """The planner's inputs at the current state."""
+        s = self.static
+        geodesic = jnp.zeros((0, 0), jnp.float32)
+        if s.nav_enabled:
+            costmap = self.costmap(state.nav, params)
+            obstacles = costmap.cost
+            if s.heuristic_distance == "geodesic":
+                geodesic = belief_cell_geodesic(costmap, s)
+        else:
+            obstacles = state.nav.occupancy
+        return PlanProblem(
+            pose_of(state.data), state.belief.belief, self.centres, obstacles, geodesic
+        )
+
+    def plan(self, key: jax.Array, state: SearchState, params: Params) -> Plan:
+        """N actions (:class:`Plan`) from the current belief and map."""
+        problem = self.plan_problem(state, params)
+        return plan_optax(key, problem, state.warm_start, params, self.static)
+
+    def act(
+        self,
+        model: mjx.Model,
+        data: mjx.Data,
+        nav: NavState,
+        action: jax.Array,
+        goal: jax.Array,
+        active: jax.Array,
+        params: Params,
+    ) -> tuple[mjx.Data, NavState, Motion]:
+        """Execute one action in physics: navigate to the (3,) ``goal`` pose, or with
+        navigation off turn and drive the (2,) ``action`` (Δφ, ℓ) straight."""
+        s = self.static
+        if s.nav_enabled:
+            data, log_odds, m = navigate(
+                model, data, nav.log_odds, goal, active, self.laser_geoms, params, s
+            )
+            motion = Motion(m.elapsed_s, m.path_m, m.stalled, m.unreachable)
+            return data, nav.replace(log_odds=log_odds), motion
+        data, m = execute_action(model, data, action, active, params, s)
+        return data, nav, Motion(m.elapsed_s, m.path_m, m.stalled, jnp.asarray(False))
+
+    # --- compositions (one world) ----------------------------------------------------------
+
+    def observe(
+        self, model: mjx.Model, info: WorldInfo, state: SearchState, params: Params
     ) -> SearchState:
-        """Place the robot at the start, take the first observation; ``belief`` (G,) prior."""
+        """Render, detect, attend, update the belief; scan and update the map."""
+        key, k_detect = jax.random.split(state.key)
+        pose = pose_of(state.data)
+        obs = self.render(model, state.data)
+        detected, pixels = self.detect(k_detect, obs, pose, info, params)
+        p = state.progress
+        new = detected & ~p.found
+        found = p.found | detected
+        found_at = jnp.where(new, p.actions, p.found_at)
+        all_found = jnp.all(found | ~info.target_active)
+        f = self.attend(obs, ~p.done & ~all_found, params, info.template_index)
+        belief, ok = self.update_belief(state.belief, obs, f, pose, new, all_found, info, params)
+        scan = self.scan(model, state.data) if self.static.nav_enabled else None
+        nav = self.update_map(state.nav, scan, obs, pose)
+        progress = p.replace(
+            found=found,
+            found_at=found_at,
+            done=p.done | all_found | ~ok,
+            error=jnp.where(ok, p.error, ERROR_BELIEF),
+        )
+        return state.replace(
+            belief=belief, nav=nav, progress=progress, key=key, obs=obs, pixels=pixels
+        )
+
+    def reset(
+        self, model: mjx.Model, info: WorldInfo, key: jax.Array, params: Params, prior: jax.Array
+    ) -> SearchState:
+        """Place the robot at the start, take the first observation; ``prior`` (G,) belief."""
         s = self.static
         data = place_robot(model, mjx.make_data(model), info.start)
         n_targets = info.target_xyz.shape[0]
+        h, w = s.image_height, s.image_width
         blank = Observation(
-            rgb=jnp.zeros((s.image_height, s.image_width, 3), jnp.uint8),
-            range_m=jnp.zeros((s.image_height, s.image_width), jnp.float32),
-            geom=jnp.full((s.image_height, s.image_width), -1, jnp.int32),
-            points=jnp.zeros((s.image_height, s.image_width, 3), jnp.float32),
+            rgb=jnp.zeros((h, w, 3), jnp.uint8),
+            range_m=jnp.zeros((h, w), jnp.float32),
+            geom=jnp.full((h, w), -1, jnp.int32),
+            points=jnp.zeros((h, w, 3), jnp.float32),
         )
-        state = SearchState(
-            data=data,
-            belief=belief,
-            occupancy=jnp.zeros((s.grid_side, s.grid_side), jnp.float32),
-            warm_start=jnp.zeros((s.horizon, 2), jnp.float32),
+        side = (s.grid_side,) * 2
+        nav = NavState(
+            log_odds=empty_map(s) if s.nav_enabled else jnp.zeros((0, 0), jnp.float32),
+            occupancy=jnp.zeros((0, 0) if s.nav_enabled else side, jnp.float32),
+        )
+        zero_f, zero_i = jnp.float32(0), jnp.int32(0)
+        progress = Progress(
             found=jnp.zeros(n_targets, bool),
             found_at=jnp.full(n_targets, -1, jnp.int32),
             done=jnp.asarray(False),
             truncated=jnp.asarray(False),
             error=jnp.int32(ERROR_NONE),
-            actions=jnp.int32(0),
-            sim_time_s=jnp.float32(0),
-            path_length_m=jnp.float32(0),
-            stalls=jnp.int32(0),
-            key=key,
+            actions=zero_i,
+            sim_time_s=zero_f,
+            path_length_m=zero_f,
+            planned_path_m=zero_f,
+            stalls=zero_i,
+            unreachable=zero_i,
+        )
+        state = SearchState(
+            data=data,
+            belief=BeliefState(
+                prior, jnp.ones(s.n_cells, jnp.float32), jnp.zeros((h, w), jnp.float32)
+            ),
+            nav=nav,
+            progress=progress,
+            warm_start=jnp.zeros((s.horizon, 2), jnp.float32),
             obs=blank,
             pixels=jnp.zeros(n_targets, jnp.int32),
-            inhibition=jnp.ones(s.n_cells, jnp.float32),
-            saliency=jnp.zeros((s.image_height, s.image_width), jnp.float32),
+            key=key,
         )
-        return self._observe(model, info, state, params)
+        return self.observe(model, info, state, params)
 
-    def _step_one(
-        self, model, info: WorldInfo, state: SearchState, params: Params, action: jax.Array
+    def step_to(
+        self,
+        model: mjx.Model,
+        info: WorldInfo,
+        state: SearchState,
+        params: Params,
+        action: jax.Array,
+        goal: jax.Array,
     ) -> SearchState:
-        """Execute one (2,) action and observe; a finished world is left unchanged."""
-        active = ~state.done
-        data, motion = execute_action(model, state.data, action, active, params, self.static)
-        moved = dataclasses.replace(
-            state,
-            **{
-                "data": data,
-                "actions": state.actions + 1,
-                "sim_time_s": state.sim_time_s + motion.elapsed_s,
-                "path_length_m": state.path_length_m + motion.path_m,
-                "stalls": state.stalls + motion.stalled.astype(jnp.int32),
-            },
+        """Execute one action ((2,) ``action``, (3,) ``goal`` pose) and observe; a finished
+        world is left unchanged."""
+        active = ~state.progress.done
+        data, nav, motion = self.act(model, state.data, state.nav, action, goal, active, params)
+        p = state.progress
+        moved = state.replace(
+            data=data,
+            nav=nav,
+            progress=p.replace(
+                actions=p.actions + 1,
+                sim_time_s=p.sim_time_s + motion.elapsed_s,
+                path_length_m=p.path_length_m + motion.path_m,
+                planned_path_m=p.planned_path_m + action[1],
+                stalls=p.stalls + motion.stalled.astype(jnp.int32),
+                unreachable=p.unreachable + motion.unreachable.astype(jnp.int32),
+            ),
         )
-        observed = self._observe(model, info, moved, params)
-        out_of_actions = (observed.actions >= self.static.max_actions) & ~observed.done
-        observed = dataclasses.replace(
-            observed,
-            **{
-                "done": observed.done | out_of_actions,
-                "truncated": observed.truncated | out_of_actions,
-            },
+        observed = self.observe(model, info, moved, params)
+        q = observed.progress
+        out_of_actions = (q.actions >= self.static.max_actions) & ~q.done
+        observed = observed.replace(
+            progress=q.replace(done=q.done | out_of_actions, truncated=q.truncated | out_of_actions)
         )
         return _where(active, observed, state)
 
-    def _cycle_one(self, model, info: WorldInfo, state: SearchState, params: Params) -> SearchState:
-        """Plan N actions from the current belief, execute the first E (observing after each)."""
+    def step(
+        self,
+        model: mjx.Model,
+        info: WorldInfo,
+        state: SearchState,
+        params: Params,
+        action: jax.Array,
+    ) -> SearchState:
+        """Execute one (2,) action (Δφ, ℓ) from the current pose and observe."""
+        goal = rollout(pose_of(state.data), action[None])[0]
+        return self.step_to(model, info, state, params, action, goal)
+
+    def cycle(
+        self, model: mjx.Model, info: WorldInfo, state: SearchState, params: Params
+    ) -> SearchState:
+        """Plan N actions from the current belief, execute the first E (observing after each);
+        their goals are the planned poses."""
         s = self.static
         key, k_plan = jax.random.split(state.key)
-        state = dataclasses.replace(state, **{"key": key})
-        problem = PlanProblem(pose_of(state.data), state.belief, self._centres, state.occupancy)
-        plan = plan_optax(k_plan, problem, state.warm_start, params, s)
+        state = state.replace(key=key)
+        plan = self.plan(k_plan, state, params)
+        goals = rollout(pose_of(state.data), plan.actions)
 
-        def body(st, action):
-            return self._step_one(model, info, st, params, action), None
+        def body(st, x):
+            action, goal = x
+            return self.step_to(model, info, st, params, action, goal), None
 
-        state = jax.lax.scan(body, state, plan.actions[: s.execute])[0]
+        executed = (plan.actions[: s.execute], goals[: s.execute])
+        state = jax.lax.scan(body, state, executed)[0]
         tail = jnp.concatenate([plan.actions[s.execute :], jnp.zeros((s.execute, 2), jnp.float32)])[
             : s.horizon
         ]
-        return dataclasses.replace(state, **{"warm_start": tail})
+        return state.replace(warm_start=tail)
+
+    # --- batching --------------------------------------------------------------------------
+
+    def batched(self, fn: Callable, worlds_args: int = 1, with_info: bool = False) -> Callable:
+        """``fn(model, *args)`` of one world -> a jitted ``call(batch, *args)`` over a batch.
+
+        The first ``worlds_args`` of ``args`` carry the world axis and the next one (if any)
+        is shared (the :class:`Params`); all further arguments carry the world axis again.
+        With ``with_info`` the batch's :class:`WorldInfo` is passed as the first of ``args``
+        (and counts among ``worlds_args``). On a sharded batch each device runs the same
+        vmapped function on its own worlds.
+        """
+        return _Batched(fn, worlds_args, with_info)
+
+    @functools.cached_property
+    def reset_batch(self) -> Callable:
+        """``(batch, keys (B,), params, priors (B, G)) -> SearchState``."""
+        return self.batched(self.reset, worlds_args=2, with_info=True)
+
+    @functools.cached_property
+    def step_batch(self) -> Callable:
+        """``(batch, state, params, actions (B, 2)) -> SearchState``."""
+        return self.batched(self.step, worlds_args=2, with_info=True)
+
+    @functools.cached_property
+    def cycle_batch(self) -> Callable:
+        """``(batch, state, params) -> SearchState``."""
+        return self.batched(self.cycle, worlds_args=2, with_info=True)
+
+
+class _Batched:
+    """A one-world function vmapped over a :class:`WorldBatch`, jitted once per shape (and
+    once per device mesh for sharded batches)."""
+
+    def __init__(self, fn: Callable, worlds_args: int, with_info: bool):
+        self.fn, self.worlds_args, self.with_info = fn, worlds_args, with_info
+        self.__name__ = getattr(fn, "__name__", "batched")
+        self.compiled: dict = {}
+
+    def split_args(self, count: int) -> tuple[bool, ...]:
+        """Which of ``count`` arguments carry the world axis."""
+        k = self.worlds_args
+        return tuple(i != k for i in range(count))
+
+    def jitted(self, batch: WorldBatch, count: int, mesh=None) -> Callable:
+        """The jitted function for this batch's vmap axes, argument count and mesh."""
+        leaves, tree = jax.tree.flatten(batch.in_axes, is_leaf=lambda x: x is None)
+        key = (tree, tuple(leaves), count, mesh)
+        if key not in self.compiled:
+            split = self.split_args(count)
+            axes = (batch.in_axes,) + tuple(0 if s else None for s in split)
+            run = jax.vmap(self.fn, in_axes=axes)
+            if mesh is not None:
+                run = per_device(run, mesh, batch.in_axes, split)
+            self.compiled[key] = jax.jit(run)
+        return self.compiled[key]
+
+    def __call__(self, batch: WorldBatch, *args):
+        if self.with_info:
+            args = (batch.info, *args)
+        mesh = worlds_mesh(batch.info.start)
+        if mesh is not None:
+            split = self.split_args(len(args))
+            args = tuple(
+                jax.device_put(a, batch.info.start.sharding) if s else a
+                for s, a in zip(split, args)
+            )
+        return self.jitted(batch, len(args), mesh)(batch.model, *args)
 
 
 def max_cycles(static: Static) -> int:
@@ -340,12 +587,12 @@ def max_cycles(static: Static) -> int:
 
 
 @functools.partial(jax.jit, static_argnums=(0, 2))
-def prior_beliefs(method: str, info: WorldInfo, static: Static, params: Params) -> jax.Array:
-    """(B, G) float32 initial beliefs: uniform, or for PRIOR a Gaussian (σ = prior_sigma) on
-    the true target positions (a mixture over the active targets)."""
+def prior_beliefs(method: Method, info: WorldInfo, static: Static, params: Params) -> jax.Array:
+    """(B, G) float32 initial beliefs: uniform, or for a method with the prior flag a Gaussian
+    (σ = prior_sigma) on the true target positions (a mixture over the active targets)."""
     centres = bel.cell_centres(static.grid_side, static.cell_m)
     batch = info.start.shape[0]
-    if method != "PRIOR":
+    if not method.prior:
         return jnp.broadcast_to(bel.uniform_prior(static.grid_side), (batch, static.n_cells))
 
     def one(target_xyz, active):
@@ -363,14 +610,14 @@ def run_batch(
     batch: WorldBatch,
     keys: jax.Array,
     params: Params,
-    method: str = "NOSAL",
+    method: Method | str = "NOSAL",
     on_cycle: Callable[[int, int], None] | None = None,
 ) -> SearchState:
     """Run B searches of one method to the end (all found, error, or max actions).
 
     Args:
-      method: "NOSAL" (uniform prior) or "PRIOR" (Gaussian prior on the true target).
       keys: (B,) PRNG keys, one per trial.
+      method: the method (its prior; the search's attention must be the method's).
       on_cycle: optional progress callback (cycle, worlds still searching).
     """
     state = SearchEnv(search, batch, params, method).reset(keys)
@@ -380,7 +627,7 @@ def run_batch(
             on_cycle(c, remaining)
         if remaining == 0:
             break
-        state = search.cycle(batch, state, params)
+        state = search.cycle_batch(batch, state, params)
     return state
 
 
@@ -397,28 +644,33 @@ RECORD_FIELDS = (
     "final_x",
     "final_y",
     "final_phi",
+    "unreachable",
+    "planned_path_m",
 )
 
 
 def records(state: SearchState, info: WorldInfo) -> dict[str, np.ndarray]:
     """Per-trial metrics of a batched final state as numpy arrays (one entry per world)."""
-    found = np.asarray(state.found)
+    p = state.progress
+    found = np.asarray(p.found)
     active = np.asarray(info.target_active)
     pose = np.asarray(state.data.qpos[:, :3])
-    found_at = np.asarray(state.found_at)
+    found_at = np.asarray(p.found_at)
     return {
-        "actions": np.asarray(state.actions).astype(np.int64),
-        "sim_time_s": np.asarray(state.sim_time_s, np.float64),
-        "path_length_m": np.asarray(state.path_length_m, np.float64),
+        "actions": np.asarray(p.actions).astype(np.int64),
+        "sim_time_s": np.asarray(p.sim_time_s, np.float64),
+        "path_length_m": np.asarray(p.path_length_m, np.float64),
         "found": np.all(found | ~active, axis=1),
         "targets_found": np.sum(found & active, axis=1).astype(np.int64),
-        "truncated": np.asarray(state.truncated),
-        "error": np.asarray(state.error).astype(np.int64),
-        "stalls": np.asarray(state.stalls).astype(np.int64),
+        "truncated": np.asarray(p.truncated),
+        "error": np.asarray(p.error).astype(np.int64),
+        "stalls": np.asarray(p.stalls).astype(np.int64),
         "found_at": np.array([";".join(str(int(a)) for a in row) for row in found_at]),
         "final_x": pose[:, 0].astype(np.float64),
         "final_y": pose[:, 1].astype(np.float64),
         "final_phi": ((pose[:, 2] + np.pi) % (2 * np.pi) - np.pi).astype(np.float64),
+        "unreachable": np.asarray(p.unreachable).astype(np.int64),
+        "planned_path_m": np.asarray(p.planned_path_m, np.float64),
     }
 
 
@@ -427,17 +679,28 @@ class SearchEnv:
 
     ``reset(keys)`` takes the first observation; ``step(state, actions)`` executes one
     (B, 2) action per world (Δφ, ℓ) and observes. The state's ``obs`` holds the last images,
-    ``terminated`` and ``truncated`` say which worlds have ended; ended worlds ignore actions.
+    ``terminated`` and ``progress.truncated`` say which worlds have ended; ended worlds
+    ignore actions.
     """
 
-    def __init__(self, search: Search, batch: WorldBatch, params: Params, method: str = "NOSAL"):
-        self.search, self.batch, self.params, self.method = search, batch, params, method
+    def __init__(
+        self, search: Search, batch: WorldBatch, params: Params, method: Method | str = "NOSAL"
+    ):
+        self.search, self.batch, self.params = search, batch, params
+        self.method = method_named(method)
+        if self.method.attention != search.method.attention:
+            raise ValueError(
+                f"method {self.method.name!r} does not attend like the search's "
+                f"{search.method.name!r}"
+            )
 
     def reset(self, keys: jax.Array) -> SearchState:
         """(B,) keys -> the batched state after the first observation."""
-        prior = prior_beliefs(self.method, self.batch.info, self.search.static, self.params)
-        return self.search.reset(self.batch, keys, self.params, prior)
+        s = self.search
+        prior = prior_beliefs(self.method, self.batch.info, s.static, self.params)
+        return s.reset_batch(self.batch, keys, self.params, prior)
 
     def step(self, state: SearchState, actions: jax.Array) -> SearchState:
         """Execute (B, 2) float32 actions and observe."""
-        return self.search.step(self.batch, state, self.params, jnp.asarray(actions, jnp.float32))
+        actions = jnp.asarray(actions, jnp.float32)
+        return self.search.step_batch(self.batch, state, self.params, actions)

@@ -124,23 +124,23 @@ def worlds_mesh(x: jax.Array) -> Mesh | None:
     return None
 
 
-def per_device(fn: Callable, mesh: Mesh, model_axes, n_rest: int) -> Callable:
-    """``fn(model, info, x, params, *rest)`` (vmapped over worlds) run by every device of the
-    mesh on its own worlds, with :func:`jax.shard_map`.
+def per_device(fn: Callable, mesh: Mesh, model_axes, split_args: tuple[bool, ...]) -> Callable:
+    """``fn(model, *args)`` (vmapped over worlds) run by every device of the mesh on its own
+    worlds, with :func:`jax.shard_map`.
 
     ``model_axes`` is the model's vmap axes (0: batched, None: shared); the batched model
-    fields, ``info``, ``x`` and each of the ``n_rest`` further arguments are split along their
-    leading axis, ``params`` and the shared model fields are whole on every device, and every
-    output is split along its leading axis. Each device thus runs the one-world program vmapped
-    over its B / N worlds, with no communication between devices (jit's own propagation
-    through the vmapped while loops would instead synchronise all devices at every iteration
-    to combine their loop conditions).
+    fields and each argument whose ``split_args`` entry is true are split along their leading
+    axis, the others (the params) and the shared model fields are whole on every device, and
+    every output is split along its leading axis. Each device thus runs the one-world program
+    vmapped over its B / N worlds, with no communication between devices (jit's own
+    propagation through the vmapped while loops would instead synchronise all devices at
+    every iteration to combine their loop conditions).
     """
     split, whole = PartitionSpec(WORLDS), PartitionSpec()
     model_specs = jax.tree.map(
         lambda a: whole if a is None else split, model_axes, is_leaf=lambda a: a is None
     )
-    in_specs = (model_specs, split, split, whole) + (split,) * n_rest
+    in_specs = (model_specs,) + tuple(split if s else whole for s in split_args)
     return jax.shard_map(fn, mesh=mesh, in_specs=in_specs, out_specs=split, check_vma=False)
 
 

@@ -42,7 +42,7 @@ def append_rows(rows: list[dict], path: Path = RESULTS) -> None:
         w = csv.DictWriter(f, fieldnames=COLUMNS)
         if new:
             w.writeheader()
-        stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M")
+        stamp = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M")
         for r in rows:
             w.writerow({"date": stamp, **r})
 

@@ -1,5 +1,6 @@
 """The planner: autodiff gradient vs finite differences, optax vs the exhaustive lattice,
-and the reference planners' contracts."""
+the study's reference planners' contracts, and the planner's optax loop vs the study's
+instrumented one."""
 
 import dataclasses
 
@@ -10,6 +11,7 @@ import pytest
 
 from avs_jax import belief as bel
 from avs_jax import planner as pl
+from avs_jax import study
 from avs_jax.config import load_config, params_of, static_of
 
 CONFIG = load_config("paper.toml", ["planner.restarts=16", "planner.iterations=100"])
@@ -59,10 +61,10 @@ def test_autodiff_gradient_matches_central_differences(beta):
 
 @pytest.fixture(scope="module")
 def lattice_gaps():
-    single = pl.action_lattice(float(PARAMS.turn_max), float(PARAMS.step_max), 16, 3)
+    single = study.action_lattice(float(PARAMS.turn_max), float(PARAMS.step_max), 16, 3)
     plans = jnp.asarray(pl.lattice_plans(single, STATIC.horizon))
     opt = jax.jit(lambda k, p: pl.plan_optax(k, p, jnp.zeros((3, 2)), PARAMS, STATIC))
-    lat = jax.jit(lambda p: pl.plan_lattice(p, plans, PARAMS, STATIC))
+    lat = jax.jit(lambda p: study.plan_lattice(p, plans, PARAMS, STATIC))
     rows = []
     for seed in range(6):
         prob = random_problem(100 + seed)
@@ -90,12 +92,12 @@ def test_reported_utility_is_the_utility_of_the_returned_actions(lattice_gaps):
 
 
 def test_lattice_search_is_exhaustive_on_a_tiny_lattice():
-    single = pl.action_lattice(float(PARAMS.turn_max), float(PARAMS.step_max), 4, 2)
+    single = study.action_lattice(float(PARAMS.turn_max), float(PARAMS.step_max), 4, 2)
     plans = pl.lattice_plans(single, 2)
     assert plans.shape == (64, 2, 2)
     static2 = dataclasses.replace(STATIC, horizon=2)
     prob = random_problem(7)
-    best = pl.plan_lattice(prob, jnp.asarray(plans), PARAMS, static2, batch=7)
+    best = study.plan_lattice(prob, jnp.asarray(plans), PARAMS, static2, batch=7)
     brute = np.asarray(
         jax.jit(jax.vmap(lambda a: pl.utility(a, prob, PARAMS, static2)))(jnp.asarray(plans))
     )
@@ -104,9 +106,9 @@ def test_lattice_search_is_exhaustive_on_a_tiny_lattice():
 
 
 def test_greedy_picks_the_best_single_action():
-    single = jnp.asarray(pl.action_lattice(float(PARAMS.turn_max), float(PARAMS.step_max), 8, 3))
+    single = jnp.asarray(study.action_lattice(float(PARAMS.turn_max), float(PARAMS.step_max), 8, 3))
     prob = random_problem(3)
-    g = pl.plan_greedy(prob, single, PARAMS, STATIC)
+    g = study.plan_greedy(prob, single, PARAMS, STATIC)
     one = dataclasses.replace(STATIC, horizon=1)
     brute = np.asarray(jax.jit(jax.vmap(lambda a: pl.utility(a[None], prob, PARAMS, one)))(single))
     assert g.actions.shape == (1, 2) and abs(float(g.utility) - brute.max()) < 1e-6
@@ -116,12 +118,35 @@ def test_scipy_finite_difference_planner_improves_and_respects_bounds():
     prob = random_problem(5)
     starts = np.asarray(pl.random_actions(jax.random.key(0), (2, 3), PARAMS))
     j0 = max(float(pl.utility(jnp.asarray(s), prob, PARAMS, STATIC)) for s in starts)
-    plan, evals = pl.plan_scipy_fd(prob, starts, PARAMS, STATIC, maxiter=30)
+    plan, evals = study.plan_scipy_fd(prob, starts, PARAMS, STATIC, maxiter=30)
     assert evals > 2 and float(plan.utility) >= j0 - 1e-6
     a = np.asarray(plan.actions)
     assert np.all(np.abs(a[:, 0]) <= np.pi + 1e-6) and np.all((a[:, 1] >= 0) & (a[:, 1] <= 1))
     again = float(pl.utility(plan.actions, prob, PARAMS, STATIC))
     assert abs(again - float(plan.utility)) < 1e-6
+
+
+@pytest.mark.parametrize("optimizer", pl.OPTIMIZERS)
+def test_optimise_from_is_the_final_record_of_the_study_trace(optimizer):
+    """The planner's optax loop and the study's instrumented one give the same best iterate,
+    bit for bit, with and without β annealing, in one segment or split at a checkpoint."""
+    static = dataclasses.replace(STATIC, optimizer=optimizer, iterations=12)
+    clean = jax.jit(lambda z, p, q: pl.optimise_from(z, p, q, static))
+    traced = {
+        cps: jax.jit(lambda z, p, q, cps=cps: study.optimise_trace(z, p, q, static, cps))
+        for cps in (None, (5, 12))
+    }
+    for anneal in (0.0, 2.0):
+        params = dataclasses.replace(PARAMS, beta_anneal_from=jnp.float32(anneal))
+        for seed in range(3):
+            prob = random_problem(200 + seed)
+            z0 = jax.random.normal(jax.random.key(seed), (STATIC.horizon, 2))
+            z, j = clean(z0, prob, params)
+            for cps, fn in traced.items():
+                trace = fn(z0, prob, params)
+                case = f"{optimizer} anneal={anneal} seed={seed} checkpoints={cps}"
+                np.testing.assert_array_equal(np.asarray(trace.z[-1]), np.asarray(z), case)
+                np.testing.assert_array_equal(np.asarray(trace.utility[-1]), np.asarray(j), case)
 
 
 def test_rollout_follows_the_action_model():

@@ -14,6 +14,7 @@ import pytest
 from avs_jax import planner as pl
 from avs_jax import profiling
 from avs_jax.config import params_of, static_of
+from avs_jax.study import action_lattice, fd_evaluations
 
 OPTIONS = profiling.StudyOptions(
     problems=3,
@@ -67,7 +68,7 @@ def test_lattice_row_is_the_best_of_its_own_lattice(study):
     config, result = study
     params, static = params_of(config), static_of(config)
     turns, steps = (int(v) for v in result.meta["lattice"]["3"].split("x"))
-    single = pl.action_lattice(float(params.turn_max), float(params.step_max), turns, steps)
+    single = action_lattice(float(params.turn_max), float(params.step_max), turns, steps)
     plans = jnp.asarray(pl.lattice_plans(single, 3))
     assert plans.shape[0] <= OPTIONS.lattice_budget
     label = f"lattice {turns}x{steps} N=3"
@@ -106,7 +107,7 @@ def test_evaluation_counts(study):
     four = rows["adam K=4 M=10 N=3"]
     assert four["evals"] > 4 * 11 and four["grads"] == 40
     fd = rows["adam+fd K=4 M=10 N=3"]
-    assert fd["grads"] == 0 and fd["evals"] > 4 * 10 * pl.fd_evaluations(3)
+    assert fd["grads"] == 0 and fd["evals"] > 4 * 10 * fd_evaluations(3)
     lbfgs = rows["lbfgs K=1 M=10 N=3"]
     assert lbfgs["evals"] == lbfgs["grads"] + 1 and lbfgs["grads"] >= 10
 

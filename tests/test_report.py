@@ -14,7 +14,13 @@ import pytest
 
 from avs_jax import report
 from avs_jax.config import dump_toml, load_config
-from avs_jax.experiments import expected_trials, rows_to_csv, run_experiment, trial_grid
+from avs_jax.experiments import (
+    CSV_FIELDS,
+    expected_trials,
+    rows_to_csv,
+    run_experiment,
+    trial_grid,
+)
 from avs_jax.world.families import target_names
 
 from .conftest import TINY
@@ -280,14 +286,19 @@ def test_sign_flip_exact_and_monte_carlo():
 
 def refusal(folder: Path, capsys) -> str:
     assert report.main([str(folder), "--no-figures"]) == 2
-    err = capsys.readouterr().err.strip()
-    assert len(err.splitlines()) == 1 and str(folder) in err
-    assert not (folder / "report.md").exists() if folder.is_dir() else True
+    out, err = capsys.readouterr()
+    assert out == "" and len(err.splitlines()) == 1 and str(folder) in err
+    assert err.startswith("avs-jax report: error: ") and "error: report:" not in err
+    if folder.is_dir():
+        assert not any(p.name.startswith("report") for p in folder.iterdir())
+        assert not (folder / "figures").exists()
     return err
 
 
 def test_refusals(tmp_path, synthetic_config, capsys):
-    assert "is not a folder" in refusal(tmp_path / "nowhere", capsys)
+    assert "does not exist" in refusal(tmp_path / "nowhere", capsys)
+    (tmp_path / "file").write_text("x")
+    assert "is not a folder" in refusal(tmp_path / "file", capsys)
     (tmp_path / "empty").mkdir()
     assert "no config.toml" in refusal(tmp_path / "empty", capsys)
     assert "no finished trials" in refusal(
@@ -365,13 +376,152 @@ def test_figures_are_written(tmp_path, synthetic_config):
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
 
 
-def test_figures_without_matplotlib_fail_clearly(tmp_path, synthetic_config, capsys, monkeypatch):
+def test_without_matplotlib_the_tables_are_written_and_figures_skipped(
+    tmp_path, synthetic_config, capsys, monkeypatch
+):
     folder = write_run(tmp_path / "run", synthetic_config, synthetic_rows(synthetic_config))
     monkeypatch.setitem(sys.modules, "matplotlib", None)  # import matplotlib raises
-    assert report.main([str(folder)]) == 2
-    assert "pip install 'avs-jax[plots]'" in capsys.readouterr().err
-    assert not (folder / "report.md").exists()
+    assert report.main([str(folder), "--bootstrap", "100"]) == 0
+    out, err = capsys.readouterr()
+    assert out == (folder / "report.md").read_text()
+    assert (folder / "report.csv").is_file() and (folder / "report.json").is_file()
+    assert not (folder / "figures").exists()
+    notes = [line for line in err.splitlines() if line.startswith("avs-jax report: note:")]
+    assert notes == [report.FIGURES_SKIPPED] and "'plots' extra" in notes[0]
+    assert "figures" not in err.splitlines()[-1]  # the "wrote ..." line lists no figures
     assert report.main([str(folder), "--no-figures"]) == 0
+    assert "note" not in capsys.readouterr().err
+    # the real problem is named first: an empty folder is an empty folder
+    (tmp_path / "empty").mkdir()
+    assert "no config.toml" in refusal(tmp_path / "empty", capsys)
+
+
+# ----------------------------------------------------------------------------- (e) bad rows
+
+
+def bad_rows(tmp_path: Path, config, edit) -> Path:
+    """A run folder whose trials.csv is the synthetic one's lines after ``edit(lines)``."""
+    folder = write_run(tmp_path / "bad", config, synthetic_rows(config))
+    lines = (folder / "trials.csv").read_text().splitlines()
+    (folder / "trials.csv").write_text("\n".join(edit(lines)) + "\n")
+    return folder
+
+
+def cell(line: str, column: str, value: str) -> str:
+    cells = line.split(",")
+    cells[CSV_FIELDS.index(column)] = value
+    return ",".join(cells)
+
+
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (lambda x: x + [x[5]], r"trials.csv, line 74: trial 4 again \(first at line 6\)"),
+        (lambda x: x[:3] + [x[2]] + x[3:], r"line 4: trial 1 again \(first at line 3\)"),
+        (
+            lambda x: x + [cell(x[1], "trial_id", "72")],
+            r"line 74: trial_id 72 is not in the config's grid \(trial ids 0 to 71\)",
+        ),
+        (
+            lambda x: x[:8] + [cell(x[8], "trial_id", "")] + x[9:],
+            r"line 9: trial_id = '' is not an integer",
+        ),
+        (
+            lambda x: x[:4] + [cell(x[4], "seed", "1")] + x[5:],
+            r"line 5: trial 3 is not the config's trial 3 \(it has seed 1; the config's has "
+            r"seed 0\)",
+        ),
+        (
+            lambda x: x[:2] + [cell(x[2], "method", "PRIOR")] + x[3:],
+            r"line 3: trial 1 is not the config's trial 1 \(it has method 'PRIOR'",
+        ),
+        (
+            lambda x: x[:-1] + [x[-1][: len(x[-1]) // 2]],
+            rf"line 73: \d+ values where the header has {len(CSV_FIELDS)}",
+        ),
+        (
+            lambda x: x[:3] + [x[3] + ",7"] + x[4:],
+            rf"line 4: {len(CSV_FIELDS) + 1} values where the header has {len(CSV_FIELDS)}",
+        ),
+        (
+            lambda x: x[:6] + [cell(x[6], "actions", "many")] + x[7:],
+            r"line 7: actions = 'many' is not an integer",
+        ),
+        (
+            lambda x: x[:6] + [cell(x[6], "sim_time_s", "1.2.3")] + x[7:],
+            r"line 7: sim_time_s = '1.2.3' is not a number",
+        ),
+        (
+            lambda x: x[:6] + [cell(x[6], "found", "yes")] + x[7:],
+            r"line 7: found = 'yes' is not True/False",
+        ),
+        (
+            lambda x: [x[0].replace("method", "methode")] + x[1:],
+            r"trials.csv: the header lacks the column\(s\) method",
+        ),
+        (
+            lambda x: [x[0].replace("sim_time_s", "time")] + x[1:],
+            r"trials.csv: the header lacks the column\(s\) sim_time_s",
+        ),
+    ],
+    ids=[
+        "duplicate",
+        "duplicate-adjacent",
+        "id-outside",
+        "missing-id",
+        "wrong-seed",
+        "wrong-method",
+        "truncated",
+        "extra-value",
+        "bad-int",
+        "bad-float",
+        "bad-bool",
+        "no-method-column",
+        "no-time-column",
+    ],
+)
+def test_rows_that_are_not_the_grid_are_refused(tmp_path, synthetic_config, capsys, edit, message):
+    import re
+
+    folder = bad_rows(tmp_path, synthetic_config, edit)
+    err = refusal(folder, capsys)
+    assert re.search(message, err), err
+    assert f"{folder / 'trials.csv'}" in err
+
+
+def test_a_trial_twice_in_one_shard_is_named(tmp_path, synthetic_config, capsys):
+    rows = synthetic_rows(synthetic_config)
+    folder = tmp_path / "run"
+    write_run(folder / "shard-0-of-2", synthetic_config, rows[:10] + rows[3:4])
+    write_run(folder / "shard-1-of-2", synthetic_config, rows[10:])
+    assert "trial 3 is twice in shard-0-of-2/trials.csv (lines 5 and 12)" in refusal(folder, capsys)
+    write_run(folder / "shard-0-of-2", synthetic_config, rows[:10])
+    write_run(folder / "shard-1-of-2", synthetic_config, rows[9:])
+    assert "trial 9 is in two shards" in refusal(folder, capsys)
+
+
+def test_a_bad_row_in_a_shard_is_named(tmp_path, synthetic_config, capsys):
+    rows = synthetic_rows(synthetic_config)
+    folder = tmp_path / "run"
+    write_run(folder / "shard-0-of-2", synthetic_config, rows[:10])
+    shard = write_run(folder / "shard-1-of-2", synthetic_config, rows[10:])
+    text = (shard / "trials.csv").read_text().splitlines()
+    text[2] = cell(text[2], "start", "9")
+    (shard / "trials.csv").write_text("\n".join(text) + "\n")
+    err = refusal(folder, capsys)
+    assert f"{shard / 'trials.csv'}, line 3: trial 11 is not the config's trial 11" in err
+
+
+def test_a_trials_csv_written_by_hand_with_blank_lines_and_lower_case_booleans(
+    tmp_path, synthetic_config
+):
+    """What a person editing the file might do but that is still the grid: accepted."""
+    folder = bad_rows(
+        tmp_path,
+        synthetic_config,
+        lambda x: [x[0], ""] + [r.replace("True", "true") for r in x[1:]],
+    )
+    assert run_report(folder)["trials"] == 72
 
 
 # ----------------------------------------------------------------------------- (b) end to end

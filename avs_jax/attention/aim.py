@@ -120,20 +120,42 @@ def mat_rows_to_basis(rows: np.ndarray, source: str = "B") -> np.ndarray:
     return rows.reshape(n, 3, p, p).transpose(0, 3, 2, 1)
 
 
+NPZ_MAGIC = (b"PK\x03\x04", b"PK\x05\x06")
+"""The first four bytes of a zip archive (an .npz): a local file header, or an empty archive."""
+
+
 def _read_npz_basis(path: Path) -> np.ndarray:
     try:
-        archive = np.load(path, allow_pickle=False)
-    except Exception as exc:  # zipfile/OSError/pickle refusal: surface them as bad input
-        raise ValueError(f"basis file {str(path)!r} could not be read as .npz: {exc}") from exc
-    if not hasattr(archive, "files"):  # np.load returned a plain .npy array
+        with open(path, "rb") as f:
+            head = f.read(6)
+    except OSError as exc:
+        raise ValueError(f"basis file {str(path)!r} cannot be read: {exc.strerror}") from exc
+    if head[:6] == b"\x93NUMPY":
         raise ValueError(f"basis file {str(path)!r} is a plain .npy array, not an .npz archive")
+    if head[:4] not in NPZ_MAGIC:  # np.load would try it as a pickle and suggest allow_pickle
+        raise ValueError(
+            f"basis file {str(path)!r} is not an .npz archive (no zip header): the file is "
+            "corrupt or of another kind; write one with avs-jax ica train or save_basis"
+        )
+    try:
+        archive = np.load(path, allow_pickle=False)
+    except Exception as exc:  # zipfile/OSError: surface them as bad input
+        raise ValueError(f"basis file {str(path)!r} could not be read as .npz: {exc}") from exc
     with archive:
         if BASIS_NPZ_KEY not in archive.files:
             raise ValueError(
                 f"basis file {str(path)!r} has no key {BASIS_NPZ_KEY!r} "
                 f"(keys found: {sorted(archive.files)})"
             )
-        return np.asarray(archive[BASIS_NPZ_KEY])
+        try:
+            return np.asarray(archive[BASIS_NPZ_KEY])
+        except Exception as exc:
+            what = (
+                "holds Python objects, not numbers (they are never unpickled)"
+                if "allow_pickle" in str(exc)
+                else "is damaged (the archive is corrupt)"
+            )
+            raise ValueError(f"basis file {str(path)!r}: key {BASIS_NPZ_KEY!r} {what}") from exc
 
 
 def _read_mat_basis(path: Path) -> np.ndarray:

@@ -583,7 +583,7 @@ def _train(args: argparse.Namespace, argv: Sequence[str]) -> None:
         "config": str(args.config),
         "overrides": list(args.set),
         "resolved_config": to_dict(config),
-        "date_utc": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "date_utc": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
         "versions": _versions(),
         **info,
     }

@@ -6,7 +6,8 @@
 - ``BU+BU*TD`` (the paper's BU+BU⊙TD): the image is masked by M = [info′ > 0], the masked
   image is backprojected (masked pixels give 0), then combined as in BU+TD.
 
-NOSAL and PRIOR use no saliency (mode ``none``).
+NOSAL and PRIOR use no saliency. Which map a method uses is its
+:class:`~avs_jax.methods.Method` entry's flags.
 """
 
 from __future__ import annotations
@@ -21,28 +22,7 @@ import numpy as np
 from avs_jax.attention.aim import AimPool, load_basis, threshold_percentile
 from avs_jax.attention.backprojection import backproject
 from avs_jax.config import ConfigError
-
-MODE_OF_METHOD = {
-    "NOSAL": "none",
-    "PRIOR": "none",
-    "BU": "BU",
-    "TD": "TD",
-    "BU+TD": "BU+TD",
-    "BU+BU*TD": "BU+BU*TD",
-}
-MODES = ("none", "BU", "TD", "BU+TD", "BU+BU*TD")
-
-
-def mode_of(method: str) -> str:
-    """The attention mode of a search method; ValueError for an unknown method."""
-    if method not in MODE_OF_METHOD:
-        raise ValueError(f"method {method!r} is unknown; allowed: {', '.join(MODE_OF_METHOD)}")
-    return MODE_OF_METHOD[method]
-
-
-def needs_aim(mode: str) -> bool:
-    """Whether the mode needs the host-side AIM map."""
-    return mode in ("BU", "BU+TD", "BU+BU*TD")
+from avs_jax.methods import Method
 
 
 def _unit(x: jax.Array) -> jax.Array:
@@ -51,7 +31,7 @@ def _unit(x: jax.Array) -> jax.Array:
 
 
 def saliency_map(
-    mode: str,
+    method: Method,
     rgb: jax.Array,
     info_prime: jax.Array | None,
     hist: jax.Array | None,
@@ -60,28 +40,27 @@ def saliency_map(
     binarize: bool = False,
     chromaticity_first: bool = False,
 ) -> jax.Array:
-    """f for one image.
+    """f for one image under an attending ``method`` (static).
 
     Args:
-      mode: one of :data:`MODES` other than ``none`` (static).
-      rgb: (H, W, 3) uint8 image; info_prime: (H, W) float32 thresholded AIM map (BU modes);
-      hist: (bins, bins, bins) float32 template histogram (TD modes).
+      rgb: (H, W, 3) uint8 image; info_prime: (H, W) float32 thresholded AIM map (bottom-up
+        methods); hist: (bins, bins, bins) float32 template histogram (top-down methods).
     Returns:
       (H, W) float32 f >= 0.
     """
-    if mode == "BU":
+    if not method.attends:
+        raise ValueError(f"method {method.name!r} has no saliency")
+    if not method.top_down:
         return _unit(info_prime)
-    if mode == "TD":
+    if not method.bottom_up:
         return backproject(rgb, hist, chromaticity_first, binarize)
     info = _unit(info_prime)
-    if mode == "BU+TD":
-        bp = backproject(rgb, hist, chromaticity_first, binarize)
-    elif mode == "BU+BU*TD":
+    if method.masked:
         mask = info > 0
         masked = jnp.where(mask[..., None], rgb, jnp.zeros_like(rgb))
         bp = jnp.where(mask, backproject(masked, hist, chromaticity_first, binarize), 0.0)
     else:
-        raise ValueError(f"mode {mode!r} has no saliency; allowed: {', '.join(MODES[1:])}")
+        bp = backproject(rgb, hist, chromaticity_first, binarize)
     return _unit(omega_a * info + omega_b * bp)
 
 
@@ -91,6 +70,8 @@ BUILTIN_BASIS = Path(__file__).resolve().parent / "data" / "basis_room_21x21x3_2
 def basis_path(name: str) -> Path:
     """``attention.basis``: "builtin" (our shipped ICA basis) or a .npz / .mat file."""
     path = BUILTIN_BASIS if name == "builtin" else Path(name)
+    if path.is_dir():
+        raise ConfigError(f"attention.basis = '{name}': {path} is a folder, not a basis file")
     if not path.is_file():
         raise ConfigError(f"attention.basis = '{name}': basis file {path} not found")
     return path

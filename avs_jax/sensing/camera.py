@@ -134,6 +134,23 @@ def render(
     origin, rot = camera_frame(pose, static.camera_height_m)
     dirs = jnp.asarray(pixel_directions(static)) @ rot.T
     dist, geom = jax.vmap(lambda v: mjx.ray(model, data, origin, v, bodyexclude=robot_body))(dirs)
+    return observation_of_hits(model, data, origin, dirs, dist, geom, static, floor_id)
+
+
+def observation_of_hits(
+    model: mjx.Model,
+    data: mjx.Data,
+    origin: jax.Array,
+    dirs: jax.Array,
+    dist: jax.Array,
+    geom: jax.Array,
+    static: Static,
+    floor_id: int,
+) -> Observation:
+    """The image of one ray per pixel: the rays leave ``origin`` (3,) along world-frame unit
+    ``dirs`` (H·W, 3) (row-major pixels) and hit geoms ``geom`` (H·W,) int32 at distances
+    ``dist`` (H·W,) float32, as mjx.ray reports them (-1 on a miss). Hits beyond
+    ``static.max_range_m`` become misses; hits are shaded (:func:`shade`)."""
     hit = (geom >= 0) & (dist <= static.max_range_m)
     geom = jnp.where(hit, geom, -1).astype(jnp.int32)
     dist = jnp.where(hit, dist, jnp.inf)

@@ -33,9 +33,9 @@ from avs_jax.config import Static
 from avs_jax.sensing.camera import (
     Observation,
     camera_frame,
+    observation_of_hits,
     pixel_directions,
     render,
-    shade,
 )
 
 CULL_TYPES = (mjx.GeomType.SPHERE, mjx.GeomType.CAPSULE, mjx.GeomType.ELLIPSOID, mjx.GeomType.BOX)
@@ -287,19 +287,8 @@ def render_culled_stats(
     unsure = jnp.any(reach >= cutoff[:, None] - _MARGIN_M, axis=1)  # (T,)
     dist = dist.reshape(-1)[tiles.slot_of_pixel]
     geom = geom.reshape(-1)[tiles.slot_of_pixel]
-    hit = (geom >= 0) & (dist <= static.max_range_m)
-    geom = jnp.where(hit, geom, -1).astype(jnp.int32)
-    dist = jnp.where(hit, dist, jnp.inf)
-    points = origin + jnp.where(hit, dist, 0.0)[:, None] * flat_dirs
-    rgb = shade(model, data, geom, points, flat_dirs, jnp.where(hit, dist, 0.0), floor_id)
-    h, w = static.image_height, static.image_width
+    obs = observation_of_hits(model, data, origin, flat_dirs, dist, geom, static, floor_id)
     quotas = jnp.asarray([quota_map(static)[int(t)] for t in QUOTA_ORDER], jnp.int32)
-    obs = Observation(
-        rgb=jnp.round(rgb * 255).astype(jnp.uint8).reshape(h, w, 3),
-        range_m=dist.reshape(h, w),
-        geom=geom.reshape(h, w),
-        points=points.reshape(h, w, 3),
-    )
     crowded = jnp.sum(jnp.any(counts > quotas, axis=1), dtype=jnp.int32)
     return obs, CullStats(
         counts=counts,

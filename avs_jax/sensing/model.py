@@ -6,6 +6,8 @@ For a pose s = (x, y, φ) and a cell centre τ at distance d and bearing θ rela
 - angle model     A = β / (2 α Γ(1/β)) · exp(-(|θ| / α)^β)   (peak ≈ 0.503 for β = 100, α = 1)
   or, with ``peak_one``, A = exp(-(|θ| / α)^β)
 - P(D̄ | s, τ) = 1 - p_dmax · D · A, and 1 for cells closer than d_min.
+- With the range cut-off (DESIGN §4 "Range"), also 1 beyond d_max: hard in the belief
+  update, a logistic of width ``range_cutoff_width`` in the planner's J (so gradients exist).
 """
 
 from __future__ import annotations
@@ -51,12 +53,16 @@ def detection_probability(
     beta: jax.Array,
     p_dmax: jax.Array,
     peak_one: bool = False,
+    cutoff_width: jax.Array | None = None,
+    hard_cutoff: bool = False,
 ) -> jax.Array:
     """p_dmax · D · A for each point, 0 closer than d_min.
 
     Args:
       pose: (3,) float32 robot/camera state (x, y, φ).
       points: (..., 2) float32 positions τ.
+      cutoff_width: if given, p is multiplied by the logistic σ((d_max - d) / width).
+      hard_cutoff: p = 0 beyond d_max.
     Returns:
       (...,) float32 in [0, p_dmax · max A].
     """
@@ -64,6 +70,10 @@ def detection_probability(
     d = jnp.sqrt(jnp.sum(delta**2, axis=-1) + _TINY)
     theta = wrap_angle(jnp.arctan2(delta[..., 1], delta[..., 0]) - pose[2])
     p = p_dmax * distance_model(d, sigma, d_max) * angle_model(theta, alpha, beta, peak_one)
+    if cutoff_width is not None:
+        p = p * jax.nn.sigmoid((d_max - d) / cutoff_width)
+    if hard_cutoff:
+        p = jnp.where(d > d_max, 0.0, p)
     return jnp.where(d < d_min, 0.0, p)
 
 
@@ -73,6 +83,7 @@ def non_detection(
     params,
     peak_one: bool = False,
     beta: jax.Array | None = None,
+    range_cutoff: str = "off",
 ) -> jax.Array:
     """P(D̄ | s, τ) for each point; ``params`` is a :class:`avs_jax.config.Params`.
 
@@ -80,6 +91,8 @@ def non_detection(
       pose: (3,) float32.
       points: (..., 2) float32.
       beta: optional override of the angle model's β (the planner's smoothed model).
+      range_cutoff: "off", "hard" (P(D̄) = 1 beyond d_max) or "smooth" (a logistic of
+        width ``params.range_cutoff_width`` around d_max).
     Returns:
       (...,) float32 in [0, 1].
     """
@@ -93,4 +106,6 @@ def non_detection(
         params.beta if beta is None else beta,
         params.p_dmax,
         peak_one,
+        params.range_cutoff_width if range_cutoff == "smooth" else None,
+        range_cutoff == "hard",
     )

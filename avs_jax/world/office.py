@@ -7,6 +7,14 @@ bookcases full of books of many colours; cabinets, plants, blue bins and vases, 
 bottles, lamps and cardboard boxes. The trial's target index picks the object (red biscuit
 box, green glue bottle, blue figurine); the start index draws its placement on a free spot
 of a support surface (a desk, a table, a shelf or the coffee table) and the robot's start.
+
+Dimensions are in metres. A part is given by its centre in its piece's frame (x, y
+horizontal, a piece against a wall has its back towards -y; z up from the floor) and its
+size: half-extents for boxes and ellipsoids, (radius, half-length) for capsules, (radius,)
+for spheres; small items on a support are placed in world axes.
+
+The module runs over 600 lines because every furniture builder spells out its parts;
+splitting the builders up would only scatter one scene family over several files.
 """
 
 from __future__ import annotations
@@ -88,6 +96,27 @@ CLUTTER = ("mug", "bottle", "vase", "lamp", "papers", "book", "bin", "keyboard",
 MIN_START_DISTANCE = 4.0
 MAX_SUPPORT_Z = 1.0
 """Targets stand on surfaces at most this high (the camera is at 0.9 m)."""
+TARGET_TRIES = 400
+"""Draws of a support surface and spot before a target is declared unplaceable."""
+TARGET_MARGIN = 0.02
+"""Free border around a target's footprint on its support."""
+TARGET_HEADROOM = 0.03
+"""Free height a support needs above a target."""
+START_CLEARANCE = 0.25
+"""Added to the robot's radius for the clearance of its start pose from the boxes."""
+FURNITURE_STREAM, TRIAL_STREAM = 11, 12
+"""Ids of the random streams for a layout's furniture and for a trial's target and start."""
+
+DESK_HEIGHT = 0.74
+"""Height of desk and table tops."""
+CHAIR_ROOM = 0.55
+"""Added to a desk's half-depth for its floor footprint, which holds its chair too."""
+SMALL_GAP = 0.6
+"""Free floor kept around small pieces (plants, lamps, boxes, bins), less than a passage."""
+SHELF_SPACING = 0.38
+"""Vertical distance between a bookcase's boards."""
+BOARD_HALF_T = 0.018
+"""Half-thickness of bookcase sides, top and boards (the bottom board's is 0.06)."""
 
 
 def _down(rng, colour, amount: float = 0.08):
@@ -95,21 +124,25 @@ def _down(rng, colour, amount: float = 0.08):
 
 
 def desk_unit(b: LayoutBuilder, rng, floor: Floor, supports: list[Support]) -> bool:
-    hx, hy, h = rng.uniform(0.6, 0.8), rng.uniform(0.35, 0.42), 0.74
-    p = place_piece(b, rng, floor, "desk", (hx, hy + 0.55))
+    """A desk (top half-size hx x hy) with legs, a modesty panel, a drawer pedestal on one
+    side, a chair in front, a monitor, a keyboard and 1 to 3 clutter items."""
+    hx, hy, h = rng.uniform(0.6, 0.8), rng.uniform(0.35, 0.42), DESK_HEIGHT
+    p = place_piece(b, rng, floor, "desk", (hx, hy + CHAIR_ROOM))
     if p is None:
         return False
     top = _down(rng, TOP_COLOURS[rng.integers(len(TOP_COLOURS))])
     dy = 0.275  # the desk sits at the back of the footprint, the chair in front
-    p.box("top", (0, dy, h - 0.015), (hx, hy, 0.015), top)
+    p.box("top", (0, dy, h - 0.015), (hx, hy, 0.015), top)  # a 3 cm top
     for sx in (-1, 1):
         for sy in (-1, 1):
-            p.box(
+            p.box(  # 5 cm square legs, 4 cm in from the corners, up to the top
                 "leg",
                 (sx * (hx - 0.04), dy + sy * (hy - 0.04), (h - 0.03) / 2),
                 (0.025, 0.025, (h - 0.03) / 2),
                 DARK,
             )
+    # modesty panel on the side away from the chair, 0.2-0.7 m up; drawer pedestal 0.03-0.63 m
+    # up under one end
     p.box("panel", (0, dy + hy - 0.03, 0.45), (hx - 0.07, 0.01, 0.25), _down(rng, top))
     side = rng.choice([-1, 1])
     p.box(
@@ -119,9 +152,11 @@ def desk_unit(b: LayoutBuilder, rng, floor: Floor, supports: list[Support]) -> b
         _down(rng, (0.6, 0.6, 0.62)),
     )
     p.proxy((0, dy), (hx, hy), h)
+    # the chair's centre 0.15 m beyond the desk's edge, up to 0.2 m off-centre (the drawn turn
+    # is not applied by chair())
     chair(p, rng, (rng.uniform(-0.2, 0.2), dy - hy - 0.15), np.pi * rng.uniform(-0.1, 0.1))
     p.proxy((0, dy - hy - 0.17), (0.28, 0.25), 0.5)
-    s = p.support((0, dy), (hx, hy), h, 1.0, "desk")
+    s = p.support((0, dy), (hx, hy), h, 1.0, "desk")  # 1 m free above the top
     supports.append(s)
     items = [monitor, keyboard]
     items += list(
@@ -133,6 +168,8 @@ def desk_unit(b: LayoutBuilder, rng, floor: Floor, supports: list[Support]) -> b
 
 
 def chair(p: Piece, rng, local_xy, turn: float) -> None:
+    """An office chair at ``local_xy`` of piece ``p``, its backrest towards local -y: seat
+    0.42-0.5 m up, backrest up to 0.97 m, a post and a round foot. ``turn`` is not applied."""
     colour = _down(rng, [DARK, BLUE, (0.45, 0.45, 0.48), (0.5, 0.1, 0.1)][rng.integers(4)])
     x, y = local_xy
     p.add("seat", "box", (x, y, 0.46), (0.23, 0.22, 0.04), colour)
@@ -142,6 +179,7 @@ def chair(p: Piece, rng, local_xy, turn: float) -> None:
 
 
 def monitor(b, rng, s: Support) -> None:
+    """A screen (0.54 x 0.34 m) on a stand and foot, on a 0.28 x 0.1 m half-footprint."""
     xy = s.spot(rng, (0.28, 0.1))
     if xy is None:
         return
@@ -155,6 +193,8 @@ def monitor(b, rng, s: Support) -> None:
 
 
 def keyboard(b, rng, s: Support) -> None:
+    """A keyboard (0.44 x 0.14 m) and a mouse 0.3 m from it along x, light grey 30 % of the
+    time."""
     xy = s.spot(rng, (0.3, 0.09))
     if xy is None:
         return
@@ -168,6 +208,7 @@ def keyboard(b, rng, s: Support) -> None:
 
 
 def mug(b, rng, s: Support) -> None:
+    """A mug: an upright capsule of radius 4 cm, 0.12 m high."""
     xy = s.spot(rng, (0.05, 0.05))
     if xy is None:
         return
@@ -177,6 +218,8 @@ def mug(b, rng, s: Support) -> None:
 
 
 def beer_bottle(b, rng, s: Support) -> None:
+    """A bottle 0.26 m high (body and neck), brown 70 % of the time, else green; needs 0.3 m
+    of headroom."""
     xy = s.spot(rng, (0.04, 0.04))
     if xy is None or s.headroom < 0.3:
         return
@@ -188,6 +231,7 @@ def beer_bottle(b, rng, s: Support) -> None:
 
 
 def papers(b, rng, s: Support) -> None:
+    """A 2 cm pile of A4-sized paper (0.3 x 0.21 m), turned up to 0.4 rad."""
     xy = s.spot(rng, (0.16, 0.16))
     if xy is None:
         return
@@ -205,6 +249,8 @@ def papers(b, rng, s: Support) -> None:
 
 
 def book_stack(b, rng, s: Support) -> None:
+    """2 to 4 books (0.24 x 0.18 m, 3 to 6 cm thick) lying on each other, each turned a
+    little."""
     xy = s.spot(rng, (0.16, 0.16))
     if xy is None:
         return
@@ -219,6 +265,7 @@ def book_stack(b, rng, s: Support) -> None:
 
 
 def desk_lamp(b, rng, s: Support) -> None:
+    """A lamp 0.45 m high: round foot, arm and shade; needs 0.5 m of headroom."""
     xy = s.spot(rng, (0.09, 0.09))
     if xy is None or s.headroom < 0.5:
         return
@@ -231,6 +278,7 @@ def desk_lamp(b, rng, s: Support) -> None:
 
 
 def vase(b, rng, s: Support) -> None:
+    """A vase 0.28 m high, blue 60 % of the time, else off-white; needs 0.3 m of headroom."""
     xy = s.spot(rng, (0.07, 0.07))
     if xy is None or s.headroom < 0.3:
         return
@@ -242,25 +290,28 @@ def vase(b, rng, s: Support) -> None:
 
 
 def bookcase(b, rng, floor: Floor, supports: list[Support], low: bool = False) -> bool:
+    """A bookcase against a wall, 0.34 m deep, with 4 or 5 shelves of books (``low``: a
+    3-shelf "shelf" whose shelves carry small items half of the time)."""
     hx, hy = rng.uniform(0.4, 0.6), 0.17
     levels = 3 if low else int(rng.integers(4, 6))
-    spacing = 0.38
-    height = 0.08 + levels * spacing
+    spacing = SHELF_SPACING
+    height = 0.08 + levels * spacing  # 0.38 m per shelf and 8 cm more for plinth and top
     p = place_piece(
         b, rng, floor, "bookcase" if not low else "shelf", (hx, hy), against_wall=True, gap=PASSAGE
     )
     if p is None:
         return False
     wood = _down(rng, WOOD[rng.integers(len(WOOD))] if rng.random() < 0.7 else (0.9, 0.9, 0.88))
-    t = 0.018
+    t = BOARD_HALF_T
     for sx in (-1, 1):
         p.box("side", (sx * (hx - t), 0, height / 2), (t, hy, height / 2), wood)
     p.box("back", (0, -hy + 0.005, height / 2), (hx - 2 * t, 0.005, height / 2), _down(rng, wood))
     p.box("top", (0, 0, height - t), (hx - 2 * t, hy, t), wood)
     for k in range(levels):
-        z = 0.06 + k * spacing
+        z = 0.06 + k * spacing  # board centre; the bottom board is a 0.12 m plinth
         p.box("board", (0, 0, z), (hx - 2 * t, hy, t if k else 0.06), wood)
         top = z + (t if k else 0.06)
+        # headroom: the spacing less two half-boards and 2 cm; books get 2 cm less again
         s = p.support((0, 0.005), (hx - 2 * t, hy - 0.01), top, spacing - 2 * t - 0.02, "shelf")
         supports.append(s)
         if low and rng.random() < 0.5:
@@ -273,7 +324,12 @@ def bookcase(b, rng, floor: Floor, supports: list[Support], low: bool = False) -
 
 
 def books_on(b, rng, p: Piece, half_w: float, half_d: float, z: float, room: float, s: Support):
-    """Books standing side by side along a shelf, with a few gaps left free."""
+    """Books standing side by side along a shelf, with a few gaps left free.
+
+    Each book is 2.4 to 6 cm thick, 50 to 95 % of ``room`` high and 60 to 100 % of the
+    shelf deep (``half_d`` is its half-depth), flush with its front (+y); books are 2 mm
+    apart, and about one place in 8 is a 0.22-0.34 m gap.
+    """
     x = -half_w + 0.01
     while x < half_w - 0.03:
         if rng.random() < 0.12:
@@ -295,6 +351,7 @@ def books_on(b, rng, p: Piece, half_w: float, half_d: float, z: float, room: flo
 
 
 def storage_bin(b, rng, s: Support) -> None:
+    """A blue storage box 0.26 x 0.22 x 0.18 m on a shelf or cabinet."""
     xy = s.spot(rng, (0.14, 0.12))
     if xy is None or s.headroom < 0.25:
         return
@@ -310,6 +367,8 @@ def storage_bin(b, rng, s: Support) -> None:
 
 
 def cabinet(b, rng, floor: Floor, supports: list[Support]) -> bool:
+    """A cabinet against a wall, 0.75 to 1.1 m high, with 2 or 3 drawer fronts and handles
+    and up to 2 items on top."""
     hx, hy, h = rng.uniform(0.3, 0.45), rng.uniform(0.22, 0.3), rng.uniform(0.75, 1.1)
     p = place_piece(b, rng, floor, "cabinet", (hx, hy), against_wall=True)
     if p is None:
@@ -319,7 +378,7 @@ def cabinet(b, rng, floor: Floor, supports: list[Support]) -> bool:
     drawers = int(rng.integers(2, 4))
     for k in range(drawers):
         z = h * (k + 0.5) / drawers
-        p.box(
+        p.box(  # 1 cm drawer fronts, 3 cm apart
             "front",
             (0, hy + 0.005, z),
             (hx - 0.02, 0.005, h / drawers / 2 - 0.015),
@@ -337,7 +396,8 @@ def cabinet(b, rng, floor: Floor, supports: list[Support]) -> bool:
 
 
 def plant(b, rng, floor: Floor) -> bool:
-    p = place_piece(b, rng, floor, "plant", (0.25, 0.25), gap=0.6)
+    """A potted plant: a 0.4 m pot, soil, a stem and 4 to 6 leaf clusters 0.65 to 1.1 m up."""
+    p = place_piece(b, rng, floor, "plant", (0.25, 0.25), gap=SMALL_GAP)
     if p is None:
         return False
     pot = _down(rng, [(0.7, 0.35, 0.2), (0.5, 0.5, 0.52), (0.9, 0.9, 0.88)][rng.integers(3)])
@@ -361,7 +421,8 @@ def plant(b, rng, floor: Floor) -> bool:
 
 
 def floor_lamp(b, rng, floor: Floor) -> bool:
-    p = place_piece(b, rng, floor, "lamp", (0.2, 0.2), gap=0.6)
+    """A standing lamp about 1.7 m high: round foot, pole and shade."""
+    p = place_piece(b, rng, floor, "lamp", (0.2, 0.2), gap=SMALL_GAP)
     if p is None:
         return False
     colour = _down(rng, [DARK, (0.85, 0.85, 0.8), (0.7, 0.55, 0.2)][rng.integers(3)])
@@ -373,7 +434,8 @@ def floor_lamp(b, rng, floor: Floor) -> bool:
 
 
 def cardboard_stack(b, rng, floor: Floor, supports: list[Support]) -> bool:
-    p = place_piece(b, rng, floor, "boxes", (0.35, 0.3), gap=0.6)
+    """1 to 3 taped cardboard boxes stacked a little askew (each 0.24 to 0.5 m high)."""
+    p = place_piece(b, rng, floor, "boxes", (0.35, 0.3), gap=SMALL_GAP)
     if p is None:
         return False
     z = 0.0
@@ -396,13 +458,14 @@ def cardboard_stack(b, rng, floor: Floor, supports: list[Support]) -> bool:
             (0.8, 0.7, 0.5),
             axis_quat((0, 0, 1), 0.0),
         )
-        z += 2 * half[2] + 0.004
+        z += 2 * half[2] + 0.004  # the box and its tape
     p.proxy((0, 0), (0.38, 0.33), z)
     return True
 
 
 def bin_or_vase(b, rng, floor: Floor) -> bool:
-    p = place_piece(b, rng, floor, "bin", (0.18, 0.18), gap=0.6)
+    """A blue waste bin 0.42 m high with a rim (60 % of the time) or a blue floor vase."""
+    p = place_piece(b, rng, floor, "bin", (0.18, 0.18), gap=SMALL_GAP)
     if p is None:
         return False
     if rng.random() < 0.6:
@@ -416,15 +479,17 @@ def bin_or_vase(b, rng, floor: Floor) -> bool:
 
 
 def table(b, rng, floor: Floor, supports: list[Support], chairs: int) -> bool:
-    hx, hy, h = rng.uniform(0.9, 1.4), rng.uniform(0.5, 0.7), 0.74
+    """A table (top half-size hx x hy) with ``chairs`` chairs on its long sides (0.5 m of
+    footprint around it for them) and 2 to 5 items on top."""
+    hx, hy, h = rng.uniform(0.9, 1.4), rng.uniform(0.5, 0.7), DESK_HEIGHT
     p = place_piece(b, rng, floor, "table", (hx + 0.5, hy + 0.5))
     if p is None:
         return False
     top = _down(rng, TOP_COLOURS[rng.integers(len(TOP_COLOURS))])
-    p.box("top", (0, 0, h - 0.02), (hx, hy, 0.02), top)
+    p.box("top", (0, 0, h - 0.02), (hx, hy, 0.02), top)  # a 4 cm top
     for sx in (-1, 1):
         for sy in (-1, 1):
-            p.box(
+            p.box(  # 6 cm square legs, 6 cm in from the corners
                 "leg",
                 (sx * (hx - 0.06), sy * (hy - 0.06), (h - 0.04) / 2),
                 (0.03, 0.03, (h - 0.04) / 2),
@@ -432,6 +497,8 @@ def table(b, rng, floor: Floor, supports: list[Support], chairs: int) -> bool:
             )
     p.proxy((0, 0), (hx, hy), h)
     for k in range(chairs):
+        # chairs alternate between the two long sides, 0.25 m beyond the edge, facing the
+        # table; with more than 2 they are spread along the sides
         sx = (k // 2) * 2 / max(chairs // 2, 1) - 0.5 if chairs > 2 else 0.0
         side = 1 if k % 2 else -1
         x = (sx + 0.25) * hx if chairs > 2 else 0.0
@@ -450,15 +517,17 @@ def table(b, rng, floor: Floor, supports: list[Support], chairs: int) -> bool:
 
 
 def sofa_set(b, rng, floor: Floor, supports: list[Support]) -> bool:
+    """Three green sofas around a coffee table: a three-seater at the back, a two-seater on
+    each side facing inwards, with 2 or 3 items on the table."""
     p = place_piece(b, rng, floor, "sofas", (1.8, 1.6))
     if p is None:
         return False
     green = _down(rng, SOFA_GREEN)
     for k, (x, y, turn) in enumerate(
-        ((0, -1.1, 0.0), (-1.35, 0.2, -np.pi / 2), (1.35, 0.2, np.pi / 2))
+        ((0, -1.1, 0.0), (-1.35, 0.2, -np.pi / 2), (1.35, 0.2, np.pi / 2))  # (x, y, yaw)
     ):
         s = Piece(b, "sofa", p.world((x, y, 0))[:2], p.yaw + turn)
-        w = 0.9 if k == 0 else 0.7
+        w = 0.9 if k == 0 else 0.7  # half-width of the seat
         s.box("base", (0, 0, 0.22), (w, 0.4, 0.2), green)
         s.box("back", (0, -0.32, 0.6), (w, 0.09, 0.2), _down(rng, green))
         for sx in (-1, 1):
@@ -471,7 +540,7 @@ def sofa_set(b, rng, floor: Floor, supports: list[Support]) -> bool:
                 _down(rng, green, 0.1),
             )
         s.proxy((0, 0), (w + 0.16, 0.42), 0.8)
-    t = Piece(b, "coffee table", p.world((0, 0.1, 0))[:2], p.yaw)
+    t = Piece(b, "coffee table", p.world((0, 0.1, 0))[:2], p.yaw)  # 1.1 x 0.7 m, 0.455 m high
     wood = _down(rng, WOOD[rng.integers(len(WOOD))])
     t.box("top", (0, 0, 0.43), (0.55, 0.35, 0.025), wood)
     for sx in (-1, 1):
@@ -559,7 +628,7 @@ def target_geoms(b: LayoutBuilder, target: int, xy, z: float, yaw: float) -> np.
 
 
 def _furnished(seed: int, layout: int) -> tuple[LayoutBuilder, list[Support], list]:
-    rng = rng_of(seed, layout, 11)
+    rng = rng_of(seed, layout, FURNITURE_STREAM)
     b = LayoutBuilder(INVENTORY)
     plan = draw_plan(rng)
     outer_walls(b, rng)
@@ -585,20 +654,20 @@ def make_office(seed: int, layout: int, target: int, start: int, robot_radius: f
     seed = check_seed(seed, "scene.seed")
     layout = check_seed(layout, "layout")
     b, supports, _ = _furnished(seed, layout)
-    rng = rng_of(seed, layout, 12, target, start)
+    rng = rng_of(seed, layout, TRIAL_STREAM, target, start)
     half, height = TARGET_HALF[target], TARGET_HEIGHT[target]
     centre = None
-    for _ in range(400):
+    for _ in range(TARGET_TRIES):
         s = supports[int(rng.integers(len(supports)))]
-        if s.headroom < height + 0.03 or s.z > MAX_SUPPORT_Z:
+        if s.headroom < height + TARGET_HEADROOM or s.z > MAX_SUPPORT_Z:
             continue
-        xy = s.spot(rng, half + 0.02)
+        xy = s.spot(rng, half + TARGET_MARGIN)
         if xy is not None:
             centre = target_geoms(b, target, xy, s.z, float(rng.uniform(-np.pi, np.pi)))
             break
     if centre is None:
         raise ConfigError(f"office layout {layout}: no free support spot for target {target}")
-    clearance = robot_radius + 0.25
+    clearance = robot_radius + START_CLEARANCE
     pose = free_pose(
         rng, b.boxes, clearance, away_from=centre[None], min_distance=MIN_START_DISTANCE
     )

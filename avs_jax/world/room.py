@@ -167,3 +167,34 @@ def make_layout(
     for p in dpos:
         builder.add(builder.new_piece(), "distractor", "box", p, np.full(3, half), _TARGET_RGBA)
     return builder.build(tpos, np.ones(1, bool), start)
+
+
+def layout_from_boxes(
+    boxes: list[tuple[np.ndarray, np.ndarray]],
+    target_xyz: np.ndarray,
+    starts: np.ndarray,
+    n_furniture: int,
+    target_size: float,
+) -> Layout:
+    """A hand-made room world: colliding boxes given as ((3,) centre, (3,) half-size) (walls,
+    partitions, obstacles; at most ``n_furniture`` of them), the target's (3,) centre and
+    (K, 3) start poses. For scenarios such as two rooms joined by a door."""
+    if len(boxes) > n_furniture:
+        raise ValueError(f"{len(boxes)} boxes, but the template has {n_furniture} furniture slots")
+    builder = LayoutBuilder(inventory(n_furniture))
+    grey = np.array([0.6, 0.6, 0.62, 1.0], np.float32)
+    for centre, half in boxes:
+        builder.add(
+            builder.new_piece(),
+            "furniture",
+            "box",
+            np.asarray(centre),
+            np.asarray(half),
+            grey,
+            collides=True,
+        )
+    half = target_size / 2
+    builder.add_target(0, "box", np.asarray(target_xyz), np.full(3, half), _TARGET_RGBA)
+    return builder.build(
+        np.asarray(target_xyz, np.float32)[None], np.ones(1, bool), np.asarray(starts, np.float32)
+    )

@@ -1,0 +1,89 @@
+"""The laser scan: a planar fan of rays at ``nav.height_m`` against the collision geoms.
+
+Only the geoms the robot can collide with are cast against (walls, furniture footprints,
+debris piles), so the navigation map shows what the robot can actually hit; visual clutter,
+which has no contacts, is invisible to it. The rays use mjx's per-type ray functions.
+"""
+
+from __future__ import annotations
+
+import functools
+from typing import NamedTuple
+
+import jax
+import jax.numpy as jnp
+import mujoco
+import numpy as np
+from mujoco import mjx
+from mujoco.mjx._src.ray import ray_geom
+
+from avs_jax.config import Static
+
+RAY_TYPES = (mjx.GeomType.SPHERE, mjx.GeomType.CAPSULE, mjx.GeomType.ELLIPSOID, mjx.GeomType.BOX)
+"""Collision geom types the laser sees (planes are floors: a level scan never meets them)."""
+
+
+class Scan(NamedTuple):
+    """One laser scan. ranges: (R,) float32 distance to the first hit along each beam
+    (``nav.range_m`` where nothing was hit); hit: (R,) bool."""
+
+    ranges: jax.Array
+    hit: jax.Array
+
+
+def collision_geoms(model: mujoco.MjModel, robot_body: int) -> tuple[tuple[int, np.ndarray], ...]:
+    """The geoms the robot's collision geom can touch, grouped by type: ((type, (K,) int32
+    ids), ...) in :data:`RAY_TYPES` order. Raises ValueError for a colliding geom of
+    another type (a cylinder, a mesh), which the laser could not see."""
+    on_robot = model.geom_bodyid == robot_body
+    robot = np.nonzero(on_robot & ((model.geom_contype != 0) | (model.geom_conaffinity != 0)))[0]
+    touch = np.zeros(model.ngeom, bool)
+    for r in robot:
+        touch |= (model.geom_contype & model.geom_conaffinity[r]) != 0
+        touch |= (model.geom_conaffinity & model.geom_contype[r]) != 0
+    touch &= ~on_robot & (model.geom_type != mujoco.mjtGeom.mjGEOM_PLANE)
+    known = np.isin(model.geom_type, [int(t) for t in RAY_TYPES])
+    if np.any(touch & ~known):
+        bad = model.geom(int(np.nonzero(touch & ~known)[0][0])).name
+        raise ValueError(f"collision geom '{bad}' is not a sphere, capsule, ellipsoid or box")
+    return tuple(
+        (int(t), np.nonzero(touch & (model.geom_type == t))[0].astype(np.int32))
+        for t in RAY_TYPES
+        if np.any(touch & (model.geom_type == t))
+    )
+
+
+def beam_angles(static: Static) -> np.ndarray:
+    """(R,) float32 beam bearings relative to the robot's heading, evenly over the fan."""
+    fov = static.nav_fov_rad
+    if fov >= 2 * np.pi - 1e-6:
+        return (-np.pi + 2 * np.pi * np.arange(static.nav_beams) / static.nav_beams).astype(
+            np.float32
+        )
+    return np.linspace(-fov / 2, fov / 2, static.nav_beams).astype(np.float32)
+
+
+def laser_scan(
+    model: mjx.Model,
+    data: mjx.Data,
+    pose: jax.Array,
+    geoms: tuple[tuple[int, np.ndarray], ...],
+    static: Static,
+) -> Scan:
+    """Cast the fan from (3,) ``pose`` at ``nav.height_m``; ``geoms`` from
+    :func:`collision_geoms`. Needs ``data``'s geom frames to be current (after a step or
+    ``mjx.forward``)."""
+    origin = jnp.stack([pose[0], pose[1], jnp.float32(static.nav_height_m)])
+    bearing = pose[2] + jnp.asarray(beam_angles(static))
+    dirs = jnp.stack([jnp.cos(bearing), jnp.sin(bearing), jnp.zeros_like(bearing)], axis=-1)
+    nearest = jnp.full(dirs.shape[0], jnp.inf, jnp.float32)
+    for gtype, ids in geoms:
+        rot = data.geom_xmat[ids]  # (K, 3, 3)
+        local_origin = jnp.einsum("kji,kj->ki", rot, origin - data.geom_xpos[ids])
+        local_dirs = jnp.einsum("kji,rj->rki", rot, dirs)  # (R, K, 3)
+        size = model.geom_size[ids]
+        fn = jax.vmap(functools.partial(ray_geom, geomtype=mjx.GeomType(gtype)))  # over K
+        dist = jax.vmap(lambda v, fn=fn, s=size, p=local_origin: fn(s, p, v))(local_dirs)
+        nearest = jnp.minimum(nearest, jnp.min(dist, axis=1))
+    hit = nearest <= static.nav_range_m
+    return Scan(jnp.where(hit, nearest, jnp.float32(static.nav_range_m)), hit)
