@@ -14,13 +14,13 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, get_type_hints
 
 import jax
 import jax.numpy as jnp
-import tomllib
 
 from avs_jax.methods import METHOD_NAMES as METHODS
 

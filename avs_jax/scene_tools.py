@@ -39,6 +39,7 @@ from avs_jax.attention.templates import target_histogram
 from avs_jax.config import Config, ConfigError, Static, load_config, static_of
 from avs_jax.sensing.camera import render
 from avs_jax.sensing.opengl import GLCamera, GLUnavailableError
+from avs_jax.usage import UsageError
 from avs_jax.viz import draw_layout
 from avs_jax.world.batch import make_batch, world_mj_model, world_model
 from avs_jax.world.disaster import START_POSES
@@ -53,10 +54,6 @@ PANEL_WIDTH = 320
 TOP_DOWN_PX = 560
 LOOK_CANDIDATES = 24
 LOOK_DISTANCE_M = (1.2, 3.0)
-
-
-class UsageError(ValueError):
-    """A bad command-line value: the message names the option, the value and what is allowed."""
 
 
 # --------------------------------------------------------------------------- arguments

@@ -21,6 +21,7 @@ import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import jax
 import jax.numpy as jnp
@@ -31,7 +32,7 @@ from avs_jax import belief as bel
 from avs_jax.attention.saliency import saliency_map
 from avs_jax.config import Params, Static
 from avs_jax.methods import Method, method_named
-from avs_jax.navigation.controller import navigate
+from avs_jax.navigation.controller import TRAIL_POINTS, navigate
 from avs_jax.navigation.costmap import Costmap, empty_map, inflate, update_map
 from avs_jax.navigation.field import belief_cell_geodesic
 from avs_jax.navigation.scan import Scan, collision_geoms, laser_scan
@@ -114,7 +115,9 @@ class SearchState:
 
     data: mjx.Data; belief: :class:`BeliefState`; nav: :class:`NavState`; progress:
     :class:`Progress`; warm_start: (N, 2) float32 the next plan's warm start; obs: the last
-    :class:`Observation`; pixels: (T,) int32 last visible target pixels; key: PRNG key.
+    :class:`Observation`; pixels: (T,) int32 last visible target pixels; trail: (E, P, 2)
+    float32 positions sampled along the driven paths of the last E actions (oldest first);
+    key: PRNG key.
     """
 
     data: mjx.Data
@@ -124,6 +127,7 @@ class SearchState:
     warm_start: jax.Array
     obs: Observation
     pixels: jax.Array
+    trail: jax.Array
     key: jax.Array
     replace = _replace
 
@@ -160,12 +164,15 @@ def occupancy_update(
     return jnp.maximum(occupancy, hits.reshape(static.grid_side, static.grid_side))
 
 
-class Motion:
-    """What one action did (scalars): elapsed_s, path_m, stalled, unreachable."""
+class Motion(NamedTuple):
+    """What one action did: elapsed_s, path_m (driven), stalled, unreachable (scalars) and
+    trail: (P, 2) float32 positions sampled along the driven path."""
 
-    def __init__(self, elapsed_s, path_m, stalled, unreachable):
-        self.elapsed_s, self.path_m = elapsed_s, path_m
-        self.stalled, self.unreachable = stalled, unreachable
+    elapsed_s: jax.Array
+    path_m: jax.Array
+    stalled: jax.Array
+    unreachable: jax.Array
+    trail: jax.Array
 
 
 @dataclass(frozen=True, eq=False)
@@ -363,10 +370,13 @@ class Search:
             data, log_odds, m = navigate(
                 model, data, nav.log_odds, goal, active, self.laser_geoms, params, s
             )
-            motion = Motion(m.elapsed_s, m.path_m, m.stalled, m.unreachable)
+            motion = Motion(m.elapsed_s, m.path_m, m.stalled, m.unreachable, m.trail)
             return data, nav.replace(log_odds=log_odds), motion
+        start = data.qpos[:2]
         data, m = execute_action(model, data, action, active, params, s)
-        return data, nav, Motion(m.elapsed_s, m.path_m, m.stalled, jnp.asarray(False))
+        fraction = jnp.linspace(0.0, 1.0, TRAIL_POINTS)[:, None]
+        trail = start + fraction * (data.qpos[:2] - start)
+        return data, nav, Motion(m.elapsed_s, m.path_m, m.stalled, jnp.asarray(False), trail)
 
     # --- compositions (one world) ----------------------------------------------------------
 
@@ -440,6 +450,7 @@ class Search:
             warm_start=jnp.zeros((s.horizon, 2), jnp.float32),
             obs=blank,
             pixels=jnp.zeros(n_targets, jnp.int32),
+            trail=jnp.broadcast_to(info.start[:2], (s.execute, TRAIL_POINTS, 2)),
             key=key,
         )
         return self.observe(model, info, state, params)
@@ -458,9 +469,11 @@ class Search:
         active = ~state.progress.done
         data, nav, motion = self.act(model, state.data, state.nav, action, goal, active, params)
         p = state.progress
+        trail = jnp.concatenate([state.trail[1:], motion.trail[None]])
         moved = state.replace(
             data=data,
             nav=nav,
+            trail=trail,
             progress=p.replace(
                 actions=p.actions + 1,
                 sim_time_s=p.sim_time_s + motion.elapsed_s,
@@ -514,16 +527,19 @@ class Search:
 
     # --- batching --------------------------------------------------------------------------
 
-    def batched(self, fn: Callable, worlds_args: int = 1, with_info: bool = False) -> Callable:
-        """``fn(model, *args)`` of one world -> a jitted ``call(batch, *args)`` over a batch.
+    def batched(
+        self, fn: Callable, worlds_args: int = 1, with_info: bool = False, with_model: bool = True
+    ) -> Callable:
+        """``fn([model,] *args)`` of one world -> a jitted ``call(batch, *args)`` over a batch.
 
         The first ``worlds_args`` of ``args`` carry the world axis and the next one (if any)
         is shared (the :class:`Params`); all further arguments carry the world axis again.
         With ``with_info`` the batch's :class:`WorldInfo` is passed as the first of ``args``
-        (and counts among ``worlds_args``). On a sharded batch each device runs the same
-        vmapped function on its own worlds.
+        (and counts among ``worlds_args``); with ``with_model`` (default) the batch's model
+        comes first. On a sharded batch each device runs the same vmapped function on its
+        own worlds.
         """
-        return _Batched(fn, worlds_args, with_info)
+        return _Batched(fn, worlds_args, with_info, with_model)
 
     @functools.cached_property
     def reset_batch(self) -> Callable:
@@ -545,8 +561,9 @@ class _Batched:
     """A one-world function vmapped over a :class:`WorldBatch`, jitted once per shape (and
     once per device mesh for sharded batches)."""
 
-    def __init__(self, fn: Callable, worlds_args: int, with_info: bool):
-        self.fn, self.worlds_args, self.with_info = fn, worlds_args, with_info
+    def __init__(self, fn: Callable, worlds_args: int, with_info: bool, with_model: bool):
+        self.fn, self.worlds_args = fn, worlds_args
+        self.with_info, self.with_model = with_info, with_model
         self.__name__ = getattr(fn, "__name__", "batched")
         self.compiled: dict = {}
 
@@ -561,8 +578,11 @@ class _Batched:
         key = (tree, tuple(leaves), count, mesh)
         if key not in self.compiled:
             split = self.split_args(count)
-            axes = (batch.in_axes,) + tuple(0 if s else None for s in split)
-            run = jax.vmap(self.fn, in_axes=axes)
+            axes = tuple(0 if s else None for s in split)
+            if self.with_model:
+                run = jax.vmap(self.fn, in_axes=(batch.in_axes, *axes))
+            else:
+                run = jax.vmap(lambda _, *a: self.fn(*a), in_axes=(None, *axes))
             if mesh is not None:
                 run = per_device(run, mesh, batch.in_axes, split)
             self.compiled[key] = jax.jit(run)

@@ -2,8 +2,9 @@
 
 A trial is re-run exactly as it ran (same config, key and padded batch shape), recording the
 state after the first observation and after every planning cycle. The figure has one column
-per chosen step and four rows: the top-down map (furniture, target, trajectory, robot), the
-robot's view, the saliency map f and the belief. Drawn with OpenCV only.
+per chosen step and four rows: the top-down map (the inflated navigation map, furniture,
+target, the driven path, robot), the robot's view, the saliency map f and the belief. Drawn
+with OpenCV only.
 """
 
 from __future__ import annotations
@@ -29,7 +30,9 @@ TILE = 200
 @dataclass(frozen=True)
 class Frame:
     """One recorded moment: actions so far, pose (3,), rgb (H, W, 3) uint8, saliency (H, W),
-    belief (n, n) float32, and whether the trial had ended."""
+    belief (n, n) float32, whether the trial had ended, trail: (E·P, 2) float32 positions
+    along the driven path of the actions since the previous frame, and cost: (S, S) float32
+    the inflated navigation map's cost (None with navigation off)."""
 
     actions: int
     pose: np.ndarray
@@ -37,6 +40,16 @@ class Frame:
     saliency: np.ndarray
     belief: np.ndarray
     done: bool
+    trail: np.ndarray
+    cost: np.ndarray | None
+
+
+def nav_cost(search, state, params) -> np.ndarray | None:
+    """(S, S) float32 inflation cost of world 0's navigation map (None without navigation)."""
+    if not search.static.nav_enabled:
+        return None
+    nav = jax.tree.map(lambda x: x[0], state.nav)
+    return np.asarray(search.costmap(nav, params).cost)
 
 
 def record_trial(runner: Runner, trial: Trial) -> list[Frame]:
@@ -51,19 +64,21 @@ def record_trial(runner: Runner, trial: Trial) -> list[Frame]:
     def frame(st) -> Frame:
         one = jax.tree.map(lambda x: np.asarray(x[0]), dataclasses.replace(st, key=None))
         return Frame(
-            int(one.actions),
+            int(one.progress.actions),
             np.asarray(st.data.qpos[0, :3]),
             one.obs.rgb,
-            one.saliency,
-            one.belief.reshape(n, n),
-            bool(one.done),
+            one.belief.saliency,
+            one.belief.belief.reshape(n, n),
+            bool(one.progress.done),
+            one.trail.reshape(-1, 2),
+            nav_cost(search, st, runner.params),
         )
 
     frames = [frame(state)]
     for _ in range(max_cycles(runner.static)):
         if frames[-1].done:
             break
-        state = search.cycle(batch, state, runner.params)
+        state = search.cycle_batch(batch, state, runner.params)
         frames.append(frame(state))
     return frames
 
@@ -76,7 +91,9 @@ def _colour(values: np.ndarray, size: tuple[int, int]) -> np.ndarray:
     return cv2.resize(img, size, interpolation=cv2.INTER_NEAREST)
 
 
-def _top_down(runner: Runner, trial: Trial, path: np.ndarray) -> np.ndarray:
+def _top_down(runner: Runner, trial: Trial, frames: list[Frame]) -> np.ndarray:
+    """The world from above: the last frame's inflated navigation map (grey: lethal, tinted:
+    inflation cost), the layout, the driven path (blue) and the robot (green arrow)."""
     size_m = runner.static.size_m
     scale = TILE / size_m
     img = np.full((TILE, TILE, 3), 235, np.uint8)
@@ -84,11 +101,19 @@ def _top_down(runner: Runner, trial: Trial, path: np.ndarray) -> np.ndarray:
     def px(xy):
         return int(xy[0] * scale), int(TILE - 1 - xy[1] * scale)
 
+    cost = frames[-1].cost
+    if cost is not None:
+        shade = cv2.resize(
+            cost[::-1].astype(np.float32), (TILE, TILE), interpolation=cv2.INTER_AREA
+        )
+        tint = np.array([180, 140, 235], np.float32)  # BGR of a fully inflated cell
+        img = (img * (1 - shade[..., None]) + tint * shade[..., None]).astype(np.uint8)
     layout = runner.layout(trial.layout, trial.target, trial.start)
     draw_layout(img, layout, px)
-    pts = np.array([px(p) for p in path[:, :2]], np.int32)
+    trail = np.concatenate([f.trail for f in frames])
+    pts = np.array([px(p) for p in trail], np.int32)
     cv2.polylines(img, [pts], False, (200, 90, 0), 1)
-    x, y, phi = path[-1]
+    x, y, phi = frames[-1].pose
     tip = (x + 0.8 * np.cos(phi), y + 0.8 * np.sin(phi))
     cv2.arrowedLine(img, px((x, y)), px(tip), (0, 120, 0), 2, tipLength=0.4)
     return img
@@ -116,7 +141,6 @@ def draw_layout(img: np.ndarray, layout: Layout, px: Callable) -> None:
 def trial_figure(runner: Runner, trial: Trial, frames: list[Frame], steps: int = 6) -> np.ndarray:
     """(4·TILE + labels, columns·TILE, 3) uint8 BGR figure of chosen frames."""
     pick = np.unique(np.linspace(0, len(frames) - 1, min(steps, len(frames))).round().astype(int))
-    path = np.array([f.pose for f in frames])
     columns = []
     for i in pick:
         f = frames[i]
@@ -140,7 +164,7 @@ def trial_figure(runner: Runner, trial: Trial, frames: list[Frame], steps: int =
             1,
             cv2.LINE_AA,
         )
-        top = _top_down(runner, trial, path[: i + 1])
+        top = _top_down(runner, trial, frames[: i + 1])
         column = np.vstack([label, top, view, sal, belief])
         columns.append(
             cv2.copyMakeBorder(column, 2, 2, 2, 2, cv2.BORDER_CONSTANT, value=(255, 255, 255))
@@ -150,13 +174,12 @@ def trial_figure(runner: Runner, trial: Trial, frames: list[Frame], steps: int =
 
 def video_frame(runner: Runner, trial: Trial, frames: list[Frame], i: int) -> np.ndarray:
     """(TILE + 24, 4·TILE, 3) uint8 BGR: top-down map, view, saliency and belief at frame i."""
-    path = np.array([f.pose for f in frames[: i + 1]])
     f = frames[i]
     size = (TILE, TILE * 3 // 4)
     pad = TILE - size[1]
     view = cv2.resize(f.rgb[:, :, ::-1], size, interpolation=cv2.INTER_AREA)
     panels = [
-        _top_down(runner, trial, path),
+        _top_down(runner, trial, frames[: i + 1]),
         cv2.copyMakeBorder(view, 0, pad, 0, 0, cv2.BORDER_CONSTANT, value=(255, 255, 255)),
         cv2.copyMakeBorder(
             _colour(f.saliency, size), 0, pad, 0, 0, cv2.BORDER_CONSTANT, value=(255, 255, 255)

@@ -20,7 +20,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from common import append_rows, device_name, median_seconds, print_table  # noqa: E402
+from common import append_rows, device_description, median_seconds, print_table  # noqa: E402
 
 from avs_jax.attention.aim import CORRELATIONS, AimPool, load_basis  # noqa: E402
 from avs_jax.attention.backprojection import backproject, template_histogram  # noqa: E402
@@ -71,7 +71,7 @@ def main() -> None:
         rows.append(
             dict(
                 bench="aim",
-                device=device_name(),
+                device=device_description(),
                 metric="backprojections/s",
                 size=batch,
                 median=batch / t,

@@ -23,7 +23,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import jax  # noqa: E402
 import jax.numpy as jnp  # noqa: E402
 import numpy as np  # noqa: E402
-from common import append_rows, device_name, median_seconds, print_table  # noqa: E402
+from common import append_rows, device_description, median_seconds, print_table  # noqa: E402
 from mujoco import mjx  # noqa: E402
 
 from avs_jax.config import Static, load_config  # noqa: E402
@@ -100,7 +100,7 @@ def main() -> None:
                 rows.append(
                     dict(
                         bench="camera",
-                        device=device_name(),
+                        device=device_description(),
                         metric=f"{name} render s, {w}x{h}",
                         size=worlds,
                         median=seconds[culled],

@@ -24,15 +24,16 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from common import append_rows, device_name, median_seconds, print_table  # noqa: E402
+from common import append_rows, device_description, median_seconds, print_table  # noqa: E402
 
 from avs_jax import belief as bel  # noqa: E402
 from avs_jax import planner as pl  # noqa: E402
 from avs_jax.config import load_config, params_of, static_of  # noqa: E402
 
 
-def problems(count: int, n: int, cell: float, seed: int = 0) -> pl.PlanProblem:
-    """(count,) batched random decision problems: blob beliefs, random poses and obstacles."""
+def problems(count: int, n: int, cell: float, seed: int = 0, nav_side: int = 0) -> pl.PlanProblem:
+    """(count,) batched random decision problems: blob beliefs, random poses and obstacles
+    (on the navigation map's ``nav_side`` cells a side; on the belief cells for 0)."""
     rng = np.random.default_rng(seed)
     c = np.asarray(bel.cell_centres(n, cell))
     size = n * cell
@@ -43,12 +44,21 @@ def problems(count: int, n: int, cell: float, seed: int = 0) -> pl.PlanProblem:
         [rng.uniform(2, size - 2, (count, 2)), rng.uniform(-np.pi, np.pi, (count, 1))], 1
     )
     occ = (rng.random((count, n, n)) < 0.05).astype(np.float32)
+    if nav_side:
+        k = nav_side // n
+        occ = np.kron(occ, np.ones((1, k, k), np.float32))
     return pl.PlanProblem(
         jnp.asarray(poses, jnp.float32),
         jnp.asarray(b, jnp.float32),
         jnp.broadcast_to(jnp.asarray(c), (count, n * n, 2)),
         jnp.asarray(occ),
+        jnp.zeros((count, 0, 0), jnp.float32),
     )
+
+
+def nav_side(static) -> int:
+    """The obstacle grid's side the planner reads: the navigation map's, or 0 without it."""
+    return static.nav_side if static.nav_enabled else 0
 
 
 def planner_at(rev: str):
@@ -68,7 +78,10 @@ def planner_at(rev: str):
 def breakdown_rows(params, static, repeats: int) -> list[dict]:
     """Where one decision's time goes: the whole decision, the seed lattice, the K x M loop,
     one batch of K J evaluations and one of K J+gradient evaluations (one problem)."""
-    prob = jax.tree.map(lambda x: x[0], problems(1, static.grid_side, static.cell_m, seed=1))
+    prob = jax.tree.map(
+        lambda x: x[0],
+        problems(1, static.grid_side, static.cell_m, seed=1, nav_side=nav_side(static)),
+    )
     key, warm = jax.random.key(1), jnp.zeros((static.horizon, 2))
     k = static.restarts
     z = jax.random.normal(jax.random.key(2), (k, static.horizon, 2))
@@ -98,7 +111,7 @@ def breakdown_rows(params, static, repeats: int) -> list[dict]:
         rows.append(
             dict(
                 bench="planner",
-                device=device_name(),
+                device=device_description(),
                 metric=metric,
                 size=1,
                 median=t * scale * 1e3,
@@ -115,7 +128,7 @@ def compare_rows(params, static, baseline, rev: str, worlds: list[int], rounds: 
     round times one call of each, both compiled first), medians over the rounds."""
     rows = []
     for w in worlds:
-        prob = problems(w, static.grid_side, static.cell_m, seed=1)
+        prob = problems(w, static.grid_side, static.cell_m, seed=1, nav_side=nav_side(static))
         keys = jax.random.split(jax.random.key(1), w)
         warm = jnp.zeros((w, static.horizon, 2))
         args = (keys, prob, warm, params)
@@ -141,7 +154,7 @@ def compare_rows(params, static, baseline, rev: str, worlds: list[int], rounds: 
             rows.append(
                 dict(
                     bench="planner",
-                    device=device_name(),
+                    device=device_description(),
                     metric=f"decision latency, planner {name}",
                     size=w,
                     median=statistics.median(times[name]) * 1e3,
@@ -181,14 +194,14 @@ def main() -> None:
         baseline = planner_at(args.baseline)
         rows += compare_rows(params, static, baseline, args.baseline, args.worlds, args.rounds)
     for size in [] if args.only else args.sizes:
-        prob = problems(size, n, cell)
+        prob = problems(size, n, cell, nav_side=nav_side(static))
         z = jax.random.normal(jax.random.key(0), (size, static.horizon, 2))
         vg.lower(z, prob).compile()
         t = median_seconds(lambda z=z, prob=prob: vg(z, prob), args.repeats)
         rows.append(
             dict(
                 bench="planner",
-                device=device_name(),
+                device=device_description(),
                 metric="J+grad evals/s",
                 size=size,
                 median=size / t,
@@ -200,7 +213,7 @@ def main() -> None:
 
     decide = jax.jit(jax.vmap(lambda k, p, w: pl.plan_optax(k, p, w, params, static)))
     for worlds in [] if args.only else args.worlds:
-        prob = problems(worlds, n, cell, seed=1)
+        prob = problems(worlds, n, cell, seed=1, nav_side=nav_side(static))
         keys = jax.random.split(jax.random.key(1), worlds)
         warm = jnp.zeros((worlds, static.horizon, 2))
         decide.lower(keys, prob, warm).compile()
@@ -214,7 +227,7 @@ def main() -> None:
         rows.append(
             dict(
                 bench="planner",
-                device=device_name(),
+                device=device_description(),
                 metric="decision latency",
                 size=worlds,
                 median=t * 1e3,
@@ -226,7 +239,7 @@ def main() -> None:
         rows.append(
             dict(
                 bench="planner",
-                device=device_name(),
+                device=device_description(),
                 metric="decisions/s",
                 size=worlds,
                 median=worlds / t,

@@ -1,4 +1,5 @@
-"""The planner study (see avs_jax.profiling): the same command as ``avs-jax bench planner-study``.
+"""The planner study (see avs_jax.study.planner_study): the same command as ``avs-jax bench
+planner-study``.
 
 python bench/planner_study.py [--config smoke.toml] [--quick] [--out DIR] [...]
 """
@@ -7,7 +8,7 @@ from __future__ import annotations
 
 import sys
 
-from avs_jax.profiling import study_main
+from avs_jax.study.planner_study import study_main
 
 if __name__ == "__main__":
     sys.exit(study_main(sys.argv[1:]))

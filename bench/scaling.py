@@ -25,7 +25,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import jax  # noqa: E402
-from common import append_rows, device_name  # noqa: E402
+from common import append_rows, device_description  # noqa: E402
 
 from avs_jax.config import load_config  # noqa: E402
 from avs_jax.experiments import Runner, trial_grid  # noqa: E402
@@ -104,7 +104,7 @@ def main() -> None:
         "strong": ({n: (total, w) for n, (_, w) in sizes.items()}, f"{total} in all"),
     }
     rows = []
-    print(f"scaling on {device_name()}: {jax.local_device_count()} local devices, {note}")
+    print(f"scaling on {device_description()}: {jax.local_device_count()} local devices, {note}")
     for kind, (shapes, what) in kinds.items():
         points = []
         for n in devices:
@@ -129,7 +129,7 @@ def main() -> None:
                 rows.append(
                     dict(
                         bench="scaling",
-                        device=device_name(),
+                        device=device_description(),
                         metric=metric,
                         size=p["devices"],
                         median=value,

@@ -16,7 +16,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from common import append_rows, device_name, print_table  # noqa: E402
+from common import append_rows, device_description, print_table  # noqa: E402
 
 from avs_jax.config import load_config  # noqa: E402
 from avs_jax.experiments import Runner, trial_grid  # noqa: E402
@@ -61,7 +61,7 @@ def main() -> None:
         rows.append(
             dict(
                 bench="trials",
-                device=device_name(),
+                device=device_description(),
                 metric="trials/s",
                 size=worlds,
                 median=worlds / t,
@@ -73,7 +73,7 @@ def main() -> None:
         rows.append(
             dict(
                 bench="trials",
-                device=device_name(),
+                device=device_description(),
                 metric="actions/s",
                 size=worlds,
                 median=actions / t,

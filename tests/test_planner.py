@@ -31,8 +31,18 @@ def random_problem(seed: int, blobs: int = 3) -> pl.PlanProblem:
     pose = np.array([*rng.uniform(2, 18, 2), rng.uniform(-np.pi, np.pi)], np.float32)
     occupancy[int(pose[1]), int(pose[0])] = 0.0
     return pl.PlanProblem(
-        jnp.asarray(pose), jnp.asarray(w / w.sum(), jnp.float32), CENTRES, jnp.asarray(occupancy)
+        jnp.asarray(pose),
+        jnp.asarray(w / w.sum(), jnp.float32),
+        CENTRES,
+        jnp.asarray(nav_grid(occupancy)),
+        jnp.zeros((0, 0), jnp.float32),
     )
+
+
+def nav_grid(coarse: np.ndarray) -> np.ndarray:
+    """A (20, 20) grid of 1 m cells as the (200, 200) navigation-map grid of 0.1 m cells."""
+    k = round(STATIC.cell_m / STATIC.nav_cell_m)
+    return np.kron(coarse, np.ones((k, k), coarse.dtype))
 
 
 @pytest.mark.parametrize("beta", [100.0, 8.0])
@@ -164,14 +174,14 @@ def test_warm_start_round_trip():
 
 def test_occupied_and_outside_poses_are_penalised():
     prob = random_problem(2)
-    free = prob._replace(occupancy=jnp.zeros((20, 20)))
-    full = prob._replace(occupancy=jnp.ones((20, 20)))
+    free = prob._replace(obstacles=jnp.zeros((200, 200)))
+    full = prob._replace(obstacles=jnp.ones((200, 200)))
     a = jnp.array([[0.0, 1.0]] * 3)
     assert float(pl.utility(a, full, PARAMS, STATIC)) < float(pl.utility(a, free, PARAMS, STATIC))
     edge = free._replace(pose=jnp.array([0.5, 10.0, np.pi]))
     inside = free._replace(pose=jnp.array([10.0, 10.0, np.pi]))
-    p_edge = float(pl.penalty(pl.rollout(edge.pose, a), edge.pose, edge.occupancy, PARAMS, STATIC))
+    p_edge = float(pl.penalty(pl.rollout(edge.pose, a), edge.pose, edge.obstacles, PARAMS, STATIC))
     p_in = float(
-        pl.penalty(pl.rollout(inside.pose, a), inside.pose, inside.occupancy, PARAMS, STATIC)
+        pl.penalty(pl.rollout(inside.pose, a), inside.pose, inside.obstacles, PARAMS, STATIC)
     )
     assert p_edge > 0 and p_in == 0

@@ -1,5 +1,6 @@
 """A miniature planner study: every planner's reported J is the J of its actions, actions
-respect the bounds, the lattice is exhaustive, grid entries are real decisions, the table is
+respect the bounds, the lattice is exhaustive, grid entries are real decisions, problems are
+the searches' own, a search with the production planner is the search itself, the table is
 deterministic, and bad options are refused before anything compiles."""
 
 from __future__ import annotations
@@ -14,9 +15,14 @@ import pytest
 from avs_jax import planner as pl
 from avs_jax import profiling
 from avs_jax.config import params_of, static_of
-from avs_jax.study import action_lattice, fd_evaluations
+from avs_jax.search import records, run_batch
+from avs_jax.study import action_lattice, fd_evaluations, searches
+from avs_jax.study import planner_study as ps
+from avs_jax.study.options import StudyOptions
+from avs_jax.study.output import write_study
+from avs_jax.study.problems import take
 
-OPTIONS = profiling.StudyOptions(
+OPTIONS = StudyOptions(
     problems=3,
     synthetic=2,
     optimizers=("adam", "sgd", "lbfgs"),
@@ -39,7 +45,7 @@ OPTIONS = profiling.StudyOptions(
 
 @pytest.fixture(scope="module")
 def study(tiny_config, runner):
-    return tiny_config, profiling.run_study(tiny_config, OPTIONS, runner=runner)
+    return tiny_config, ps.run_study(tiny_config, OPTIONS, runner=runner)
 
 
 def rows_by_label(result) -> dict:
@@ -56,7 +62,7 @@ def test_every_planner_reports_the_utility_of_its_actions_within_bounds(study):
         n = d["actions"].shape[-2]
         s = dataclasses.replace(static, horizon=n)
         again = jax.vmap(lambda a, p, s=s: pl.utility(a, p, params, s))(
-            jnp.asarray(d["actions"]), profiling.take(problems, d["index"])
+            jnp.asarray(d["actions"]), take(problems, d["index"])
         )
         np.testing.assert_allclose(np.asarray(again), d["utility"], atol=2e-5, err_msg=label)
         a = d["actions"]
@@ -74,7 +80,7 @@ def test_lattice_row_is_the_best_of_its_own_lattice(study):
     label = f"lattice {turns}x{steps} N=3"
     d = result.details[label]
     for i in range(len(result.problems.source)):
-        p = profiling.take(result.problems.problems, i)
+        p = take(result.problems.problems, i)
         brute = np.asarray(
             jax.jit(jax.vmap(lambda a, p=p: pl.utility(a, p, params, static)))(plans)
         )
@@ -94,7 +100,7 @@ def test_grid_entries_are_the_decisions_of_that_restart_count_and_length(study):
 
 
 def _holder(config, result):
-    h = profiling._Study(config, OPTIONS)
+    h = ps._Study(config, OPTIONS)
     h.set_problems(result.problems)
     return h
 
@@ -120,10 +126,34 @@ def test_whole_searches_ran_with_each_planner(study):
         assert s["trials"] == 2 and 0 <= s["mean_actions"] <= 40 and s["decisions"] >= 1
 
 
+def test_problems_are_the_searches_decision_problems(study, runner):
+    config, result = study
+    static = runner.static
+    problems, source = result.problems.problems, result.problems.source
+    assert source == ("search",) * 3 + ("synthetic",) * 2
+    side = static.nav_side if static.nav_enabled else static.grid_side
+    assert problems.obstacles.shape == (5, side, side)
+    assert problems.belief.shape == (5, static.n_cells)
+    np.testing.assert_allclose(np.asarray(problems.belief).sum(axis=1), 1.0, rtol=1e-5)
+    assert result.problems.warm.shape == (5, static.horizon, 2)
+
+
+def test_a_search_with_the_production_planner_is_the_search_itself(study, runner):
+    """run_search swaps only the planner: with plan_optax it gives run_batch's records."""
+    config, _ = study
+    search, batch, keys = searches.search_batch(runner, OPTIONS.search_trials)
+    plan, execute = searches.search_planner("adam", runner.params, runner.static, OPTIONS)
+    state, _ = searches.run_search(search, batch, keys, runner.params, plan, execute)
+    reference = run_batch(search, batch, keys, runner.params)
+    ours, theirs = records(state, batch.info), records(reference, batch.info)
+    for name in ours:
+        np.testing.assert_array_equal(ours[name], theirs[name], err_msg=name)
+
+
 def test_table_is_deterministic_except_timing(study, runner):
     config, result = study
-    again = profiling.run_study(config, OPTIONS, runner=runner)
-    strip = profiling.TIMING_COLUMNS
+    again = ps.run_study(config, OPTIONS, runner=runner)
+    strip = ps.TIMING_COLUMNS
     assert [{k: v for k, v in r.items() if k not in strip} for r in result.rows] == [
         {k: v for k, v in r.items() if k not in strip} for r in again.rows
     ]
@@ -134,7 +164,7 @@ def test_table_is_deterministic_except_timing(study, runner):
 
 def test_outputs_are_written(study, tmp_path):
     _, result = study
-    paths = profiling.write_study(result, tmp_path, "avs-jax bench planner-study --quick")
+    paths = write_study(result, tmp_path, "avs-jax bench planner-study --quick")
     names = {p.name for p in paths}
     assert {"study.md", "study.csv", "study_searches.csv", "study.json"} <= names
     text = (tmp_path / "study.md").read_text()
@@ -156,7 +186,7 @@ def test_bad_options_are_refused_before_anything_compiles(monkeypatch, capsys, a
     def never(*a, **k):
         raise AssertionError("run_study ran despite bad input")
 
-    monkeypatch.setattr(profiling, "run_study", never)
+    monkeypatch.setattr(ps, "run_study", never)
     assert profiling.main(["planner-study", *args]) == 2
     err = capsys.readouterr().err
     for w in words:

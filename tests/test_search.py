@@ -93,11 +93,12 @@ def test_one_world_compiled_alone_starts_exactly_like_in_a_batch(runner, tiny_co
 
 
 def test_jitted_functions_do_not_retrace(runner, tiny_config, all_rows):
-    fns = [runner.search.reset.jitted, runner.search.cycle.jitted]
-    sizes = [f._cache_size() for f in fns]
+    fns = [runner.search.reset_batch, runner.search.cycle_batch]
+    sizes = [[f._cache_size() for f in fn.compiled.values()] for fn in fns]
+    assert all(sizes)
     chunk = chunk_trials(trial_grid(tiny_config), tiny_config.trials.chunk_size)[2]
     runner.run_trials(chunk)
-    assert [f._cache_size() for f in fns] == sizes
+    assert [[f._cache_size() for f in fn.compiled.values()] for fn in fns] == sizes
 
 
 def test_belief_stays_normalised_and_finite(runner, tiny_config, all_rows):
@@ -105,9 +106,9 @@ def test_belief_stays_normalised_and_finite(runner, tiny_config, all_rows):
     batch = runner.batch(trials)
     keys = jnp.stack([trial_key(0, t) for t in trials])
     final = run_batch(runner.search, batch, keys, runner.params, "NOSAL")
-    b = np.asarray(final.belief)
+    b = np.asarray(final.belief.belief)
     assert np.all(np.isfinite(b)) and np.allclose(b.sum(axis=1), 1.0, atol=1e-4)
-    assert np.all(np.asarray(final.error) == 0)
+    assert np.all(np.asarray(final.progress.error) == 0)
 
 
 def test_environment_api(runner, tiny_config, all_rows):
@@ -119,10 +120,10 @@ def test_environment_api(runner, tiny_config, all_rows):
     state = env.step(state, jnp.tile(jnp.array([[0.5, 0.0]]), (10, 1)))
     turned = np.asarray(state.pose)
     active = ~np.asarray(state.terminated)
-    assert np.all(np.asarray(state.actions)[active] == 1)
+    assert np.all(np.asarray(state.progress.actions)[active] == 1)
     np.testing.assert_allclose((turned - start)[active, 2], 0.5, atol=0.03)
     np.testing.assert_allclose((turned - start)[active, :2], 0.0, atol=0.02)
     for _ in range(3):
         state = env.step(state, jnp.tile(jnp.array([[0.0, 1.0]]), (10, 1)))
-    assert np.asarray(state.truncated).dtype == bool
-    assert np.all(np.asarray(state.sim_time_s)[active] > 0)
+    assert np.asarray(state.progress.truncated).dtype == bool
+    assert np.all(np.asarray(state.progress.sim_time_s)[active] > 0)

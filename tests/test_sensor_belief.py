@@ -125,3 +125,56 @@ def test_cell_index_round_trip():
     assert bool(jnp.all(inside)) and np.array_equal(np.asarray(idx), np.arange(400))
     _, inside = bel.cell_index(jnp.array([[-0.1, 3.0], [20.5, 1.0]]), 20, 1.0)
     assert not bool(jnp.any(inside))
+
+
+def test_range_cutoff_claims_nothing_beyond_d_max():
+    """Hard cut-off: P(D̄) is exactly 1 beyond d_max, the model as before within it, and a
+    negative update leaves the far cells' belief unchanged but for the common normalisation."""
+    rng = np.random.default_rng(4)
+    pts = jnp.asarray(CENTRES, jnp.float32)
+    for _ in range(5):
+        pose = np.array([*rng.uniform(0, 20, 2), rng.uniform(-np.pi, np.pi)])
+        p32 = jnp.asarray(pose, jnp.float32)
+        hard = np.asarray(non_detection(p32, pts, P, range_cutoff="hard"))
+        plain = np.asarray(non_detection(p32, pts, P))
+        d = np.hypot(*(CENTRES - pose[:2]).T)
+        far = d > 3.0 + 1e-4
+        near = d < 3.0 - 1e-4
+        assert far.sum() > 300 and np.all(hard[far] == 1.0)
+        np.testing.assert_array_equal(hard[near], plain[near])
+        assert np.any(plain[far] < 0.95)  # without the cut-off the model claims far cells
+
+        b = jnp.asarray(rng.random(400) + 0.1, jnp.float32)
+        b = b / jnp.sum(b)
+        updated, ok = bel.negative_update(b, p32, pts, P, range_cutoff=True)
+        assert bool(ok)
+        ratio = np.asarray(updated)[far] / np.asarray(b)[far]
+        np.testing.assert_allclose(ratio, ratio[0], rtol=1e-6)
+
+
+def test_smooth_range_cutoff_matches_numpy_and_has_gradients():
+    rng = np.random.default_rng(5)
+    width = float(P.range_cutoff_width)
+    pose = np.array([9.3, 10.2, 0.3])
+    got = np.asarray(
+        non_detection(
+            jnp.asarray(pose, jnp.float32),
+            jnp.asarray(CENTRES, jnp.float32),
+            P,
+            range_cutoff="smooth",
+        )
+    )
+    d = np.hypot(*(CENTRES - pose[:2]).T)
+    plain = reference_non_detection(pose, CENTRES)
+    logistic = 1.0 / (1.0 + np.exp(-(3.0 - d) / width))
+    want = np.where(d < 0.4, 1.0, 1.0 - (1.0 - plain) * logistic)
+    np.testing.assert_allclose(got, want, atol=1e-5)
+
+    def total(xy):
+        s = jnp.concatenate([xy, jnp.array([0.3])])
+        return jnp.sum(
+            non_detection(s, jnp.asarray(CENTRES, jnp.float32), P, range_cutoff="smooth")
+        )
+
+    g = jax.grad(total)(jnp.asarray(rng.uniform(5, 15, 2), jnp.float32))
+    assert bool(jnp.all(jnp.isfinite(g))) and float(jnp.linalg.norm(g)) > 0

@@ -222,8 +222,8 @@ print(json.dumps({
     "rgb": bool(np.array_equal(one.obs.rgb, split.obs.rgb)),
     "geom": bool(np.array_equal(one.obs.geom, split.obs.geom)),
     "pixels": bool(np.array_equal(one.pixels, split.pixels)),
-    "found": bool(np.array_equal(one.found, split.found)),
-    "belief": float(np.max(np.abs(np.asarray(one.belief) - np.asarray(split.belief)))),
+    "found": bool(np.array_equal(one.progress.found, split.progress.found)),
+    "belief": float(np.max(np.abs(one.belief.belief - split.belief.belief))),
     "pose": float(np.max(np.abs(np.asarray(one.pose) - np.asarray(split.pose)))),
 }))
 """

@@ -8,7 +8,8 @@ carrot ``nav.lookahead_m`` down the field (the goal itself once nearer than that
 in place while the heading error is large, within the robot's speed, turn-rate and
 acceleration limits, and at the goal turns to φ. MJX physics executes every step and its
 contacts are ground truth. The action ends at the goal pose, when the goal is unreachable
-(before any motion), on a stall (0.5 s pushing without moving), or at a timeout of
+on the map as known at a segment's start (the robot may have driven towards it until the
+map showed otherwise), on a stall (0.5 s pushing without moving), or at a timeout of
 ``robot.action_timeout_s`` plus ``nav.timeout_s_per_m`` per metre of the first field's path.
 """
 
@@ -33,12 +34,17 @@ TURN_IN_PLACE_RAD = np.pi / 4
 STALL_S = 0.5
 HARD_TIMEOUT_S = 600.0
 """No action runs longer than this, whatever its path."""
+TRAIL_POINTS = 48
+TRAIL_EVERY = 5
+"""The driven path is sampled every 5 physics steps into 48 points (later samples of a
+longer action overwrite the last point, which ends as the final position)."""
 
 
 class NavMotion(NamedTuple):
     """What one navigated action did (scalars): elapsed_s, path_m (driven), stalled,
     unreachable (no path to the goal; the robot did not move), reached (at the goal pose),
-    sweeps (relaxation sweeps of the action's fields, summed) and segments."""
+    sweeps (relaxation sweeps of the action's fields, summed), segments, and trail:
+    (:data:`TRAIL_POINTS`, 2) float32 positions along the driven path."""
 
     elapsed_s: jax.Array
     path_m: jax.Array
@@ -47,6 +53,7 @@ class NavMotion(NamedTuple):
     reached: jax.Array
     sweeps: jax.Array
     segments: jax.Array
+    trail: jax.Array
 
 
 def wrap(a: jax.Array) -> jax.Array:
@@ -82,6 +89,8 @@ class _Segment(NamedTuple):
     reached: jax.Array
     sweeps: jax.Array
     segments: jax.Array
+    steps: jax.Array
+    trail: jax.Array
 
 
 def navigate(
@@ -120,10 +129,10 @@ def navigate(
             ),
             c.timeout,
         )
-        blocked = unreachable & first
+        blocked = unreachable
 
         def step(s):
-            d, n, elapsed, path, v_cmd, stall, at_goal, done, stalled = s
+            d, n, elapsed, path, v_cmd, stall, at_goal, done, stalled, total, trail = s
             xy, phi = d.qpos[:2], d.qpos[2]
             to_goal = goal_xy - xy
             dist = jnp.linalg.norm(to_goal)
@@ -155,7 +164,21 @@ def navigate(
             stalled = stall >= STALL_S
             turned = at_goal & (jnp.abs(wrap(goal[2] - d.qpos[2])) < TURN_TOLERANCE_RAD)
             done = turned | stalled
-            return d, n + 1, elapsed + dt, path, v_cmd, stall, at_goal, done, stalled
+            slot = jnp.minimum((total + 1) // TRAIL_EVERY, TRAIL_POINTS - 1)
+            trail = jnp.where((total + 1) % TRAIL_EVERY == 0, trail.at[slot].set(d.qpos[:2]), trail)
+            return (
+                d,
+                n + 1,
+                elapsed + dt,
+                path,
+                v_cmd,
+                stall,
+                at_goal,
+                done,
+                stalled,
+                total + 1,
+                trail,
+            )
 
         def step_cond(s):
             n, elapsed, done = s[1], s[2], s[7]
@@ -171,9 +194,11 @@ def navigate(
             c.at_goal,
             blocked,
             jnp.asarray(False),
+            c.steps,
+            c.trail,
         )
-        d, _, elapsed, path, v_cmd, stall, at_goal, done, stalled = jax.lax.while_loop(
-            step_cond, step, init
+        d, _, elapsed, path, v_cmd, stall, at_goal, done, stalled, total, trail = (
+            jax.lax.while_loop(step_cond, step, init)
         )
         reached = done & ~stalled & ~blocked
         return _Segment(
@@ -191,6 +216,8 @@ def navigate(
             reached=reached,
             sweeps=c.sweeps + field.sweeps,
             segments=c.segments + 1,
+            steps=total,
+            trail=trail,
         )
 
     zero = jnp.zeros((), jnp.float32)
@@ -210,8 +237,12 @@ def navigate(
         no,
         jnp.int32(0),
         jnp.int32(0),
+        jnp.int32(0),
+        jnp.broadcast_to(data.qpos[:2], (TRAIL_POINTS, 2)),
     )
     out = jax.lax.while_loop(lambda c: ~c.finished, segment, init)
+    last = jnp.minimum(out.steps // TRAIL_EVERY, TRAIL_POINTS - 1)
+    trail = jnp.where(jnp.arange(TRAIL_POINTS)[:, None] >= last, out.data.qpos[:2], out.trail)
     d = out.data.replace(qvel=jnp.zeros_like(out.data.qvel), ctrl=jnp.zeros_like(out.data.ctrl))
     d = mjx.forward(model, d)
     return (
@@ -225,5 +256,6 @@ def navigate(
             out.reached,
             out.sweeps,
             out.segments,
+            trail,
         ),
     )

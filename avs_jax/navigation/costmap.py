@@ -31,6 +31,8 @@ LOG_ODDS_MIN = -2.0
 LOG_ODDS_MAX = 4.0
 """Per scan, a hit adds 2 and a crossing takes 0.4, within [-2, 4]: one hit outweighs five
 crossings, so a beam grazing an obstacle's corner cell does not erase it at once."""
+HIT_DEPTH_M = 0.02
+"""A hit point is moved this far along its beam, into the surface, before it is binned."""
 
 
 class Costmap(NamedTuple):
@@ -84,15 +86,16 @@ def update_map(log_odds: jax.Array, scan: Scan, pose: jax.Array, static: Static)
     crossed = in_fan & (d < reach - static.nav_cell_m)
 
     bearing_beams = pose[2] + jnp.asarray(angles)
-    ends = pose[:2] + scan.ranges[:, None] * jnp.stack(
+    into = scan.ranges + HIT_DEPTH_M  # a hit on a cell boundary marks the cell behind it
+    ends = pose[:2] + into[:, None] * jnp.stack(
         [jnp.cos(bearing_beams), jnp.sin(bearing_beams)], axis=-1
     )
-    ij, inside = cell_of(ends, static)
+    ij, _ = cell_of(ends, static)  # hits on the world's outer walls mark the edge cells
     flat = ij[:, 0] * static.nav_side + ij[:, 1]
     hits = (
         jnp.zeros(static.nav_side**2, bool)
         .at[flat]
-        .max(scan.hit & inside)
+        .max(scan.hit)
         .reshape(static.nav_side, static.nav_side)
     )
     change = jnp.where(hits, LOG_ODDS_HIT, jnp.where(crossed, LOG_ODDS_FREE, 0.0))

@@ -7,7 +7,10 @@
 - :mod:`avs_jax.study.references`: reference planners on the same J: the exhaustive action
   lattice, greedy look-ahead and the paper's interior point with finite differences.
 
-``avs-jax bench planner-study`` (:mod:`avs_jax.profiling`) runs them.
+The study itself, ``avs-jax bench planner-study``, is :mod:`avs_jax.study.planner_study`
+(its options :mod:`~avs_jax.study.options`, problems :mod:`~avs_jax.study.problems`, the
+planners as decision functions :mod:`~avs_jax.study.decisions`, whole searches with a chosen
+planner :mod:`~avs_jax.study.searches`, tables and files :mod:`~avs_jax.study.output`).
 """
 
 from avs_jax.study.optimisers import (

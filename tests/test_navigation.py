@@ -1,0 +1,252 @@
+"""The navigation stack against references: the laser scan against C MuJoCo's mj_ray, the
+distance transform and inflation against numpy/scipy, the cost-to-go field against scipy's
+Dijkstra, and the controller in hand-made room worlds (a U-shaped obstacle, two rooms joined
+by a door, an enclosed goal)."""
+
+from __future__ import annotations
+
+import jax
+import jax.numpy as jnp
+import mujoco
+import numpy as np
+import pytest
+from mujoco import mjx
+from scipy import ndimage
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from avs_jax.config import load_config, params_of, static_of
+from avs_jax.navigation.controller import navigate
+from avs_jax.navigation.costmap import (
+    HIT_DEPTH_M,
+    Costmap,
+    distance_to_occupied,
+    empty_map,
+    inflate,
+    update_map,
+)
+from avs_jax.navigation.field import NEIGHBOURS, cost_to_go
+from avs_jax.navigation.scan import beam_angles, collision_geoms, laser_scan
+from avs_jax.world.batch import make_batch, world_mj_model, world_model
+from avs_jax.world.families import family_template
+from avs_jax.world.physics import place_robot
+from avs_jax.world.room import layout_from_boxes
+
+SLOTS = 8
+WALL_H = 1.0
+DOOR = [((4.5, 10.0, WALL_H), (4.5, 0.1, WALL_H)), ((15.6, 10.0, WALL_H), (4.4, 0.1, WALL_H))]
+"""A wall across the room at y = 10 with a 1.2 m door at x in [9, 10.2]."""
+U_SHAPE = [
+    ((10.0, 3.0, 0.5), (1.5, 0.1, 0.5)),
+    ((8.6, 2.2, 0.5), (0.1, 0.9, 0.5)),
+    ((11.4, 2.2, 0.5), (0.1, 0.9, 0.5)),
+]
+"""A U open towards -y around (10, 2.2): the way to (10, 4.5) leads out of it and around."""
+ENCLOSURE = [
+    ((16.0, 14.0, 0.5), (1.0, 0.1, 0.5)),
+    ((16.0, 16.0, 0.5), (1.0, 0.1, 0.5)),
+    ((15.0, 15.0, 0.5), (0.1, 1.0, 0.5)),
+    ((17.0, 15.0, 0.5), (0.1, 1.0, 0.5)),
+]
+"""A closed square pen around (16, 15)."""
+
+
+@pytest.fixture(scope="module")
+def setup():
+    config = load_config("paper.toml", [f"scene.furniture={SLOTS}"])
+    template = family_template(config)
+    return config, static_of(config), params_of(config), template
+
+
+def world(setup, boxes, start=(10.0, 2.2, 0.0), target=(18.0, 18.0, 0.2)):
+    _, _, _, template = setup
+    layout = layout_from_boxes(boxes, np.array(target), np.array([start]), SLOTS, 0.3)
+    batch = make_batch(template, [layout], [0])
+    model = world_model(batch, 0)
+    data = place_robot(model, mjx.make_data(model), batch.info.start[0])
+    return layout, model, data
+
+
+def box_distance(points: np.ndarray, boxes) -> np.ndarray:
+    """(P,) distance (m) from (P, 2) points to the nearest axis-aligned box footprint."""
+    out = np.full(len(points), np.inf)
+    for centre, half in boxes:
+        d = np.maximum(np.abs(points - np.asarray(centre[:2])) - np.asarray(half[:2]), 0.0)
+        out = np.minimum(out, np.linalg.norm(d, axis=1))
+    return out
+
+
+def box_depth(points: np.ndarray, boxes) -> np.ndarray:
+    """(P,) how deep (m) each of (P, 2) points lies inside a box footprint (0 outside)."""
+    out = np.zeros(len(points))
+    for centre, half in boxes:
+        inner = np.asarray(half[:2]) - np.abs(points - np.asarray(centre[:2]))
+        out = np.maximum(out, np.where(np.all(inner > 0, axis=1), inner.min(axis=1), 0.0))
+    return out
+
+
+def test_laser_scan_equals_mj_ray_on_the_collision_geoms(setup):
+    config, static, _, template = setup
+    boxes = DOOR + U_SHAPE
+    layout, model, data = world(setup, boxes, start=(6.0, 6.0, 0.7))
+    geoms = collision_geoms(template.model, template.robot_body)
+    pose = jnp.asarray([6.0, 6.0, 0.7], jnp.float32)
+    scan = jax.jit(lambda d: laser_scan(model, d, pose, geoms, static))(data)
+
+    mj = world_mj_model(template, layout)
+    mjd = mujoco.MjData(mj)
+    mjd.qpos[:3] = np.asarray(pose)
+    mujoco.mj_forward(mj, mjd)
+    group = np.array([1, 0, 0, 0, 0, 0], np.uint8)  # walls and colliding slots; not targets
+    gid = np.zeros(1, np.int32)
+    origin = np.array([6.0, 6.0, static.nav_height_m])
+    expected = []
+    for a in beam_angles(static).astype(np.float64) + 0.7:
+        vec = np.array([np.cos(a), np.sin(a), 0.0])
+        dist = mujoco.mj_ray(mj, mjd, origin, vec, group, 1, template.robot_body, gid)
+        expected.append(dist if dist >= 0 else np.inf)
+    expected = np.array(expected)
+    hit = np.isfinite(expected) & (expected <= static.nav_range_m)
+    assert hit.sum() > 200
+    np.testing.assert_array_equal(np.asarray(scan.hit), hit)
+    np.testing.assert_allclose(np.asarray(scan.ranges)[hit], expected[hit], atol=1e-4)
+
+    log_odds = np.asarray(update_map(empty_map(static), scan, pose, static))
+    side, cell = static.nav_side, static.nav_cell_m
+    iy, ix = np.nonzero(log_odds > 0)
+    centres = np.stack([(ix + 0.5) * cell, (iy + 0.5) * cell], axis=1)
+    walls = [((10, -0.1, 1), (10, 0.1, 1)), ((10, 20.1, 1), (10, 0.1, 1))]
+    walls += [((-0.1, 10, 1), (0.1, 10, 1)), ((20.1, 10, 1), (0.1, 10, 1))]
+    # every occupied cell holds a surface the C ray caster hit (within its half diagonal)
+    assert box_distance(centres, boxes + walls).max() <= cell * np.sqrt(0.5) + 1e-6
+    ends = origin[:2] + (expected[hit, None] + HIT_DEPTH_M) * np.stack(
+        [np.cos(beam_angles(static)[hit] + 0.7), np.sin(beam_angles(static)[hit] + 0.7)], axis=1
+    )
+    cells = np.clip(np.floor(ends / cell).astype(int), 0, side - 1)
+    assert np.all(log_odds[cells[:, 1], cells[:, 0]] > 0)
+    fy, fx = np.nonzero(log_odds < 0)
+    crossed = np.stack([(fx + 0.5) * cell, (fy + 0.5) * cell], axis=1)
+    # a crossed cell overlaps free space (a beam may graze an obstacle's corner cell)
+    assert len(crossed) > 1000
+    assert box_depth(crossed, boxes + walls).max() <= cell * np.sqrt(0.5) + 1e-6
+
+
+def test_distance_transform_and_inflation_match_numpy(setup):
+    _, static, params, _ = setup
+    rng = np.random.default_rng(3)
+    occupied = rng.random((static.nav_side, static.nav_side)) < 0.004
+    reach = static.nav_cost_cells
+    got = np.asarray(distance_to_occupied(jnp.asarray(occupied), reach))
+    want = np.minimum(ndimage.distance_transform_edt(~occupied), reach)
+    np.testing.assert_allclose(got, want, atol=1e-5)
+
+    log_odds = jnp.where(jnp.asarray(occupied), 2.0, -0.4)
+    cm = inflate(log_odds, params, static)
+    clearance = want * static.nav_cell_m
+    lethal = float(params.robot_radius + params.nav_inflation)
+    radius = float(params.nav_cost_radius)
+    fall = np.clip((radius - clearance) / (radius - lethal), 0, 1) ** 2
+    np.testing.assert_allclose(
+        np.asarray(cm.cost), np.where(clearance <= lethal, 1.0, fall), atol=1e-5
+    )
+    robot = float(params.robot_radius)
+    want_passable = clearance >= robot - static.nav_cell_m - 1e-6
+    assert np.array_equal(np.asarray(cm.passable), want_passable)
+
+
+def reference_field(passable: np.ndarray, weight: np.ndarray, goal, robot, cell: float):
+    """Dijkstra (scipy, float64) on the 8-connected grid with the field's step costs."""
+    side = passable.shape[0]
+    through = passable.copy()
+    through[robot] = True
+    rows, cols, costs = [], [], []
+    for dy, dx in NEIGHBOURS:
+        for y in range(side):
+            for x in range(side):
+                ny, nx = y + dy, x + dx
+                if 0 <= ny < side and 0 <= nx < side and through[y, x] and through[ny, nx]:
+                    rows.append(y * side + x)
+                    cols.append(ny * side + nx)
+                    step = cell * np.hypot(dy, dx) * 0.5 * (weight[y, x] + weight[ny, nx])
+                    costs.append(step)
+    graph = csr_matrix((costs, (rows, cols)), shape=(side * side, side * side))
+    return dijkstra(graph, indices=goal[0] * side + goal[1]).reshape(side, side)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_cost_to_go_equals_dijkstra_on_random_grids(setup, seed):
+    _, static, params, _ = setup
+    import dataclasses
+
+    small = dataclasses.replace(static, nav_side=40, nav_max_iterations=100_000)
+    rng = np.random.default_rng(seed)
+    passable = rng.random((40, 40)) > 0.25
+    cost = rng.random((40, 40)).astype(np.float32) * 0.8
+    goal, robot = (2, 3), (37, 35)
+    passable[goal] = True
+    cm = Costmap(jnp.zeros((40, 40)), jnp.asarray(cost), jnp.asarray(passable))
+    field = jax.jit(lambda c: cost_to_go(c, jnp.array(goal), jnp.array(robot), params, small))(cm)
+    weight = 1.0 + float(params.nav_cost_weight) * cost.astype(np.float64)
+    want = reference_field(passable, weight, goal, robot, small.nav_cell_m)
+    got = np.asarray(field.values)
+    assert np.isfinite(want[robot])
+    assert bool(field.reachable)
+    # the loop stops once the robot's value is exact; every cell at most as far is exact too
+    settled = want <= want[robot]
+    np.testing.assert_allclose(got[settled], want[settled], rtol=2e-5)
+    assert np.all(got[np.isfinite(want)] >= want[np.isfinite(want)] * (1 - 2e-5))
+
+
+@pytest.fixture(scope="module")
+def drive(setup):
+    _, static, params, template = setup
+    geoms = collision_geoms(template.model, template.robot_body)
+
+    def run(boxes, start, goal):
+        _, model, data = world(setup, boxes, start=start)
+        fn = jax.jit(
+            lambda d, g: navigate(
+                model, d, empty_map(static), g, jnp.asarray(True), geoms, params, static
+            )
+        )
+        return fn(data, jnp.asarray(goal, jnp.float32))
+
+    return run
+
+
+def assert_no_contact(trail: np.ndarray, boxes, radius: float) -> None:
+    walls = [((10, -0.1, 1), (10, 0.1, 1)), ((-0.1, 10, 1), (0.1, 10, 1))]
+    walls += [((10, 20.1, 1), (10, 0.1, 1)), ((20.1, 10, 1), (0.1, 10, 1))]
+    clearance = box_distance(trail, boxes + walls)
+    assert clearance.min() > radius, clearance.min()
+
+
+@pytest.mark.parametrize(
+    "boxes, start, goal",
+    [
+        (U_SHAPE, (10.0, 2.2, 0.0), (10.0, 4.5, 1.0)),
+        (DOOR, (10.0, 5.0, 0.0), (10.0, 15.0, -2.0)),
+    ],
+    ids=["behind a U", "through a door"],
+)
+def test_controller_reaches_the_goal_without_contact(setup, drive, boxes, start, goal):
+    _, static, params, _ = setup
+    data, log_odds, motion = drive(boxes, start, goal)
+    pose = np.asarray(data.qpos[:3])
+    assert bool(motion.reached) and not bool(motion.stalled) and not bool(motion.unreachable)
+    assert np.hypot(*(pose[:2] - goal[:2])) <= float(params.nav_goal_tolerance) + 1e-3
+    assert abs((pose[2] - goal[2] + np.pi) % (2 * np.pi) - np.pi) < 0.03
+    direct = np.hypot(goal[0] - start[0], goal[1] - start[1])
+    assert float(motion.path_m) > direct + 1.0  # it went around, not through
+    assert_no_contact(np.asarray(motion.trail), boxes, float(params.robot_radius) - 0.02)
+
+
+def test_an_enclosed_goal_is_reported_unreachable(setup, drive):
+    """The pen's far walls are hidden at first (unknown space is free), so the robot sets
+    off; once its scans close the pen the action ends as unreachable, well before its
+    timeout and without contact."""
+    _, _, params, _ = setup
+    data, _, motion = drive(ENCLOSURE, (10.0, 5.0, 0.0), (16.0, 15.0, 0.0))
+    assert bool(motion.unreachable) and not bool(motion.reached) and not bool(motion.stalled)
+    assert float(motion.elapsed_s) < float(params.action_timeout) + 30.0
+    assert_no_contact(np.asarray(motion.trail), ENCLOSURE, float(params.robot_radius) - 0.02)
