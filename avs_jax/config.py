@@ -145,6 +145,7 @@ class NavConfig:
     inflation_m: float = _f(0.1, ge=0.0)
     cost_radius_m: float = _f(1.0, gt=0.0)
     cost_weight: float = _f(3.0, ge=0.0)
+    goal_band_m: float = _f(0.2, gt=0.0)
     goal_tolerance_m: float = _f(0.1, gt=0.0)
     lookahead_m: float = _f(0.5, gt=0.0)
     replan_s: float = _f(2.0, gt=0.0)
@@ -618,6 +619,7 @@ class Params:
     nav_inflation: jax.Array
     nav_cost_radius: jax.Array
     nav_cost_weight: jax.Array
+    nav_goal_band: jax.Array
     nav_goal_tolerance: jax.Array
     nav_timeout_per_m: jax.Array
     action_timeout: jax.Array
@@ -711,6 +713,7 @@ def params_of(config: Config) -> Params:
         nav_inflation=c.nav.inflation_m,
         nav_cost_radius=c.nav.cost_radius_m,
         nav_cost_weight=c.nav.cost_weight,
+        nav_goal_band=c.nav.goal_band_m,
         nav_goal_tolerance=c.nav.goal_tolerance_m,
         nav_timeout_per_m=c.nav.timeout_s_per_m,
         action_timeout=c.robot.action_timeout_s,

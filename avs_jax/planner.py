@@ -35,7 +35,7 @@ class PlanProblem(NamedTuple):
 
     pose: (3,) float32 (x, y, φ); belief: (G,) float32; centres: (G, 2) float32;
     obstacles: (m, m) float32 in [0, 1], indexed [iy, ix]: the inflated navigation map's
-    cost (``nav_cell_m`` cells), or with navigation off the camera's occupancy of the belief
+    goal cost (``nav_cell_m`` cells), or with navigation off the camera's occupancy of the belief
     cells; geodesic: (G, G) float32 wall-respecting distances between belief cells for
     ``planner.heuristic_distance = "geodesic"``, else (0, 0).
     """

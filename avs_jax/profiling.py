@@ -39,7 +39,7 @@ import jax.numpy as jnp
 import numpy as np
 from mujoco import mjx
 
-from avs_jax.config import Config, ConfigError, Params, load_config, static_of
+from avs_jax.config import Config, ConfigError, Params, Static, load_config, static_of
 from avs_jax.methods import METHOD_NAMES, method_named
 from avs_jax.navigation.costmap import Costmap, cell_of
 from avs_jax.navigation.field import Field, cost_to_go, snap_goal
@@ -98,19 +98,9 @@ def _run(batch: WorldBatch, fn: Callable, *args) -> StageRun:
     return StageRun(fn, args, out, time.perf_counter() - t)
 
 
-def _act(search: Search, model, data, nav, action, goal, active, params):
-    """:meth:`Search.act` with its motion as a dict of arrays (so it can leave a jit)."""
-    data, nav, m = search.act(model, data, nav, action, goal, active, params)
-    motion = {
-        "elapsed_s": m.elapsed_s,
-        "path_m": m.path_m,
-        "stalled": m.stalled,
-        "unreachable": m.unreachable,
-    }
-    return data, nav, motion
-
-
-def goal_field(costmap: Costmap, goal: jax.Array, pose: jax.Array, params: Params, static) -> Field:
+def goal_field(
+    costmap: Costmap, goal: jax.Array, pose: jax.Array, params: Params, static: Static
+) -> Field:
     """The cost-to-go :class:`Field` one segment of act computes: to the (3,) ``goal``
     snapped to a free cell, relaxed for the robot's (3,) ``pose``."""
     cell, _, _ = snap_goal(goal[:2], costmap, static)
@@ -141,10 +131,11 @@ def step_runs(
     the outputs of the stages before it, as :meth:`Search.cycle` and :meth:`Search.step_to`
     run them; also ``"step"``, the whole ``Search.step_to`` on the same state and action.
 
-    Keys: ``"plan"``, ``"goals"`` (the plan's poses), ``"act"`` (out: data, nav, motion
-    dict), ``"render"``, ``"detect"``, ``"attend"``, ``"update belief"``, ``"scan"`` (with
-    navigation), ``"update map"``, ``"step"``. ``state`` in ``"step"``'s args is the state
-    the step starts from (its key already split off for the plan, as in a cycle).
+    Keys: ``"plan"``, ``"goals"`` (the plan's poses), ``"act"`` (out: data, nav,
+    :class:`~avs_jax.search.Motion`), ``"render"``, ``"detect"``, ``"attend"``, ``"update
+    belief"``, ``"scan"`` (with navigation), ``"update map"``, ``"step"``. ``state`` in
+    ``"step"``'s args is the state the step starts from (its key already split off for the
+    plan, as in a cycle).
     """
     b, s, info = search.batched, search.static, batch.info
     key, k_plan = _split(state.key)
@@ -154,7 +145,7 @@ def step_runs(
     runs["goals"] = _run(batch, b(rollout, 2, with_model=False), state.pose, actions)
     action, goal = actions[:, 0], runs["goals"].out[:, 0]
     active = ~state.progress.done
-    act = b(functools.partial(_act, search), 5)
+    act = b(search.act, 5)
     runs["act"] = _run(batch, act, state.data, state.nav, action, goal, active, params)
     data, nav, _ = runs["act"].out
 
@@ -251,7 +242,7 @@ def _per_act_counts(search: Search, runs: dict[str, StageRun]) -> tuple[float, f
     ``nav_replan_steps``; at least one)."""
     s = search.static
     _, _, motion = runs["act"].out
-    steps = float(np.max(np.round(np.asarray(motion["elapsed_s"]) / s.timestep_s)))
+    steps = float(np.max(np.round(np.asarray(motion.elapsed_s) / s.timestep_s)))
     return steps, max(1.0, math.ceil(steps / s.nav_replan_steps))
 
 
@@ -293,7 +284,8 @@ def profile_step(
     calls = {n: runs[n] for n in names if n != "host AIM"}
     calls["plan"] = runs["plan"]
     if search.method.bottom_up:
-        rgb, attending = (np.asarray(a) for a in runs["attend"].args[:2])
+        obs, attending = runs["attend"].args[:2]
+        rgb, attending = np.asarray(obs.rgb), np.asarray(attending)
         answer = search.aim(rgb, attending)
         calls["attend"] = _attend_on_device(search, batch, runs, answer)
     parts = act_part_runs(search, batch, runs, params) if s.nav_enabled else {}

@@ -91,7 +91,8 @@ class Progress:
     truncated: bool; error: int32 (ERROR_*); actions: int32 executed actions; sim_time_s,
     path_length_m (driven), planned_path_m (sum of the executed actions' lengths ℓ):
     float32; stalls: int32 actions ended by contact; unreachable: int32 actions whose goal
-    had no path.
+    had no path; rooms_entered: (R,) bool the rooms of :attr:`WorldInfo.rooms` the robot's
+    centre has been in.
     """
 
     found: jax.Array
@@ -105,6 +106,7 @@ class Progress:
     planned_path_m: jax.Array
     stalls: jax.Array
     unreachable: jax.Array
+    rooms_entered: jax.Array
     replace = _replace
 
 
@@ -145,6 +147,13 @@ class SearchState:
     def pose(self) -> jax.Array:
         """(..., 3) float32 robot pose (x, y, φ), per world when batched."""
         return self.data.qpos[..., :3]
+
+
+def in_rooms(points: jax.Array, rooms: jax.Array) -> jax.Array:
+    """(R,) bool: which of the (R, 4) rectangles (x0, y0, x1, y1) hold any of (P, 2) points."""
+    x, y = points[:, 0, None], points[:, 1, None]
+    inside = (x >= rooms[:, 0]) & (x < rooms[:, 2]) & (y >= rooms[:, 1]) & (y < rooms[:, 3])
+    return jnp.any(inside, axis=0)
 
 
 def _where(cond: jax.Array, new, old):
@@ -339,7 +348,7 @@ class Search:
         geodesic = jnp.zeros((0, 0), jnp.float32)
         if s.nav_enabled:
             costmap = self.costmap(state.nav, params)
-            obstacles = costmap.cost
+            obstacles = costmap.goal_cost
             if s.heuristic_distance == "geodesic":
                 geodesic = belief_cell_geodesic(costmap, s)
         else:
@@ -439,6 +448,7 @@ class Search:
             planned_path_m=zero_f,
             stalls=zero_i,
             unreachable=zero_i,
+            rooms_entered=in_rooms(info.start[None, :2], info.rooms),
         )
         state = SearchState(
             data=data,
@@ -481,6 +491,7 @@ class Search:
                 planned_path_m=p.planned_path_m + action[1],
                 stalls=p.stalls + motion.stalled.astype(jnp.int32),
                 unreachable=p.unreachable + motion.unreachable.astype(jnp.int32),
+                rooms_entered=p.rooms_entered | in_rooms(motion.trail, info.rooms),
             ),
         )
         observed = self.observe(model, info, moved, params)
@@ -666,6 +677,7 @@ RECORD_FIELDS = (
     "final_phi",
     "unreachable",
     "planned_path_m",
+    "rooms_entered",
 )
 
 
@@ -691,6 +703,7 @@ def records(state: SearchState, info: WorldInfo) -> dict[str, np.ndarray]:
         "final_phi": ((pose[:, 2] + np.pi) % (2 * np.pi) - np.pi).astype(np.float64),
         "unreachable": np.asarray(p.unreachable).astype(np.int64),
         "planned_path_m": np.asarray(p.planned_path_m, np.float64),
+        "rooms_entered": np.sum(np.asarray(p.rooms_entered), axis=1).astype(np.int64),
     }
 
 

@@ -25,7 +25,7 @@ from avs_jax.navigation.costmap import (
     inflate,
     update_map,
 )
-from avs_jax.navigation.field import NEIGHBOURS, cost_to_go
+from avs_jax.navigation.field import NEIGHBOURS, belief_cell_geodesic, cost_to_go
 from avs_jax.navigation.scan import beam_angles, collision_geoms, laser_scan
 from avs_jax.world.batch import make_batch, world_mj_model, world_model
 from avs_jax.world.families import family_template
@@ -149,8 +149,14 @@ def test_distance_transform_and_inflation_match_numpy(setup):
     np.testing.assert_allclose(
         np.asarray(cm.cost), np.where(clearance <= lethal, 1.0, fall), atol=1e-5
     )
+    band = np.clip(
+        (lethal + float(params.nav_goal_band) - clearance) / float(params.nav_goal_band), 0, 1
+    )
+    np.testing.assert_allclose(
+        np.asarray(cm.goal_cost), np.where(clearance <= lethal, 1.0, band**2), atol=1e-5
+    )
     robot = float(params.robot_radius)
-    want_passable = clearance >= robot - static.nav_cell_m - 1e-6
+    want_passable = clearance >= robot - static.nav_cell_m - 1e-4
     assert np.array_equal(np.asarray(cm.passable), want_passable)
 
 
@@ -184,7 +190,7 @@ def test_cost_to_go_equals_dijkstra_on_random_grids(setup, seed):
     cost = rng.random((40, 40)).astype(np.float32) * 0.8
     goal, robot = (2, 3), (37, 35)
     passable[goal] = True
-    cm = Costmap(jnp.zeros((40, 40)), jnp.asarray(cost), jnp.asarray(passable))
+    cm = Costmap(jnp.zeros((40, 40)), jnp.asarray(cost), jnp.zeros((40, 40)), jnp.asarray(passable))
     field = jax.jit(lambda c: cost_to_go(c, jnp.array(goal), jnp.array(robot), params, small))(cm)
     weight = 1.0 + float(params.nav_cost_weight) * cost.astype(np.float64)
     want = reference_field(passable, weight, goal, robot, small.nav_cell_m)
@@ -225,7 +231,7 @@ def assert_no_contact(trail: np.ndarray, boxes, radius: float) -> None:
     "boxes, start, goal",
     [
         (U_SHAPE, (10.0, 2.2, 0.0), (10.0, 4.5, 1.0)),
-        (DOOR, (10.0, 5.0, 0.0), (10.0, 15.0, -2.0)),
+        (DOOR, (4.0, 5.0, 0.0), (4.0, 15.0, -2.0)),
     ],
     ids=["behind a U", "through a door"],
 )
@@ -250,3 +256,36 @@ def test_an_enclosed_goal_is_reported_unreachable(setup, drive):
     assert bool(motion.unreachable) and not bool(motion.reached) and not bool(motion.stalled)
     assert float(motion.elapsed_s) < float(params.action_timeout) + 30.0
     assert_no_contact(np.asarray(motion.trail), ENCLOSURE, float(params.robot_radius) - 0.02)
+
+
+def test_belief_cell_geodesic_goes_round_walls(setup):
+    """All-pairs distances on the 1 m belief grid: straight where open, around a wall with
+    one gap otherwise, and reaching a closed cell (a target on furniture) from its side."""
+    _, static, _, _ = setup
+    side = static.nav_side
+    passable = np.ones((side, side), bool)
+    passable[90:110, :] = False  # a wall across y in [9, 11] m
+    passable[90:110, 0:10] = True  # with a gap at x in [0, 1] m
+    passable[20:30, 150:160] = False  # a closed belief cell at (15.5, 2.5)
+    cm = Costmap(
+        jnp.zeros((side, side)),
+        jnp.zeros((side, side)),
+        jnp.zeros((side, side)),
+        jnp.asarray(passable),
+    )
+    geo = np.asarray(jax.jit(lambda c: belief_cell_geodesic(c, static))(cm))
+    n = static.grid_side
+
+    def cell(x, y):
+        return y * n + x
+
+    assert geo.shape == (n * n, n * n)
+    np.testing.assert_allclose(geo, geo.T, atol=1e-4)
+    assert geo[cell(3, 3), cell(8, 3)] == pytest.approx(5.0)
+    # across the wall: (10, 8) -> (10, 11) must go round through the gap at x = 0
+    detour = geo[cell(10, 8), cell(10, 11)]
+    assert detour > 18.0
+    # the gap's own cells are open: straight through
+    assert geo[cell(0, 8), cell(0, 11)] == pytest.approx(3.0)
+    assert geo[cell(15, 0), cell(15, 2)] == pytest.approx(2.0)
+    assert geo[cell(15, 2), cell(15, 4)] == pytest.approx(2.0)

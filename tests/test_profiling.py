@@ -90,11 +90,11 @@ def test_profiled_stages_composed_give_the_search_step_exactly(profiled, runner)
         truncated=p.truncated | out_of_actions,
         error=jnp.where(ok, p.error, ERROR_BELIEF),
         actions=actions,
-        sim_time_s=p.sim_time_s + motion["elapsed_s"],
-        path_length_m=p.path_length_m + motion["path_m"],
+        sim_time_s=p.sim_time_s + motion.elapsed_s,
+        path_length_m=p.path_length_m + motion.path_m,
         planned_path_m=p.planned_path_m + action[:, 1],
-        stalls=p.stalls + motion["stalled"].astype(jnp.int32),
-        unreachable=p.unreachable + motion["unreachable"].astype(jnp.int32),
+        stalls=p.stalls + motion.stalled.astype(jnp.int32),
+        unreachable=p.unreachable + motion.unreachable.astype(jnp.int32),
     )
     composed = start.replace(
         data=data,
@@ -103,6 +103,7 @@ def test_profiled_stages_composed_give_the_search_step_exactly(profiled, runner)
         progress=progress,
         obs=runs["render"].out,
         pixels=pixels,
+        trail=jnp.concatenate([start.trail[:, 1:], motion.trail[:, None]], axis=1),
         key=jax.vmap(jax.random.split)(start.key)[:, 0],
     )
     step = runs["step"].out
@@ -111,7 +112,7 @@ def test_profiled_stages_composed_give_the_search_step_exactly(profiled, runner)
     for path, a, b in zip(paths, _leaves(composed), _leaves(step)):
         assert a.dtype == b.dtype and a.shape == b.shape, path
         np.testing.assert_array_equal(a, b, err_msg=path)
-    assert float(np.min(np.asarray(motion["path_m"]))) > 0, "the robots must have moved"
+    assert float(np.min(np.asarray(motion.path_m))) > 0, "the robots must have moved"
 
 
 def test_trace_writes_a_profile(profiled):

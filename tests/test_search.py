@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from avs_jax.experiments import chunk_trials, trial_grid, trial_key
-from avs_jax.search import SearchEnv, run_batch
+from avs_jax.search import SearchEnv, records, run_batch
 from avs_jax.sensing.camera import camera_frame, pixel_directions
 from avs_jax.world.batch import world_mj_model
 
@@ -127,3 +127,31 @@ def test_environment_api(runner, tiny_config, all_rows):
         state = env.step(state, jnp.tile(jnp.array([[0.0, 1.0]]), (10, 1)))
     assert np.asarray(state.progress.truncated).dtype == bool
     assert np.all(np.asarray(state.progress.sim_time_s)[active] > 0)
+
+
+TWO_ROOMS = [((4.5, 5.0, 1.0), (4.5, 0.1, 1.0)), ((15.6, 5.0, 1.0), (4.4, 0.1, 1.0))]
+"""A wall across the room at y = 5 m with a 1.2 m door at x in [9, 10.2]."""
+
+
+def test_nosal_leaves_its_room_through_the_door_and_finds_the_target(runner, tiny_config):
+    """Two rooms: the robot starts in the small one, the target is in the large one; the
+    navigation stack takes it through the door (the straight-driving robot could not)."""
+    from avs_jax.world.batch import make_batch
+    from avs_jax.world.room import layout_from_boxes
+
+    targets = [(12.0, 9.0, 0.2), (6.0, 10.0, 0.2)]
+    starts = [(3.0, 2.0, 0.0), (17.0, 2.5, 1.5)]
+    layouts = [
+        layout_from_boxes(TWO_ROOMS, np.array(t), np.array([s]), tiny_config.scene.furniture, 0.35)
+        for t in targets
+        for s in starts
+    ]
+    pad = tiny_config.trials.chunk_size  # the compiled batch shape of the other tests
+    batch = make_batch(runner.template, layouts + [layouts[-1]] * (pad - 4), [0] * pad)
+    keys = jax.random.split(jax.random.key(7), pad)
+    final = run_batch(runner.search, batch, keys, runner.params, "NOSAL")
+    rec = jax.tree.map(lambda x: x[:4], records(final, batch.info))
+    print(f"\ntwo rooms: found {rec['found'].tolist()}, actions {rec['actions'].tolist()}")
+    assert np.all(rec["stalls"] == 0) and np.all(rec["error"] == 0)
+    assert rec["found"].sum() >= 3
+    assert np.all(rec["final_y"][rec["found"]] > 5.1)  # found from the far room

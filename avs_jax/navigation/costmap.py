@@ -31,6 +31,8 @@ LOG_ODDS_MIN = -2.0
 LOG_ODDS_MAX = 4.0
 """Per scan, a hit adds 2 and a crossing takes 0.4, within [-2, 4]: one hit outweighs five
 crossings, so a beam grazing an obstacle's corner cell does not erase it at once."""
+PASSABLE_SLACK_M = 1e-4
+"""Float32 slack of the passability threshold (a clearance of exactly that many cells passes)."""
 HIT_DEPTH_M = 0.02
 """A hit point is moved this far along its beam, into the surface, before it is binned."""
 
@@ -39,12 +41,16 @@ class Costmap(NamedTuple):
     """The inflated map of one world, each (S, S) over the navigation cells.
 
     clearance_m: float32 distance from the cell's centre to the nearest occupied cell's
-    centre (capped at ``nav_cost_cells`` cells); cost: float32 in [0, 1]; passable: bool,
-    cells the robot's centre may occupy.
+    centre (capped at ``nav_cost_cells`` cells); cost: float32 in [0, 1], the traversal cost;
+    goal_cost: float32 in [0, 1], the planner's penalty on goal poses: 1 in the lethal zone,
+    falling as a square to 0 over ``nav.goal_band_m`` beyond it (only poses the robot cannot
+    stand at are discouraged; the stack routes around the rest); passable: bool, cells the
+    robot's centre may occupy.
     """
 
     clearance_m: jax.Array
     cost: jax.Array
+    goal_cost: jax.Array
     passable: jax.Array
 
 
@@ -129,7 +135,9 @@ def inflate(log_odds: jax.Array, params: Params, static: Static) -> Costmap:
         (params.nav_cost_radius - clearance) / (params.nav_cost_radius - lethal), 0.0, 1.0
     )
     cost = jnp.where(clearance <= lethal, 1.0, fall**2)
-    passable = clearance >= params.robot_radius - static.nav_cell_m
+    band = jnp.clip((lethal + params.nav_goal_band - clearance) / params.nav_goal_band, 0.0, 1.0)
+    goal_cost = jnp.where(clearance <= lethal, 1.0, band**2)
+    passable = clearance >= params.robot_radius - static.nav_cell_m - PASSABLE_SLACK_M
     if not static.nav_unknown_free:
         passable &= log_odds != 0
-    return Costmap(clearance, cost, passable)
+    return Costmap(clearance, cost, goal_cost, passable)

@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 from mujoco import mjx
 
-from avs_jax.world.layout import Layout, local_extent
+from avs_jax.world.layout import SIZE_M, Layout, local_extent
 from avs_jax.world.scene import GEOM_TYPE_IDS, SceneTemplate
 
 BATCHED_FIELDS = ("geom_pos", "geom_quat", "geom_size", "geom_rgba", "geom_rbound", "geom_aabb")
@@ -28,13 +28,15 @@ class WorldInfo:
 
     target_xyz: (T, 3) float32 target centres; target_active: (T,) bool;
     start: (3,) float32 start pose (x, y, φ); template_index: () int32, which top-down
-    colour template the world's target has.
+    colour template the world's target has; rooms: (R, 4) float32 the rooms' rectangles
+    (x0, y0, x1, y1).
     """
 
     target_xyz: jax.Array
     target_active: jax.Array
     start: jax.Array
     template_index: jax.Array
+    rooms: jax.Array
 
 
 @dataclass(frozen=True)
@@ -79,6 +81,13 @@ def layout_geoms(template: SceneTemplate, layout: Layout) -> dict[str, np.ndarra
     return out
 
 
+def rooms_of(layout: Layout) -> np.ndarray:
+    """(R, 4) float32 rooms of a layout (the whole square for one without)."""
+    if layout.rooms is None:
+        return np.array([[0.0, 0.0, SIZE_M, SIZE_M]], np.float32)
+    return np.asarray(layout.rooms, np.float32)
+
+
 def make_batch(
     template: SceneTemplate,
     layouts: list[Layout],
@@ -99,6 +108,7 @@ def make_batch(
         target_active=jnp.asarray(np.stack([lay.target_active for lay in layouts])),
         start=jnp.asarray(np.stack([lay.start[s] for lay, s in zip(layouts, starts)])),
         template_index=jnp.asarray(template_index or [0] * len(layouts), jnp.int32),
+        rooms=jnp.asarray(np.stack([rooms_of(lay) for lay in layouts])),
     )
     return WorldBatch(template, model, in_axes, info)
 

@@ -339,6 +339,7 @@ def _ruined(
     rng = rng_of(seed, layout, 21)
     b = LayoutBuilder(INVENTORY)
     plan = draw_plan(rng)
+    b.rooms = plan.rooms
     outer_walls(b, rng)
     starts = start_candidates(plan)
     keep_out = door_zones(plan, depth=1.0) + [(s[:2], np.array([0.8, 0.8])) for s in starts]

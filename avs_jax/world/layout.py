@@ -53,7 +53,8 @@ class Layout:
     geom_pos (S, 3), geom_quat (S, 4) (w, x, y, z), geom_size (S, 3), geom_rgba (S, 4):
     float32; label: (S,) str ('' for a parked slot); piece: (S,) int32 (-1 parked), the
     furniture piece a geom belongs to; target_pos: (T, 3) float32 target centres;
-    target_active: (T,) bool; start: (K, 3) float32 start poses (x, y, φ).
+    target_active: (T,) bool; start: (K, 3) float32 start poses (x, y, φ); rooms: (R, 4)
+    float32 the rooms' rectangles (x0, y0, x1, y1), for counting the rooms a search entered.
     """
 
     geom_pos: np.ndarray
@@ -68,6 +69,7 @@ class Layout:
     geom_type: np.ndarray = field(repr=False, default=None)
     collides: np.ndarray = field(repr=False, default=None)
     geom_target: np.ndarray = field(repr=False, default=None)
+    rooms: np.ndarray = field(repr=False, default=None)
 
     @property
     def active(self) -> np.ndarray:
@@ -158,6 +160,7 @@ class LayoutBuilder:
         self.parts: dict[int, list[dict]] = {}
         self.boxes: list[tuple[np.ndarray, np.ndarray, float]] = []  # colliding (xy, half, yaw)
         self.pieces = 0
+        self.rooms: tuple = ((0.0, 0.0, SIZE_M, SIZE_M),)  # (x0, y0, x1, y1) each
 
     def new_piece(self) -> int:
         """A fresh piece id for the geoms of one object."""
@@ -299,6 +302,7 @@ class LayoutBuilder:
             geom_type=np.array([k for k, _, _ in keys]),
             collides=np.array([c for _, c, _ in keys]),
             geom_target=target_index.astype(np.int32),
+            rooms=np.asarray(self.rooms, np.float32).reshape(-1, 4),
         )
 
     @staticmethod

@@ -631,6 +631,7 @@ def _furnished(seed: int, layout: int) -> tuple[LayoutBuilder, list[Support], li
     rng = rng_of(seed, layout, FURNITURE_STREAM)
     b = LayoutBuilder(INVENTORY)
     plan = draw_plan(rng)
+    b.rooms = plan.rooms
     outer_walls(b, rng)
     colour = WALL_COLOURS[int(rng.integers(len(WALL_COLOURS)))]
     for lo, hi in partition_segments(plan):
