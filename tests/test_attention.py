@@ -13,10 +13,10 @@ from avs_jax.attention.saliency import (
     BUILTIN_BASIS,
     HostAim,
     load_attention_basis,
-    mode_of,
     saliency_map,
 )
 from avs_jax.config import ConfigError
+from avs_jax.methods import method_named
 
 N, CELL, FLOOR = 20, 1.0, 0
 CENTRES = bel.cell_centres(N, CELL)
@@ -109,14 +109,20 @@ def test_modes_combine_as_documented():
     info[2:6, 2:6] = 3.0
     bp = np.asarray(backproject(rgb, hist))
     a, w = jnp.float32(0.2), jnp.float32(0.8)
-    td = np.asarray(saliency_map("TD", jnp.asarray(rgb), None, hist, a, w))
+    td = np.asarray(saliency_map(method_named("TD"), jnp.asarray(rgb), None, hist, a, w))
     np.testing.assert_allclose(td, bp)
-    bu = np.asarray(saliency_map("BU", jnp.asarray(rgb), jnp.asarray(info), None, a, w))
+    bu = np.asarray(
+        saliency_map(method_named("BU"), jnp.asarray(rgb), jnp.asarray(info), None, a, w)
+    )
     np.testing.assert_allclose(bu, info / 3.0)
-    both = np.asarray(saliency_map("BU+TD", jnp.asarray(rgb), jnp.asarray(info), hist, a, w))
+    both = np.asarray(
+        saliency_map(method_named("BU+TD"), jnp.asarray(rgb), jnp.asarray(info), hist, a, w)
+    )
     want = 0.2 * info / 3.0 + 0.8 * bp
     np.testing.assert_allclose(both, want / want.max(), rtol=1e-6)
-    masked = np.asarray(saliency_map("BU+BU*TD", jnp.asarray(rgb), jnp.asarray(info), hist, a, w))
+    masked = np.asarray(
+        saliency_map(method_named("BU+BU*TD"), jnp.asarray(rgb), jnp.asarray(info), hist, a, w)
+    )
     want = 0.2 * info / 3.0 + 0.8 * bp * (info > 0)
     np.testing.assert_allclose(masked, want / want.max(), rtol=1e-6)
     assert masked[7, 7] == 0.0 and both[7, 7] > 0  # red outside the AIM mask: only BU+TD
@@ -124,7 +130,7 @@ def test_modes_combine_as_documented():
 
 def test_unknown_method_is_refused():
     with pytest.raises(ValueError, match="method 'FOO' is unknown; allowed: NOSAL"):
-        mode_of("FOO")
+        method_named("FOO")
     with pytest.raises(ConfigError, match="attention.basis = 'missing.npz'"):
         load_attention_basis("missing.npz")
 
