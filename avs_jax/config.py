@@ -425,6 +425,12 @@ def validate(config: Config) -> None:
             f"nav.cost_radius_m = {n.cost_radius_m} must be > robot.radius_m + nav.inflation_m "
             f"= {lethal:g}"
         )
+    ratio = g.cell_m / n.cell_m
+    if p.heuristic_distance == "geodesic" and abs(ratio - round(ratio)) > 1e-6:
+        raise ConfigError(
+            f"grid.cell_m / nav.cell_m = {ratio:g} must be a whole number for "
+            'planner.heuristic_distance = "geodesic"'
+        )
     if n.lookahead_m < n.cell_m:
         raise ConfigError(f"nav.lookahead_m = {n.lookahead_m} must be >= nav.cell_m = {n.cell_m}")
 

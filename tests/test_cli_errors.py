@@ -381,3 +381,22 @@ def test_error_line():
     assert cli.error_line("report", ValueError("report: x\n  y")) == "avs-jax report: error: x y"
     err = FileNotFoundError(2, "No such file or directory", "a/b")
     assert cli.error_line("run", err) == "avs-jax run: error: a/b: No such file or directory"
+
+
+def test_a_grid_other_than_the_worlds_size_is_refused(workdir, capsys):
+    msg = fails(capsys, run_args("grid.size_m=30"))
+    assert msg.startswith("grid.size_m = 30.0:") and "allowed: 20" in msg
+
+
+@pytest.mark.parametrize(
+    "override, field",
+    [
+        ("nav.cell_m=0.3", "grid.size_m / nav.cell_m"),
+        ("nav.cost_radius_m=0.3", "nav.cost_radius_m"),
+        ("nav.lookahead_m=0.01", "nav.lookahead_m"),
+        ("nav.beams=2", "nav.beams"),
+        ("planner.heuristic_distance=manhattan", "planner.heuristic_distance"),
+    ],
+)
+def test_bad_navigation_values_are_refused(workdir, capsys, override, field):
+    assert fails(capsys, run_args(override)).startswith(field)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from avs_jax.config import Config, ConfigError
 from avs_jax.world import disaster, office, room
-from avs_jax.world.layout import Inventory, Layout
+from avs_jax.world.layout import SIZE_M, Inventory, Layout
 from avs_jax.world.scene import SceneTemplate, build_template
 
 
@@ -127,8 +127,18 @@ def check_trials(config: Config) -> None:
         )
 
 
+def check_world_size(config: Config) -> None:
+    """ConfigError unless ``grid.size_m`` is the scene families' world side."""
+    if abs(config.grid.size_m - SIZE_M) > 1e-9:
+        raise ConfigError(
+            f"grid.size_m = {config.grid.size_m}: the scene families' worlds are {SIZE_M:g} m "
+            f"a side; allowed: {SIZE_M:g}"
+        )
+
+
 def family_template(config: Config) -> SceneTemplate:
     """The config's family template: its scene file, its inventory's slots and the robot."""
+    check_world_size(config)
     rc = config.robot
     return build_template(
         scene_file(config),

@@ -19,6 +19,7 @@ GEOM_TYPES = ("box", "sphere", "capsule", "ellipsoid")
 PARKED_POS = (0.0, 0.0, -50.0)
 PARKED_SIZE = 0.01
 SIZE_M = 20.0
+"""The side of every scene family's square world (m); ``grid.size_m`` must equal it."""
 TARGET_PIECE = 10_000
 """Piece id of target t's parts: TARGET_PIECE + t."""
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from avs_jax.config import ConfigError
-from avs_jax.world.layout import Inventory, Layout, LayoutBuilder, check_seed
+from avs_jax.world.layout import SIZE_M, Inventory, Layout, LayoutBuilder, check_seed
 
 # kind: (half-size x range, half-size y range, height range, colours)
 _KINDS = {
@@ -26,7 +26,6 @@ _KINDS = {
     "crate": ((0.2, 0.4), (0.2, 0.4), (0.3, 0.7), [(0.7, 0.55, 0.35), (0.3, 0.45, 0.3)]),
 }
 _TARGET_RGBA = (0.85, 0.08, 0.06, 1.0)
-SIZE_M = 20.0
 WALL_CLEARANCE = 1.0
 GAP = 0.9
 
