@@ -267,7 +267,7 @@ def test_missing_or_odd_basis_files(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match=r"unsupported file type '.txt'"):
         load_basis(tmp_path / "basis.txt")
     (tmp_path / "broken.npz").write_bytes(b"not an npz file")
-    with pytest.raises(ValueError, match=r"broken.npz' could not be read as .npz"):
+    with pytest.raises(ValueError, match=r"broken.npz' is not an .npz archive"):
         load_basis(tmp_path / "broken.npz")
     (tmp_path / "broken.mat").write_bytes(b"not a mat file")
     with pytest.raises(ValueError, match=r"broken.mat' could not be read as .mat"):
