@@ -267,8 +267,10 @@ def read_rows(path: Path) -> list[tuple[int, dict]]:
         "targets_found",
         "error",
         "stalls",
+        "unreachable",
+        "rooms_entered",
     }
-    floats = {"sim_time_s", "path_length_m", "final_x", "final_y", "final_phi"}
+    floats = {"sim_time_s", "path_length_m", "planned_path_m", "final_x", "final_y", "final_phi"}
     bools = {"found", "truncated"}
     rows = []
     with open(path, newline="") as f:
