@@ -72,6 +72,9 @@ def synthetic_rows(config, seed: int = 1, scale: dict | None = None) -> list[dic
                 "final_x": 0.0,
                 "final_y": 0.0,
                 "final_phi": 0.0,
+                "unreachable": 0,
+                "planned_path_m": 0.5 * actions,
+                "rooms_entered": 1,
             }
         )
     return rows
