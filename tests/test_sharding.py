@@ -223,7 +223,7 @@ print(json.dumps({
     "geom": bool(np.array_equal(one.obs.geom, split.obs.geom)),
     "pixels": bool(np.array_equal(one.pixels, split.pixels)),
     "found": bool(np.array_equal(one.progress.found, split.progress.found)),
-    "belief": float(np.max(np.abs(one.belief.belief - split.belief.belief))),
+    "belief": float(np.max(np.abs(np.asarray(one.belief.belief) - np.asarray(split.belief.belief)))),
     "pose": float(np.max(np.abs(np.asarray(one.pose) - np.asarray(split.pose)))),
 }))
 """
