@@ -1,20 +1,27 @@
-"""Typed run configuration: dataclasses, TOML loading, dotted overrides and validation.
+"""Typed run configuration: one dataclass per pipeline stage, validation, and the derived
+compile-time and traced views.
 
-A run config has one section per pipeline stage. Every field carries its allowed range in
-its metadata; :func:`validate` checks them all and raises :class:`ConfigError` naming the
-field, the value and what is allowed, before anything is compiled.
+Each field is declared once. Its metadata holds its allowed range (checked by
+:func:`validate`, which raises :class:`ConfigError` naming the field, the value and what is
+allowed, before anything is compiled) and, for the fields the device functions read, where
+they go:
 
-From a validated :class:`Config`, :func:`static_of` gives the hashable shape-determining
-part (never traced) and :func:`params_of` the dynamic pytree of floats that can be traced
-and vmapped for sweeps.
+- ``static="name"``: a field of :class:`Static`, the hashable, shape-determining settings
+  that are part of the jit cache key;
+- ``traced="name"``: a float32 leaf of :class:`Params`, the pytree that is traced, so one
+  compile serves a sweep;
+- ``unit="deg"``: the value is converted to radians on the way.
+
+A field may go to both (the action timeout sizes the physics loop and bounds it at run
+time). Fields with neither are host-side only (AIM's basis, the trial grid, the scene).
+:class:`Static` and :class:`Params` are built from these declarations, so a new field is
+added in one place.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-import os
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, get_type_hints
@@ -22,74 +29,100 @@ from typing import Any, get_type_hints
 import jax
 import jax.numpy as jnp
 
+from avs_jax.config_files import (
+    ConfigError,
+    config_files,
+    find_file,
+    load_toml,
+    missing_reason,
+    package_dir,
+    parse_override,
+    resolve_config_path,
+)
 from avs_jax.methods import METHOD_NAMES as METHODS
 
+__all__ = [
+    "ConfigError",
+    "config_files",
+    "find_file",
+    "load_toml",
+    "missing_reason",
+    "package_dir",
+    "parse_override",
+    "resolve_config_path",
+]
 
-class ConfigError(ValueError):
-    """A configuration value, key or file that is not allowed."""
 
-
-def _f(default: Any, **rules: Any) -> Any:
-    """A dataclass field with validation rules (gt, ge, lt, le, choices, min_len)."""
-    return field(default=default, metadata=rules)
+def _f(
+    default: Any,
+    *,
+    static: str | None = None,
+    traced: str | None = None,
+    unit: str | None = None,
+    **rules: Any,
+) -> Any:
+    """A dataclass field: its validation rules (gt, ge, lt, le, choices, min_len, each), and
+    its name in :class:`Static` and/or :class:`Params` with an optional unit conversion."""
+    placement = {"static": static, "traced": traced, "unit": unit}
+    return field(default=default, metadata={**rules, **{k: v for k, v in placement.items() if v}})
 
 
 @dataclass(frozen=True)
 class GridConfig:
     """The belief grid over the square map."""
 
-    size_m: float = _f(20.0, gt=0.0)
-    cell_m: float = _f(1.0, gt=0.0)
+    size_m: float = _f(20.0, static="size_m", gt=0.0)
+    cell_m: float = _f(1.0, static="cell_m", gt=0.0)
 
 
 @dataclass(frozen=True)
 class SensorConfig:
     """Non-detection model P(D̄|s,τ) = 1 - p_dmax · D · A (DESIGN §4)."""
 
-    sigma: float = _f(0.4, ge=0.0)
-    d_max_m: float = _f(3.0, gt=0.0)
-    d_min_m: float = _f(0.4, ge=0.0)
-    alpha_rad: float = _f(1.0, gt=0.0)
-    beta: float = _f(100.0, gt=0.0)
-    p_dmax: float = _f(0.9, ge=0.0, le=1.0)
-    angle_peak_one: bool = _f(False)
-    range_cutoff: bool = _f(True)  # P(D̄) = 1 beyond d_max (DESIGN §4 "Range")
-    range_cutoff_width_m: float = _f(0.03, gt=0.0)  # the planner's smooth cut-off
+    sigma: float = _f(0.4, traced="sigma", ge=0.0)
+    d_max_m: float = _f(3.0, traced="d_max", gt=0.0)
+    d_min_m: float = _f(0.4, traced="d_min", ge=0.0)
+    alpha_rad: float = _f(1.0, traced="alpha", gt=0.0)
+    beta: float = _f(100.0, traced="beta", gt=0.0)
+    p_dmax: float = _f(0.9, traced="p_dmax", ge=0.0, le=1.0)
+    angle_peak_one: bool = _f(False, static="angle_peak_one")
+    range_cutoff: bool = _f(True, static="range_cutoff")  # P(D̄) = 1 beyond d_max (DESIGN §4)
+    range_cutoff_width_m: float = _f(0.03, traced="range_cutoff_width", gt=0.0)  # planner's
 
 
 @dataclass(frozen=True)
 class CameraConfig:
     """The robot's ray-cast camera."""
 
-    width: int = _f(160, ge=4, le=4096)
-    height: int = _f(120, ge=4, le=4096)
-    fov_deg: float = _f(110.0, gt=0.0, lt=180.0)
-    max_range_m: float = _f(30.0, gt=0.0)
-    culling: bool = _f(True)  # per-tile culling in front of mjx.ray (sensing/culling.py)
-    tiles_x: int = _f(8, ge=1)
-    tiles_y: int = _f(6, ge=1)
-    quota_box: int = _f(96, ge=0)  # candidates kept per tile and geom type
-    quota_ellipsoid: int = _f(24, ge=0)
-    quota_capsule: int = _f(24, ge=0)
-    quota_sphere: int = _f(8, ge=0)
+    width: int = _f(160, static="image_width", ge=4, le=4096)
+    height: int = _f(120, static="image_height", ge=4, le=4096)
+    fov_deg: float = _f(110.0, static="fov_rad", unit="deg", gt=0.0, lt=180.0)
+    max_range_m: float = _f(30.0, static="max_range_m", gt=0.0)
+    culling: bool = _f(True, static="camera_culling")  # per-tile culling (sensing/culling.py)
+    tiles_x: int = _f(8, static="cull_tiles_x", ge=1)
+    tiles_y: int = _f(6, static="cull_tiles_y", ge=1)
+    quota_box: int = _f(96, static="quota_box", ge=0)  # candidates kept per tile and geom type
+    quota_ellipsoid: int = _f(24, static="quota_ellipsoid", ge=0)
+    quota_capsule: int = _f(24, static="quota_capsule", ge=0)
+    quota_sphere: int = _f(8, static="quota_sphere", ge=0)
 
 
 @dataclass(frozen=True)
 class DetectionConfig:
     """Ground-truth detection: visible pixels, range and a Bernoulli draw."""
 
-    min_target_pixels: int = _f(20, ge=1)
-    stochastic: bool = _f(True)
+    min_target_pixels: int = _f(20, traced="min_target_pixels", ge=1)
+    stochastic: bool = _f(True, static="stochastic_detection")
 
 
 @dataclass(frozen=True)
 class BeliefConfig:
     """Belief fusion and priors."""
 
-    epsilon: float = _f(0.3, ge=0.0, le=1.0)
-    prior_sigma_m: float = _f(3.5, gt=0.0)
-    occlusion_aware: bool = _f(False)
-    found_clear_radius_m: float = _f(1.0, ge=0.0)
+    epsilon: float = _f(0.3, traced="epsilon", ge=0.0, le=1.0)
+    prior_sigma_m: float = _f(3.5, traced="prior_sigma", gt=0.0)
+    occlusion_aware: bool = _f(False, static="occlusion_aware")
+    found_clear_radius_m: float = _f(1.0, traced="found_clear_radius", ge=0.0)
 
 
 @dataclass(frozen=True)
@@ -99,11 +132,11 @@ class AttentionConfig:
     basis: str = _f("builtin", min_len=1)
     aim_bins: int = _f(1000, ge=2, le=100000)
     th_aim: float = _f(0.95, ge=0.0, lt=1.0)
-    omega_a: float = _f(0.2, ge=0.0, le=1.0)
-    omega_b: float = _f(0.8, ge=0.0, le=1.0)
-    bp_bins: int = _f(64, ge=1, le=256)
-    bp_chromaticity: bool = _f(False)
-    bp_binarize: bool = _f(False)
+    omega_a: float = _f(0.2, traced="omega_a", ge=0.0, le=1.0)
+    omega_b: float = _f(0.8, traced="omega_b", ge=0.0, le=1.0)
+    bp_bins: int = _f(64, static="bp_bins", ge=1, le=256)
+    bp_chromaticity: bool = _f(False, static="bp_chromaticity")
+    bp_binarize: bool = _f(False, static="bp_binarize")
     workers: int = _f(0, ge=0, le=1024)
 
 
@@ -111,65 +144,67 @@ class AttentionConfig:
 class PlannerConfig:
     """The n-step planner: J, its heuristic and the optax multi-start optimiser."""
 
-    horizon: int = _f(3, ge=1, le=16)
-    execute: int = _f(2, ge=1, le=16)
-    restarts: int = _f(16, ge=1, le=4096)
-    seed_plans: int = _f(512, ge=0, le=1_000_000)
-    seed_turns: int = _f(8, ge=1, le=360)
-    seed_steps: int = _f(1, ge=1, le=100)
-    iterations: int = _f(100, ge=1, le=100000)
-    optimizer: str = _f("adam", choices=("adam", "sgd", "lbfgs"))
-    learning_rate: float = _f(0.05, gt=0.0)
-    heuristic_lambda: float = _f(0.9, ge=0.0, le=1.0)
-    heuristic_speed_mps: float = _f(0.7, gt=0.0)
-    turn_max_deg: float = _f(180.0, gt=0.0, le=180.0)
-    step_max_m: float = _f(1.0, gt=0.0)
-    obstacle_penalty: float = _f(1.0, ge=0.0)
-    bounds_penalty: float = _f(1.0, ge=0.0)
-    margin_m: float = _f(0.4, ge=0.0)
-    beta_anneal_from: float = _f(0.0, ge=0.0)
-    heuristic_distance: str = _f("euclidean", choices=("euclidean", "geodesic"))
+    horizon: int = _f(3, static="horizon", ge=1, le=16)
+    execute: int = _f(2, static="execute", ge=1, le=16)
+    restarts: int = _f(16, static="restarts", ge=1, le=4096)
+    seed_plans: int = _f(512, static="seed_plans", ge=0, le=1_000_000)
+    seed_turns: int = _f(8, static="seed_turns", ge=1, le=360)
+    seed_steps: int = _f(1, static="seed_steps", ge=1, le=100)
+    iterations: int = _f(100, static="iterations", ge=1, le=100000)
+    optimizer: str = _f("adam", static="optimizer", choices=("adam", "sgd", "lbfgs"))
+    learning_rate: float = _f(0.05, static="learning_rate", gt=0.0)
+    heuristic_lambda: float = _f(0.9, traced="heuristic_lambda", ge=0.0, le=1.0)
+    heuristic_speed_mps: float = _f(0.7, traced="heuristic_speed", gt=0.0)
+    turn_max_deg: float = _f(180.0, traced="turn_max", unit="deg", gt=0.0, le=180.0)
+    step_max_m: float = _f(1.0, traced="step_max", gt=0.0)
+    obstacle_penalty: float = _f(1.0, traced="obstacle_penalty", ge=0.0)
+    bounds_penalty: float = _f(1.0, traced="bounds_penalty", ge=0.0)
+    margin_m: float = _f(0.4, traced="margin", ge=0.0)
+    beta_anneal_from: float = _f(0.0, traced="beta_anneal_from", ge=0.0)
+    heuristic_distance: str = _f(
+        "euclidean", static="heuristic_distance", choices=("euclidean", "geodesic")
+    )
 
 
 @dataclass(frozen=True)
 class NavConfig:
     """The navigation stack: laser scan, navigation map, cost-to-go field, path following."""
 
-    enabled: bool = _f(True)  # false: the robot turns, then drives straight until contact
-    beams: int = _f(271, ge=3, le=4096)
-    fov_deg: float = _f(270.0, gt=0.0, le=360.0)
-    range_m: float = _f(30.0, gt=0.0)
-    height_m: float = _f(0.3, gt=0.0)
-    cell_m: float = _f(0.1, gt=0.0)
-    unknown_free: bool = _f(True)
-    inflation_m: float = _f(0.1, ge=0.0)
-    cost_radius_m: float = _f(1.0, gt=0.0)
-    cost_weight: float = _f(3.0, ge=0.0)
-    goal_band_m: float = _f(0.2, gt=0.0)
-    goal_tolerance_m: float = _f(0.1, gt=0.0)
-    lookahead_m: float = _f(0.5, gt=0.0)
-    replan_s: float = _f(2.0, gt=0.0)
-    max_iterations: int = _f(4000, ge=1, le=1_000_000)
-    timeout_s_per_m: float = _f(3.0, gt=0.0)
+    enabled: bool = _f(True, static="nav_enabled")  # false: turn, then drive until contact
+    beams: int = _f(271, static="nav_beams", ge=3, le=4096)
+    fov_deg: float = _f(270.0, static="nav_fov_rad", unit="deg", gt=0.0, le=360.0)
+    range_m: float = _f(30.0, static="nav_range_m", gt=0.0)
+    height_m: float = _f(0.3, static="nav_height_m", gt=0.0)
+    cell_m: float = _f(0.1, static="nav_cell_m", gt=0.0)
+    unknown_free: bool = _f(True, static="nav_unknown_free")
+    inflation_m: float = _f(0.1, traced="nav_inflation", ge=0.0)
+    cost_radius_m: float = _f(1.0, static="nav_cost_radius_m", traced="nav_cost_radius", gt=0.0)
+    cost_weight: float = _f(3.0, traced="nav_cost_weight", ge=0.0)
+    goal_band_m: float = _f(0.2, traced="nav_goal_band", gt=0.0)
+    goal_tolerance_m: float = _f(0.1, traced="nav_goal_tolerance", gt=0.0)
+    lookahead_m: float = _f(0.5, static="nav_lookahead_m", gt=0.0)
+    replan_s: float = _f(2.0, static="nav_replan_s", gt=0.0)
+    max_iterations: int = _f(4000, static="nav_max_iterations", ge=1, le=1_000_000)
+    timeout_s_per_m: float = _f(3.0, traced="nav_timeout_per_m", gt=0.0)
 
 
 @dataclass(frozen=True)
 class RobotConfig:
     """Pioneer-3-like base: limits of the controller and the MJX physics."""
 
-    v_min_mps: float = _f(0.1, ge=0.0)
-    v_max_mps: float = _f(0.7, gt=0.0)
-    omega_max_dps: float = _f(45.0, gt=0.0)
-    accel_max_mps2: float = _f(2.5, gt=0.0)
-    timestep_s: float = _f(0.05, gt=0.0, le=0.2)
-    action_timeout_s: float = _f(10.0, gt=0.0)
-    radius_m: float = _f(0.3, gt=0.0)
-    camera_height_m: float = _f(0.9, gt=0.0)
+    v_min_mps: float = _f(0.1, traced="v_min", ge=0.0)
+    v_max_mps: float = _f(0.7, traced="v_max", gt=0.0)
+    omega_max_dps: float = _f(45.0, traced="omega_max", unit="deg", gt=0.0)
+    accel_max_mps2: float = _f(2.5, traced="accel_max", gt=0.0)
+    timestep_s: float = _f(0.05, static="timestep_s", gt=0.0, le=0.2)
+    action_timeout_s: float = _f(10.0, static="action_timeout_s", traced="action_timeout", gt=0.0)
+    radius_m: float = _f(0.3, traced="robot_radius", gt=0.0)
+    camera_height_m: float = _f(0.9, static="camera_height_m", gt=0.0)
 
 
 @dataclass(frozen=True)
 class SceneConfig:
-    """Scene family and its procedural layout parameters."""
+    """Scene family and its procedural layout parameters (host-side)."""
 
     family: str = _f("room", choices=("room", "office", "disaster"))
     seed: int = _f(0, ge=0)
@@ -190,7 +225,7 @@ class TrialsConfig:
     methods: tuple[str, ...] = _f(("NOSAL", "PRIOR"), min_len=1, each=METHODS)
     seeds: int = _f(1, ge=1)
     seed: int = _f(0, ge=0)
-    max_actions: int = _f(100, ge=1)
+    max_actions: int = _f(100, static="max_actions", ge=1)
     chunk_size: int = _f(32, ge=1)
 
 
@@ -212,62 +247,6 @@ class Config:
 
 
 SECTIONS: dict[str, type] = get_type_hints(Config)
-
-
-def package_dir(name: str) -> Path:
-    """The folder ``configs`` or ``scenes``, installed inside the package or beside it."""
-    here = Path(__file__).resolve().parent
-    for candidate in (here / name, here.parent / name):
-        if candidate.is_dir():
-            return candidate
-    raise FileNotFoundError(f"cannot find the '{name}' folder next to {here}")
-
-
-def has_folder_part(path: str | Path) -> bool:
-    """Whether ``path`` names a folder as well as a file (``configs/smoke.toml``,
-    ``./smoke.toml``, an absolute path), unlike a bare name (``smoke.toml``)."""
-    text = os.fspath(path)
-    return os.path.basename(text) != text or text in (".", "..")
-
-
-def find_file(path: str | Path, folder: str) -> tuple[Path | None, Path]:
-    """(the file ``path`` means, or None; the shipped ``folder`` searched).
-
-    A path with a folder part means exactly that file. A bare name means the file of that
-    name in the working folder if there is one, else the one in the shipped ``folder``
-    (``configs`` or ``scenes``). A folder is never a file.
-    """
-    p = Path(path)
-    shipped = package_dir(folder)
-    candidates = (p,) if has_folder_part(path) else (p, shipped / p.name)
-    for candidate in candidates:
-        if candidate.is_file():
-            return Path(os.path.abspath(candidate)), shipped
-    return None, shipped
-
-
-def missing_reason(path: str | Path, shipped: Path) -> str:
-    """Why :func:`find_file` found no file for ``path``: "is a folder, not a file" or
-    "not found (...)" with what was searched and what is shipped."""
-    p = Path(path)
-    if p.is_dir():
-        return "is a folder, not a file"
-    names = sorted(f.name for f in shipped.iterdir() if f.is_file() and f.suffix == p.suffix)
-    if has_folder_part(path):
-        hint = (
-            f"; for the shipped {p.name} give its bare name '{p.name}'" if p.name in names else ""
-        )
-        return f"not found (a path with a folder part must exist{hint})"
-    return f"not found, here nor in {shipped} (shipped: {', '.join(names) or 'none'})"
-
-
-def resolve_config_path(path: str | Path) -> Path:
-    """The config file ``path`` means (see :func:`find_file`), as an absolute path;
-    ConfigError naming it if there is none."""
-    found, shipped = find_file(path, "configs")
-    if found is None:
-        raise ConfigError(f"config file '{path}' {missing_reason(path, shipped)}")
-    return found
 
 
 def _coerce(section: str, name: str, hint: Any, value: Any) -> Any:
@@ -435,75 +414,6 @@ def validate(config: Config) -> None:
         raise ConfigError(f"nav.lookahead_m = {n.lookahead_m} must be >= nav.cell_m = {n.cell_m}")
 
 
-def parse_override(text: str) -> tuple[str, str, Any]:
-    """Parse ``section.key=value`` (value in TOML syntax, bare words taken as strings)."""
-    if "=" not in text:
-        raise ConfigError(f"override '{text}' must look like section.key=value")
-    key, raw = text.split("=", 1)
-    parts = key.strip().split(".")
-    if len(parts) != 2 or not all(parts):
-        raise ConfigError(f"override key '{key}' must look like section.key")
-    try:
-        value = tomllib.loads(f"v = {raw.strip()}")["v"]
-    except tomllib.TOMLDecodeError:
-        value = raw.strip()
-    return parts[0], parts[1], value
-
-
-def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
-    out = {k: dict(v) if isinstance(v, dict) else v for k, v in base.items()}
-    for k, v in over.items():
-        if isinstance(v, dict) and isinstance(out.get(k), dict):
-            out[k] = {**out[k], **v}
-        else:
-            out[k] = v
-    return out
-
-
-def _load_chain(path: str | Path, chain: tuple[Path, ...] = ()) -> tuple[dict, tuple[Path, ...]]:
-    """(the merged TOML data of ``path`` and its bases, the files read: ``path`` first, then
-    its base, its base's base, ...). ``chain``: the files that named ``path`` as their base.
-
-    A base with a folder part is relative to the file naming it; a bare base name is the
-    file of that name beside it, else the shipped one.
-    """
-    p = resolve_config_path(path)
-    if p in chain:
-        cycle = " -> ".join(str(f) for f in (*chain[chain.index(p) :], p))
-        raise ConfigError(f"config file '{chain[0]}': its bases form a cycle: {cycle}")
-    try:
-        text = p.read_text(encoding="utf-8")
-    except UnicodeDecodeError as e:
-        raise ConfigError(f"config file '{p}' is not UTF-8 text: {e}") from None
-    except OSError as e:
-        raise ConfigError(f"config file '{p}' cannot be read: {e.strerror}") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as e:
-        raise ConfigError(f"config file '{p}' is not valid TOML: {e}") from e
-    base = data.pop("base", None)
-    if base is None:
-        return data, (p,)
-    if not isinstance(base, str) or not base:
-        raise ConfigError(f"config file '{p}': base = {base!r}: expected a config file name")
-    beside = p.parent / base
-    if not has_folder_part(base) and not beside.is_file():
-        beside = Path(base)  # a bare name: the shipped file of that name
-    base_data, files = _load_chain(beside, (*chain, p))
-    return _merge(base_data, data), (p, *files)
-
-
-def load_toml(path: str | Path) -> dict[str, Any]:
-    """Read a config TOML, following its optional top-level ``base = "other.toml"``."""
-    return _load_chain(path)[0]
-
-
-def config_files(path: str | Path) -> tuple[Path, ...]:
-    """The absolute paths of the files a config is read from: ``path`` (resolved as by
-    :func:`resolve_config_path`), then its base, its base's base, ..."""
-    return _load_chain(path)[1]
-
-
 def load_config(path: str | Path | None = None, overrides: list[str] | tuple = ()) -> Config:
     """Load a TOML config (or the defaults) and apply ``section.key=value`` overrides."""
     data = load_toml(path) if path is not None else {}
@@ -536,192 +446,138 @@ def dump_toml(config: Config) -> str:
     return "\n".join(lines)
 
 
-@dataclass(frozen=True)
-class Static:
-    """Hashable, shape-determining settings: never traced, part of the jit cache key."""
+# --- the device functions' views: derived from the field declarations above -----------------
 
-    grid_side: int
-    cell_m: float
+
+def _placements(kind: str) -> list[tuple[str, str, str, type, str | None]]:
+    """(name in the view, section, field, type, unit) of every field placed in ``kind``
+    ("static" or "traced"), in declaration order."""
+    out = []
+    for section, cls in SECTIONS.items():
+        hints = get_type_hints(cls)
+        for f in dataclasses.fields(cls):
+            if kind in f.metadata:
+                out.append(
+                    (f.metadata[kind], section, f.name, hints[f.name], f.metadata.get("unit"))
+                )
+    names = [p[0] for p in out]
+    repeated = sorted({n for n in names if names.count(n) > 1})
+    if repeated:
+        raise TypeError(f"config fields share the {kind} name(s) {repeated}")
+    return out
+
+
+def _converted(value: Any, unit: str | None) -> Any:
+    if unit is None:
+        return value
+    if unit == "deg":
+        return math.radians(value)
+    raise TypeError(f"unknown config unit {unit!r}")
+
+
+class _StaticDerived:
+    """Sizes computed from the declared static fields (shapes and loop counts)."""
+
     size_m: float
-    image_width: int
-    image_height: int
-    fov_rad: float
-    max_range_m: float
-    horizon: int
-    execute: int
-    restarts: int
-    seed_plans: int
-    seed_turns: int
-    seed_steps: int
-    iterations: int
-    optimizer: str
-    learning_rate: float
-    max_actions: int
-    physics_steps_per_action: int
+    cell_m: float
     timestep_s: float
-    camera_height_m: float
-    stochastic_detection: bool
-    angle_peak_one: bool
-    occlusion_aware: bool
-    bp_bins: int
-    bp_chromaticity: bool
-    bp_binarize: bool
-    range_cutoff: bool = False
-    heuristic_distance: str = "euclidean"
-    nav_enabled: bool = False
-    nav_side: int = 200
-    nav_cell_m: float = 0.1
-    nav_beams: int = 271
-    nav_fov_rad: float = 4.71238898
-    nav_range_m: float = 30.0
-    nav_height_m: float = 0.3
-    nav_unknown_free: bool = True
-    nav_replan_steps: int = 40
-    nav_lookahead_cells: int = 5
-    nav_max_iterations: int = 4000
-    nav_cost_cells: int = 11
-    """Cells of the distance transform's reach (nav.cost_radius_m, rounded up, plus one)."""
-    camera_culling: bool = False
-    cull_tiles: tuple[int, int] = (8, 6)
-    cull_quotas: tuple[int, int, int, int] = (96, 24, 24, 8)
-    """Per tile: boxes, ellipsoids, capsules, spheres (avs_jax.sensing.culling)."""
+    action_timeout_s: float
+    nav_cell_m: float
+    nav_replan_s: float
+    nav_lookahead_m: float
+    nav_cost_radius_m: float
+    cull_tiles_x: int
+    cull_tiles_y: int
+    quota_box: int
+    quota_ellipsoid: int
+    quota_capsule: int
+    quota_sphere: int
+
+    @property
+    def grid_side(self) -> int:
+        """Belief cells a side."""
+        return round(self.size_m / self.cell_m)
 
     @property
     def n_cells(self) -> int:
         return self.grid_side * self.grid_side
 
+    @property
+    def physics_steps_per_action(self) -> int:
+        return max(1, math.ceil(self.action_timeout_s / self.timestep_s))
 
-@jax.tree_util.register_dataclass
-@dataclass(frozen=True)
-class Params:
-    """Dynamic parameters (float32 scalars): traced, so one compile serves a sweep."""
+    @property
+    def nav_side(self) -> int:
+        """Navigation-map cells a side."""
+        return round(self.size_m / self.nav_cell_m)
 
-    sigma: jax.Array
-    d_max: jax.Array
-    d_min: jax.Array
-    alpha: jax.Array
-    beta: jax.Array
-    p_dmax: jax.Array
-    epsilon: jax.Array
-    omega_a: jax.Array
-    omega_b: jax.Array
-    prior_sigma: jax.Array
-    found_clear_radius: jax.Array
-    heuristic_lambda: jax.Array
-    heuristic_speed: jax.Array
-    turn_max: jax.Array
-    step_max: jax.Array
-    obstacle_penalty: jax.Array
-    bounds_penalty: jax.Array
-    margin: jax.Array
-    beta_anneal_from: jax.Array
-    min_target_pixels: jax.Array
-    v_min: jax.Array
-    v_max: jax.Array
-    omega_max: jax.Array
-    accel_max: jax.Array
-    robot_radius: jax.Array
-    range_cutoff_width: jax.Array
-    nav_inflation: jax.Array
-    nav_cost_radius: jax.Array
-    nav_cost_weight: jax.Array
-    nav_goal_band: jax.Array
-    nav_goal_tolerance: jax.Array
-    nav_timeout_per_m: jax.Array
-    action_timeout: jax.Array
+    @property
+    def nav_replan_steps(self) -> int:
+        """Physics steps between two navigation replans."""
+        return max(1, math.ceil(self.nav_replan_s / self.timestep_s))
+
+    @property
+    def nav_lookahead_cells(self) -> int:
+        return max(1, round(self.nav_lookahead_m / self.nav_cell_m))
+
+    @property
+    def nav_cost_cells(self) -> int:
+        """Cells of the distance transform's reach (the cost radius, rounded up, plus one)."""
+        return math.ceil(self.nav_cost_radius_m / self.nav_cell_m) + 1
+
+    @property
+    def cull_tiles(self) -> tuple[int, int]:
+        return (self.cull_tiles_x, self.cull_tiles_y)
+
+    @property
+    def cull_quotas(self) -> tuple[int, int, int, int]:
+        """Per tile: boxes, ellipsoids, capsules, spheres (avs_jax.sensing.culling)."""
+        return (self.quota_box, self.quota_ellipsoid, self.quota_capsule, self.quota_sphere)
+
+
+_STATIC_FIELDS = _placements("static")
+_TRACED_FIELDS = _placements("traced")
+
+Static = dataclasses.make_dataclass(
+    "Static",
+    [(name, hint) for name, _, _, hint, _ in _STATIC_FIELDS],
+    bases=(_StaticDerived,),
+    frozen=True,
+)
+Static.__module__ = __name__
+Static.__doc__ = (
+    "Hashable, shape-determining settings: never traced, part of the jit cache key. "
+    "Fields: the config fields declared ``static=``; sizes derived from them are properties."
+)
+
+Params = jax.tree_util.register_dataclass(
+    dataclasses.make_dataclass(
+        "Params",
+        [(name, jax.Array) for name, *_ in _TRACED_FIELDS],
+        frozen=True,
+    )
+)
+Params.__module__ = __name__
+Params.__doc__ = (
+    "Dynamic parameters, float32 scalars: traced, so one compile serves a sweep. Fields: the "
+    "config fields declared ``traced=`` (angles in radians)."
+)
 
 
 def static_of(config: Config) -> Static:
     """The static (shape) part of a config."""
-    c = config
-    return Static(
-        grid_side=round(c.grid.size_m / c.grid.cell_m),
-        cell_m=c.grid.cell_m,
-        size_m=c.grid.size_m,
-        image_width=c.camera.width,
-        image_height=c.camera.height,
-        fov_rad=math.radians(c.camera.fov_deg),
-        max_range_m=c.camera.max_range_m,
-        horizon=c.planner.horizon,
-        execute=c.planner.execute,
-        restarts=c.planner.restarts,
-        seed_plans=c.planner.seed_plans,
-        seed_turns=c.planner.seed_turns,
-        seed_steps=c.planner.seed_steps,
-        iterations=c.planner.iterations,
-        optimizer=c.planner.optimizer,
-        learning_rate=c.planner.learning_rate,
-        max_actions=c.trials.max_actions,
-        physics_steps_per_action=max(1, math.ceil(c.robot.action_timeout_s / c.robot.timestep_s)),
-        timestep_s=c.robot.timestep_s,
-        camera_height_m=c.robot.camera_height_m,
-        stochastic_detection=c.detection.stochastic,
-        angle_peak_one=c.sensor.angle_peak_one,
-        occlusion_aware=c.belief.occlusion_aware,
-        bp_bins=c.attention.bp_bins,
-        bp_chromaticity=c.attention.bp_chromaticity,
-        bp_binarize=c.attention.bp_binarize,
-        range_cutoff=c.sensor.range_cutoff,
-        heuristic_distance=c.planner.heuristic_distance,
-        nav_enabled=c.nav.enabled,
-        nav_side=round(c.grid.size_m / c.nav.cell_m),
-        nav_cell_m=c.nav.cell_m,
-        nav_beams=c.nav.beams,
-        nav_fov_rad=math.radians(c.nav.fov_deg),
-        nav_range_m=c.nav.range_m,
-        nav_height_m=c.nav.height_m,
-        nav_unknown_free=c.nav.unknown_free,
-        nav_replan_steps=max(1, math.ceil(c.nav.replan_s / c.robot.timestep_s)),
-        nav_lookahead_cells=max(1, round(c.nav.lookahead_m / c.nav.cell_m)),
-        nav_max_iterations=c.nav.max_iterations,
-        nav_cost_cells=math.ceil(c.nav.cost_radius_m / c.nav.cell_m) + 1,
-        camera_culling=c.camera.culling,
-        cull_tiles=(c.camera.tiles_x, c.camera.tiles_y),
-        cull_quotas=(
-            c.camera.quota_box,
-            c.camera.quota_ellipsoid,
-            c.camera.quota_capsule,
-            c.camera.quota_sphere,
-        ),
-    )
+    values = {
+        name: _converted(getattr(getattr(config, section), key), unit)
+        for name, section, key, _, unit in _STATIC_FIELDS
+    }
+    return Static(**values)
 
 
 def params_of(config: Config) -> Params:
     """The dynamic parameters of a config as float32 scalars."""
-    c = config
-    values = dict(
-        sigma=c.sensor.sigma,
-        d_max=c.sensor.d_max_m,
-        d_min=c.sensor.d_min_m,
-        alpha=c.sensor.alpha_rad,
-        beta=c.sensor.beta,
-        p_dmax=c.sensor.p_dmax,
-        epsilon=c.belief.epsilon,
-        omega_a=c.attention.omega_a,
-        omega_b=c.attention.omega_b,
-        prior_sigma=c.belief.prior_sigma_m,
-        found_clear_radius=c.belief.found_clear_radius_m,
-        heuristic_lambda=c.planner.heuristic_lambda,
-        heuristic_speed=c.planner.heuristic_speed_mps,
-        turn_max=math.radians(c.planner.turn_max_deg),
-        step_max=c.planner.step_max_m,
-        obstacle_penalty=c.planner.obstacle_penalty,
-        bounds_penalty=c.planner.bounds_penalty,
-        margin=c.planner.margin_m,
-        beta_anneal_from=c.planner.beta_anneal_from,
-        min_target_pixels=c.detection.min_target_pixels,
-        v_min=c.robot.v_min_mps,
-        v_max=c.robot.v_max_mps,
-        omega_max=math.radians(c.robot.omega_max_dps),
-        accel_max=c.robot.accel_max_mps2,
-        robot_radius=c.robot.radius_m,
-        range_cutoff_width=c.sensor.range_cutoff_width_m,
-        nav_inflation=c.nav.inflation_m,
-        nav_cost_radius=c.nav.cost_radius_m,
-        nav_cost_weight=c.nav.cost_weight,
-        nav_goal_band=c.nav.goal_band_m,
-        nav_goal_tolerance=c.nav.goal_tolerance_m,
-        nav_timeout_per_m=c.nav.timeout_s_per_m,
-        action_timeout=c.robot.action_timeout_s,
+    return Params(
+        **{
+            name: jnp.asarray(_converted(getattr(getattr(config, section), key), unit), jnp.float32)
+            for name, section, key, _, unit in _TRACED_FIELDS
+        }
     )
-    return Params(**{k: jnp.asarray(v, jnp.float32) for k, v in values.items()})

@@ -97,3 +97,32 @@ def test_cylinders_are_refused(tmp_path):
     )
     with pytest.raises(ConfigError, match="geom 'pillar' is a cylinder"):
         build_template(str(xml), "robot.xml", room.inventory(2), 0.05, 0.3)
+
+
+def test_static_and_params_are_derived_from_the_field_declarations():
+    import dataclasses
+
+    from avs_jax.config import SECTIONS
+
+    c = Config()
+    s, p = static_of(c), params_of(c)
+    placed = {"static": set(), "traced": set()}
+    for section, cls in SECTIONS.items():
+        for f in dataclasses.fields(cls):
+            value = getattr(getattr(c, section), f.name)
+            if f.metadata.get("unit") == "deg":
+                value = math.radians(value)
+            if "static" in f.metadata:
+                placed["static"].add(f.metadata["static"])
+                assert getattr(s, f.metadata["static"]) == value, f"{section}.{f.name}"
+            if "traced" in f.metadata:
+                placed["traced"].add(f.metadata["traced"])
+                assert math.isclose(float(getattr(p, f.metadata["traced"])), value, rel_tol=1e-6)
+    assert placed["static"] == {f.name for f in dataclasses.fields(s)}
+    assert placed["traced"] == {f.name for f in dataclasses.fields(p)}
+    # a traced value leaves the compile key alone; a static one changes it
+    swept = load_config("paper.toml", ["sensor.sigma=0.7", "robot.omega_max_dps=30"])
+    assert static_of(swept) == static_of(load_config("paper.toml"))
+    resized = static_of(load_config("paper.toml", ["nav.cell_m=0.2", "robot.timestep_s=0.1"]))
+    assert (resized.nav_side, resized.physics_steps_per_action) == (100, 100)
+    assert math.isclose(float(params_of(swept).omega_max), math.radians(30), rel_tol=1e-6)

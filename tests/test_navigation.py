@@ -184,7 +184,8 @@ def test_cost_to_go_equals_dijkstra_on_random_grids(setup, seed):
     _, static, params, _ = setup
     import dataclasses
 
-    small = dataclasses.replace(static, nav_side=40, nav_max_iterations=100_000)
+    small = dataclasses.replace(static, nav_cell_m=0.5, nav_max_iterations=100_000)
+    assert small.nav_side == 40
     rng = np.random.default_rng(seed)
     passable = rng.random((40, 40)) > 0.25
     cost = rng.random((40, 40)).astype(np.float32) * 0.8

@@ -15,7 +15,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from avs_jax.config import ConfigError, find_file, missing_reason
+from avs_jax.config_files import ConfigError, find_file, missing_reason
 from avs_jax.world.layout import Inventory
 
 ROBOT_BODY = "robot"
@@ -26,7 +26,7 @@ FLOOR_GEOM = "floor"
 def resolve_scene_path(name: str, field: str) -> Path:
     """The scene file ``name`` means, as an absolute path: a path with a folder part exactly
     that file; a bare name the file of that name in the working folder, else the shipped one
-    in ``scenes`` (:func:`avs_jax.config.find_file`). ConfigError naming ``field`` if none."""
+    in ``scenes`` (:func:`avs_jax.config_files.find_file`). ConfigError naming ``field`` if none."""
     found, shipped = find_file(name, "scenes")
     if found is None:
         raise ConfigError(f"{field} = '{name}': scene file {missing_reason(name, shipped)}")
