@@ -20,6 +20,7 @@ import time
 from pathlib import Path
 
 from avs_jax.config import Config, ConfigError, config_files, dump_toml, load_config
+from avs_jax.usage import add_overrides_option
 
 DESCRIPTION = (
     "Attention-based active visual search, vectorised in JAX and MuJoCo MJX. "
@@ -95,14 +96,7 @@ def _parser() -> argparse.ArgumentParser:
         help="config file; a bare name (smoke.toml) means the file in the working folder, "
         "else the shipped one; a path with a folder part must exist",
     )
-    run.add_argument(
-        "--set",
-        dest="overrides",
-        action="append",
-        default=[],
-        metavar="SECTION.KEY=VALUE",
-        help="override a config value (repeatable)",
-    )
+    add_overrides_option(run)
     run.add_argument("--out", default=None, help="output folder (default: runs/<config name>)")
     run.add_argument(
         "--resume", action="store_true", help="continue the run in --out (which must exist)"
@@ -163,14 +157,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Print the resolved config as TOML, after comments naming its files.",
     )
     show.add_argument("config", help="config file (as for avs-jax run)")
-    show.add_argument(
-        "--set",
-        dest="overrides",
-        action="append",
-        default=[],
-        metavar="SECTION.KEY=VALUE",
-        help="override a config value (repeatable)",
-    )
+    add_overrides_option(show)
     return p
 
 
@@ -214,7 +201,7 @@ def _run(args: argparse.Namespace) -> int:
     from avs_jax.experiments import expected_trials, run_experiment, summarise
 
     k, n = sharding.resolve_processes(args.process_index, args.process_count, args.coordinator)
-    mesh = sharding.world_mesh(args.devices)
+    mesh = sharding.make_world_mesh(args.devices)
     out = Path(args.out or Path("runs") / Path(args.config).stem)
     folder = sharding.shard_dir(out, k, n) if n > 1 else out
     share = f", process {k} of {n} (chunks i % {n} == {k})" if n > 1 else ""

@@ -192,7 +192,7 @@ class Runner:
         size) by repeating the last trial, so that every run of a trial uses the same
         compiled batch shape and so gives the same record.
 
-        With a ``mesh`` (see :func:`avs_jax.sharding.world_mesh`) the batch is padded further
+        With a ``mesh`` (see :func:`avs_jax.sharding.make_world_mesh`) the batch is padded further
         to a multiple of its devices and its worlds are split over them."""
         pad_to = pad_to or self.config.trials.chunk_size
         methods = {t.method for t in trials}
@@ -328,7 +328,7 @@ def run_experiment(
       resume: continue a run in ``out`` made with the same config, skipping finished chunks;
         ConfigError if ``out`` holds no run.
       mesh: local devices to split each chunk's worlds over (see
-        :func:`avs_jax.sharding.world_mesh`); None runs on JAX's default device.
+        :func:`avs_jax.sharding.make_world_mesh`); None runs on JAX's default device.
       process: (k, n) with n > 1: run only the chunks i with i % n == k, into the run folder
         ``out/shard-{k}-of-{n}`` (same config.toml text, chunks/ and trials.csv of its own
         trials); returns this process's rows. See :func:`merge_shards`.

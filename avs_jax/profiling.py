@@ -44,9 +44,9 @@ from avs_jax.methods import METHOD_NAMES, method_named
 from avs_jax.navigation.costmap import Costmap, cell_of
 from avs_jax.navigation.field import Field, cost_to_go, snap_goal
 from avs_jax.planner import rollout
-from avs_jax.search import Search, SearchEnv, SearchState
+from avs_jax.search import Search, SearchEnv, SearchState, sighting
 from avs_jax.timing import device_description, median_seconds
-from avs_jax.usage import UsageError
+from avs_jax.usage import UsageError, add_overrides_option
 from avs_jax.world.batch import WorldBatch
 
 STEP_STAGES = (
@@ -159,8 +159,8 @@ def step_runs(
     )
     detected, _ = runs["detect"].out
     p = state.progress
-    new = detected & ~p.found
-    all_found = jnp.all(p.found | detected | ~info.target_active, axis=1)
+    seen = jax.vmap(sighting)(p, detected, info.target_active)
+    new, all_found = seen.new, seen.all_found
     attending = ~p.done & ~all_found
     attend = b(search.attend, 2, with_model=False)
     runs["attend"] = _run(batch, attend, obs, attending, params, info.template_index)
@@ -377,7 +377,7 @@ def step_parser() -> argparse.ArgumentParser:
         description="Median time of each stage of one search step (see avs_jax.profiling).",
     )
     p.add_argument("config", help="config file (or the name of a shipped one)")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="S.K=V")
+    add_overrides_option(p)
     p.add_argument("--method", default="NOSAL", help=f"search method: {', '.join(METHOD_NAMES)}")
     p.add_argument("--worlds", type=int, default=8, help="worlds in the batch (B >= 1)")
     p.add_argument("--repeats", type=int, default=10, help="timed runs per stage (>= 1)")

@@ -39,7 +39,7 @@ from avs_jax.attention.templates import target_histogram
 from avs_jax.config import Config, ConfigError, Static, load_config, static_of
 from avs_jax.sensing.camera import render
 from avs_jax.sensing.opengl import GLCamera, GLUnavailableError
-from avs_jax.usage import UsageError
+from avs_jax.usage import UsageError, add_overrides_option
 from avs_jax.viz import draw_layout
 from avs_jax.world.batch import make_batch, world_mj_model, world_model
 from avs_jax.world.disaster import START_POSES
@@ -66,14 +66,7 @@ def _parser() -> argparse.ArgumentParser:
         s = sub.add_parser(name, help=text)
         s.add_argument("family", help="room, office or disaster")
         s.add_argument("--config", default="paper.toml", help="config file (default paper.toml)")
-        s.add_argument(
-            "--set",
-            dest="overrides",
-            action="append",
-            default=[],
-            metavar="SECTION.KEY=VALUE",
-            help="override a config value (repeatable)",
-        )
+        add_overrides_option(s)
         s.add_argument(
             "--any-layout",
             action="store_true",

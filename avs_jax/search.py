@@ -40,7 +40,7 @@ from avs_jax.planner import Plan, PlanProblem, plan_optax, rollout
 from avs_jax.sensing.camera import Observation
 from avs_jax.sensing.culling import renderer
 from avs_jax.sensing.detection import detect
-from avs_jax.sharding import per_device, worlds_mesh
+from avs_jax.sharding import mesh_of, per_device
 from avs_jax.world.batch import WorldBatch, WorldInfo
 from avs_jax.world.physics import execute_action, place_robot, pose_of
 from avs_jax.world.scene import SceneTemplate
@@ -108,6 +108,31 @@ class Progress:
     unreachable: jax.Array
     rooms_entered: jax.Array
     replace = _replace
+
+
+@jax.tree_util.register_dataclass
+@dataclass(frozen=True)
+class Sighting:
+    """What one observation's detections change (one world).
+
+    new: (T,) bool targets seen for the first time; found: (T,) bool found so far;
+    found_at: (T,) int32 actions taken when found (-1: not yet); all_found: () bool every
+    active target found.
+    """
+
+    new: jax.Array
+    found: jax.Array
+    found_at: jax.Array
+    all_found: jax.Array
+
+
+def sighting(progress: Progress, detected: jax.Array, target_active: jax.Array) -> Sighting:
+    """The detections ``detected`` ((T,) bool) booked against ``progress``; targets that are
+    not ``target_active`` ((T,) bool, padding) count as found."""
+    new = detected & ~progress.found
+    found = progress.found | detected
+    found_at = jnp.where(new, progress.actions, progress.found_at)
+    return Sighting(new, found, found_at, jnp.all(found | ~target_active))
 
 
 @jax.tree_util.register_dataclass
@@ -398,18 +423,17 @@ class Search:
         obs = self.render(model, state.data)
         detected, pixels = self.detect(k_detect, obs, pose, info, params)
         p = state.progress
-        new = detected & ~p.found
-        found = p.found | detected
-        found_at = jnp.where(new, p.actions, p.found_at)
-        all_found = jnp.all(found | ~info.target_active)
-        f = self.attend(obs, ~p.done & ~all_found, params, info.template_index)
-        belief, ok = self.update_belief(state.belief, obs, f, pose, new, all_found, info, params)
+        seen = sighting(p, detected, info.target_active)
+        f = self.attend(obs, ~p.done & ~seen.all_found, params, info.template_index)
+        belief, ok = self.update_belief(
+            state.belief, obs, f, pose, seen.new, seen.all_found, info, params
+        )
         scan = self.scan(model, state.data) if self.static.nav_enabled else None
         nav = self.update_map(state.nav, scan, obs, pose)
         progress = p.replace(
-            found=found,
-            found_at=found_at,
-            done=p.done | all_found | ~ok,
+            found=seen.found,
+            found_at=seen.found_at,
+            done=p.done | seen.all_found | ~ok,
             error=jnp.where(ok, p.error, ERROR_BELIEF),
         )
         return state.replace(
@@ -602,7 +626,7 @@ class _Batched:
     def __call__(self, batch: WorldBatch, *args):
         if self.with_info:
             args = (batch.info, *args)
-        mesh = worlds_mesh(batch.info.start)
+        mesh = mesh_of(batch.info.start)
         if mesh is not None:
             split = self.split_args(len(args))
             args = tuple(

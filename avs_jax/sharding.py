@@ -4,7 +4,7 @@
 PRNG keys and so the :class:`SearchState` computed from them) is split over a 1-D
 :class:`jax.sharding.Mesh` of local devices with the axis name :data:`WORLDS`; everything else
 (the unbatched model fields, :class:`Params`) is replicated. Inputs are placed with
-:func:`jax.device_put`; the search functions see the split (:func:`worlds_mesh`) and run their
+:func:`jax.device_put`; the search functions see the split (:func:`mesh_of`) and run their
 vmapped one-world program on every device for its own B / N worlds (:func:`per_device`), with
 no communication between devices; a batch compiles once per (shape, mesh), and the outputs stay
 split like the inputs, so the next call does not compile again.
@@ -60,7 +60,7 @@ def check_devices(devices: int | None) -> int:
     return devices
 
 
-def world_mesh(devices: int | None = None) -> Mesh:
+def make_world_mesh(devices: int | None = None) -> Mesh:
     """A 1-D mesh with axis :data:`WORLDS` over the first ``devices`` local devices (all for
     None), checked by :func:`check_devices`."""
     n = check_devices(devices)
@@ -116,7 +116,7 @@ def shard_batch(batch: WorldBatch, mesh: Mesh) -> WorldBatch:
     return WorldBatch(batch.template, model, batch.in_axes, info)
 
 
-def worlds_mesh(x: jax.Array) -> Mesh | None:
+def mesh_of(x: jax.Array) -> Mesh | None:
     """The mesh ``x``'s leading (world) axis is split over, or None if it is not split."""
     sharding = x.sharding
     if isinstance(sharding, NamedSharding) and sharding.spec[:1] == (WORLDS,):

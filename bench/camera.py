@@ -31,6 +31,7 @@ from avs_jax.experiments import Runner  # noqa: E402
 from avs_jax.scene_tools import random_poses  # noqa: E402
 from avs_jax.sensing.camera import render  # noqa: E402
 from avs_jax.sensing.culling import render_culled_stats  # noqa: E402
+from avs_jax.usage import add_overrides_option  # noqa: E402
 from avs_jax.world.batch import WorldBatch, make_batch  # noqa: E402
 from avs_jax.world.physics import place_robot  # noqa: E402
 
@@ -65,7 +66,7 @@ def main() -> None:
     ap.add_argument("--worlds", type=int, nargs="+", default=[1, 9])
     ap.add_argument("--sizes", nargs="+", default=["160x120", "64x48"], help="WxH")
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--set", dest="overrides", action="append", default=[])
+    add_overrides_option(ap)
     args = ap.parse_args()
     config = load_config(
         args.config,

@@ -29,6 +29,7 @@ from common import append_rows, device_description, median_seconds, print_table 
 from avs_jax import belief as bel  # noqa: E402
 from avs_jax import planner as pl  # noqa: E402
 from avs_jax.config import load_config, params_of, static_of  # noqa: E402
+from avs_jax.usage import add_overrides_option  # noqa: E402
 
 
 def problems(count: int, n: int, cell: float, seed: int = 0, nav_side: int = 0) -> pl.PlanProblem:
@@ -171,7 +172,7 @@ def main() -> None:
     ap.add_argument("--sizes", type=int, nargs="+", default=[1, 64, 1024, 16384])
     ap.add_argument("--worlds", type=int, nargs="+", default=[1, 16, 128])
     ap.add_argument("--repeats", type=int, default=10)
-    ap.add_argument("--set", dest="overrides", action="append", default=[])
+    add_overrides_option(ap)
     ap.add_argument("--breakdown", action="store_true", help="time the parts of one decision")
     ap.add_argument("--baseline", default=None, metavar="REV", help="compare with REV's planner")
     ap.add_argument("--rounds", type=int, default=7, help="alternating rounds of --baseline")

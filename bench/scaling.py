@@ -29,7 +29,8 @@ from common import append_rows, device_description  # noqa: E402
 
 from avs_jax.config import load_config  # noqa: E402
 from avs_jax.experiments import Runner, trial_grid  # noqa: E402
-from avs_jax.sharding import check_devices, padded_size, world_mesh  # noqa: E402
+from avs_jax.sharding import check_devices, make_world_mesh, padded_size  # noqa: E402
+from avs_jax.usage import add_overrides_option  # noqa: E402
 
 
 def default_devices() -> list[int]:
@@ -43,7 +44,7 @@ def time_batch(runner: Runner, trials: list, worlds: int, devices: int, repeats:
     """Median wall seconds of running ``trials`` as one batch of ``worlds`` worlds split over
     ``devices`` devices, after one warm-up (compiling) run; results are on the host when each
     run returns."""
-    mesh = world_mesh(devices)
+    mesh = make_world_mesh(devices)
     runner.run_trials(trials, pad_to=worlds, mesh=mesh)
     times = []
     for _ in range(repeats):
@@ -73,7 +74,7 @@ def main() -> None:
     )
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--method", default="NOSAL")
-    ap.add_argument("--set", dest="overrides", action="append", default=[])
+    add_overrides_option(ap)
     args = ap.parse_args()
     devices = sorted(set(args.devices or default_devices()))
     for n in devices:

@@ -20,6 +20,7 @@ from common import append_rows, device_description, print_table  # noqa: E402
 
 from avs_jax.config import load_config  # noqa: E402
 from avs_jax.experiments import Runner, trial_grid  # noqa: E402
+from avs_jax.usage import add_overrides_option  # noqa: E402
 
 
 def main() -> None:
@@ -28,7 +29,7 @@ def main() -> None:
     ap.add_argument("--worlds", type=int, nargs="+", default=[4, 16])
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--method", default="NOSAL")
-    ap.add_argument("--set", dest="overrides", action="append", default=[])
+    add_overrides_option(ap)
     args = ap.parse_args()
     rows = []
     for worlds in args.worlds:

@@ -187,7 +187,7 @@ import jax, numpy as np
 from avs_jax.config import load_config
 from avs_jax.experiments import Runner, chunk_trials, trial_grid, trial_key
 from avs_jax.search import SearchEnv
-from avs_jax.sharding import replicate, shard_batch, shard_worlds, world_mesh
+from avs_jax.sharding import replicate, shard_batch, shard_worlds, make_world_mesh
 
 config = load_config("paper.toml", json.loads(sys.argv[1]))
 runner = Runner(config)
@@ -196,10 +196,10 @@ search = runner.search_for("NOSAL")
 events = []
 jax.monitoring.register_event_duration_secs_listener(lambda name, *a, **k: events.append(name))
 for chunk in chunks:  # NOSAL, then PRIOR: traces and compiles
-    runner.run_trials(chunk, mesh=world_mesh(4))
+    runner.run_trials(chunk, mesh=make_world_mesh(4))
 first_pass = len(events)
 for chunk in chunks:  # again: must neither trace nor lower anything
-    runner.run_trials(chunk, mesh=world_mesh(4))
+    runner.run_trials(chunk, mesh=make_world_mesh(4))
 compiling = [e for e in events if e.startswith("/jax/core/compile/")]
 again = [e for e in events[first_pass:] if e.startswith("/jax/core/compile/")]
 
@@ -214,7 +214,7 @@ def first(mesh):
     return state, {str(x.sharding.spec) for x in jax.tree.leaves(state) if x.size and mesh}
 
 one, _ = first(None)
-split, specs = first(world_mesh(4))
+split, specs = first(make_world_mesh(4))
 print(json.dumps({
     "compile_events": len(compiling),
     "again": again,
@@ -223,7 +223,7 @@ print(json.dumps({
     "geom": bool(np.array_equal(one.obs.geom, split.obs.geom)),
     "pixels": bool(np.array_equal(one.pixels, split.pixels)),
     "found": bool(np.array_equal(one.progress.found, split.progress.found)),
-    "belief": float(np.max(np.abs(np.asarray(one.belief.belief) - np.asarray(split.belief.belief)))),
+    "belief": float(np.abs(np.asarray(one.belief.belief) - np.asarray(split.belief.belief)).max()),
     "pose": float(np.max(np.abs(np.asarray(one.pose) - np.asarray(split.pose)))),
 }))
 """
@@ -351,9 +351,9 @@ def test_coordinator_gives_each_process_its_index_and_only_its_local_devices(tmp
         port = s.getsockname()[1]
     script = (
         "import sys, jax\n"
-        "from avs_jax.sharding import resolve_processes, world_mesh\n"
+        "from avs_jax.sharding import resolve_processes, make_world_mesh\n"
         "k, n = resolve_processes(coordinator=sys.argv[1])\n"
-        "print(k, n, jax.device_count(), world_mesh().devices.size)\n"
+        "print(k, n, jax.device_count(), make_world_mesh().devices.size)\n"
     )
     env = {k: v for k, v in os.environ.items() if not k.startswith("JAX_") and k != "XLA_FLAGS"}
     procs = [

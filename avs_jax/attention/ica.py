@@ -44,6 +44,7 @@ from typing import NamedTuple
 import numpy as np
 
 from avs_jax.config import Config, Static, load_config, static_of, to_dict
+from avs_jax.usage import add_overrides_option
 
 DEFAULT_BASIS = Path(__file__).resolve().parent / "data" / "basis_room_21x21x3_25.npz"
 """The shipped basis, trained by ``train`` (see ``data/README.md``)."""
@@ -543,9 +544,7 @@ def _parser() -> argparse.ArgumentParser:
     train = sub.add_parser("train", help="render images, train a basis, write it (+ .json)")
     train.add_argument("--out", required=True, help="basis file to write (.npz)")
     train.add_argument("--config", default="paper.toml", help="run config (default paper.toml)")
-    train.add_argument(
-        "--set", action="append", default=[], metavar="SECTION.KEY=VALUE", help="config override"
-    )
+    add_overrides_option(train)
     train.add_argument("--images", type=int, default=300, help="rendered images (300)")
     train.add_argument("--patches", type=int, default=100_000, help="patches (100000)")
     train.add_argument("--components", type=int, default=25, help="filters (25)")
@@ -565,7 +564,7 @@ def _train(args: argparse.Namespace, argv: Sequence[str]) -> None:
     out = Path(args.out)
     if out.suffix.lower() != ".npz":
         raise ValueError(f"--out = '{out}': must end in .npz")
-    config = load_config(args.config, args.set)
+    config = load_config(args.config, args.overrides)
     start = time.perf_counter()
     basis, info = train_basis(
         config, args.images, args.patches, args.components, args.patch, args.seed, args.layouts
@@ -581,7 +580,7 @@ def _train(args: argparse.Namespace, argv: Sequence[str]) -> None:
         "row-major patch vectors; rows = unmixing @ whitening (correlation filters)",
         "command": "python -m avs_jax.attention.ica " + " ".join(argv),
         "config": str(args.config),
-        "overrides": list(args.set),
+        "overrides": list(args.overrides),
         "resolved_config": to_dict(config),
         "date_utc": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
         "versions": _versions(),

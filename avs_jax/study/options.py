@@ -8,7 +8,7 @@ import dataclasses
 
 from avs_jax.planner import OPTIMIZERS
 from avs_jax.study.searches import SEARCH_PLANNERS
-from avs_jax.usage import UsageError
+from avs_jax.usage import UsageError, add_overrides_option
 
 TIME_GRIDS = ("full", "diagonal", "none")
 
@@ -146,7 +146,7 @@ def study_parser() -> argparse.ArgumentParser:
         " set, and whole searches with each planner (see avs_jax.study.planner_study).",
     )
     p.add_argument("--config", default="smoke.toml", help="config (default smoke.toml)")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="S.K=V")
+    add_overrides_option(p)
     p.add_argument("--quick", action="store_true", help="a small subset (options given win)")
     p.add_argument("--out", default=None, metavar="DIR", help="write study.md/csv/json/png")
     lists = {
