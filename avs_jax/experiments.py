@@ -32,7 +32,8 @@ from avs_jax.attention.saliency import (
 from avs_jax.attention.templates import target_histogram
 from avs_jax.config import MAX_TRIALS, Config, ConfigError, dump_toml, params_of, static_of
 from avs_jax.methods import method_named
-from avs_jax.search import RECORD_FIELDS, Search, records, run_batch
+from avs_jax.search import Search, run_batch
+from avs_jax.search_state import RECORD_FIELDS, records
 from avs_jax.world.batch import WorldBatch, make_batch
 from avs_jax.world.families import check_trials, family_of, family_template
 from avs_jax.world.layout import Layout

@@ -132,7 +132,7 @@ def step_runs(
     run them; also ``"step"``, the whole ``Search.step_to`` on the same state and action.
 
     Keys: ``"plan"``, ``"goals"`` (the plan's poses), ``"act"`` (out: data, nav,
-    :class:`~avs_jax.search.Motion`), ``"render"``, ``"detect"``, ``"attend"``, ``"update
+    :class:`~avs_jax.search_state.Motion`), ``"render"``, ``"detect"``, ``"attend"``, ``"update
     belief"``, ``"scan"`` (with navigation), ``"update map"``, ``"step"``. ``state`` in
     ``"step"``'s args is the state the step starts from (its key already split off for the
     plan, as in a cycle).

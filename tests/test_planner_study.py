@@ -15,7 +15,8 @@ import pytest
 from avs_jax import planner as pl
 from avs_jax import profiling
 from avs_jax.config import params_of, static_of
-from avs_jax.search import records, run_batch
+from avs_jax.search import run_batch
+from avs_jax.search_state import records
 from avs_jax.study import action_lattice, fd_evaluations, searches
 from avs_jax.study import planner_study as ps
 from avs_jax.study.options import StudyOptions

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from avs_jax import profiling
-from avs_jax.search import ERROR_BELIEF
+from avs_jax.search_state import ERROR_BELIEF
 
 from .conftest import TINY
 

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from avs_jax import report
+from avs_jax import report, statistics
 from avs_jax.config import dump_toml, load_config
 from avs_jax.experiments import (
     CSV_FIELDS,
@@ -176,7 +176,7 @@ def check_against_csv(rep: dict, trials_csv: Path, target_names: dict) -> None:
             assert test["mean_difference"] == pytest.approx(np.mean(m - b), rel=1e-12, abs=1e-12)
             lo, hi = test["ci"]
             assert lo <= test["mean_difference"] <= hi
-            want_p = report.wilcoxon_signed_rank(m - b)["p"]
+            want_p = statistics.wilcoxon_signed_rank(m - b)["p"]
             got_p = test["wilcoxon"]["p"]
             assert got_p == want_p or (got_p is None and math.isnan(want_p))
 
@@ -237,15 +237,15 @@ def test_wilcoxon_against_a_hand_computed_example():
     # d = 1, -2, 2, 3, 0, 4: the zero is dropped (n = 5); |d| = 1, 2, 2, 3, 4 has ranks
     # 1, 2.5, 2.5, 4, 5, so W+ = 1 + 2.5 + 4 + 5 = 12.5; E[W+] = 5 * 6 / 4 = 7.5;
     # Var = 5 * 6 * 11 / 24 - (2^3 - 2) / 48 = 13.75 - 0.125 = 13.625.
-    out = report.wilcoxon_signed_rank(np.array([1, -2, 2, 3, 0, 4]))
+    out = statistics.wilcoxon_signed_rank(np.array([1, -2, 2, 3, 0, 4]))
     assert out["n"] == 5 and out["w_plus"] == 12.5
     assert out["z"] == pytest.approx(5.0 / math.sqrt(13.625), rel=1e-14)
     assert out["p"] == pytest.approx(math.erfc(5.0 / math.sqrt(13.625) / math.sqrt(2)), rel=1e-14)
     # z = 1.35457; from a normal table, Phi(1.35) = 0.91149 and Phi(1.36) = 0.91309, so
     # Phi(z) ~ 0.91222 by interpolation and p = 2 (1 - Phi(z)) ~ 0.17556
     assert out["p"] == pytest.approx(0.17556, abs=5e-5)
-    assert report.wilcoxon_signed_rank(-np.array([1, -2, 2, 3, 0, 4]))["p"] == out["p"]
-    assert math.isnan(report.wilcoxon_signed_rank(np.zeros(4))["p"])
+    assert statistics.wilcoxon_signed_rank(-np.array([1, -2, 2, 3, 0, 4]))["p"] == out["p"]
+    assert math.isnan(statistics.wilcoxon_signed_rank(np.zeros(4))["p"])
 
 
 def test_target_labels_are_distinct(monkeypatch, synthetic_config):
@@ -256,7 +256,7 @@ def test_target_labels_are_distinct(monkeypatch, synthetic_config):
 
 
 def test_average_ranks_of_ties():
-    ranks, ties = report.average_ranks(np.array([3.0, 1.0, 3.0, 2.0, 3.0]))
+    ranks, ties = statistics.average_ranks(np.array([3.0, 1.0, 3.0, 2.0, 3.0]))
     assert ranks.tolist() == [4.0, 1.0, 4.0, 2.0, 4.0]
     assert sorted(ties.tolist()) == [1, 1, 3]
 
@@ -265,19 +265,19 @@ def test_wilcoxon_agrees_with_scipy():
     stats = pytest.importorskip("scipy.stats")
     rng = np.random.default_rng(5)
     d = rng.integers(-6, 9, 40).astype(np.float64)  # many ties and some zeros
-    ours = report.wilcoxon_signed_rank(d)
+    ours = statistics.wilcoxon_signed_rank(d)
     theirs = stats.wilcoxon(d, zero_method="wilcox", correction=False, method="approx")
     assert ours["p"] == pytest.approx(theirs.pvalue, rel=1e-10)
 
 
 def test_sign_flip_exact_and_monte_carlo():
     # d = 1, 2, 3: the 8 sign patterns give |sum| = 6, 4, 2, 0, 0, 2, 4, 6; two reach 6.
-    p, exact = report.sign_flip_p(np.array([1.0, 2.0, 3.0]), np.random.default_rng(0))
+    p, exact = statistics.sign_flip_p(np.array([1.0, 2.0, 3.0]), np.random.default_rng(0))
     assert exact and p == 0.25
-    p0, _ = report.sign_flip_p(np.array([0.0, 0.0]), np.random.default_rng(0))
+    p0, _ = statistics.sign_flip_p(np.array([0.0, 0.0]), np.random.default_rng(0))
     assert p0 == 1.0
     mc = [
-        report.sign_flip_p(np.array([1.0, 2, 3]), np.random.default_rng(s), 4000, exact_max=0)
+        statistics.sign_flip_p(np.array([1.0, 2, 3]), np.random.default_rng(s), 4000, exact_max=0)
         for s in (0, 0, 1)
     ]
     assert mc[0] == mc[1] and not mc[0][1]

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from avs_jax.experiments import chunk_trials, trial_grid, trial_key
-from avs_jax.search import SearchEnv, records, run_batch
+from avs_jax.search import SearchEnv, run_batch
+from avs_jax.search_state import records
 from avs_jax.sensing.camera import camera_frame, pixel_directions
 from avs_jax.world.batch import world_mj_model
 

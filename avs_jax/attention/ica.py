@@ -24,6 +24,10 @@ Conventions (shared by every function here):
 The command line (``python -m avs_jax.attention.ica``) has ``train`` (renders, samples,
 trains, writes the basis with :func:`~avs_jax.attention.aim.save_basis` plus a sidecar
 ``.json`` with how it was made) and ``show`` (draws the filters as a grid image).
+
+The module is longer than the others (about 630 lines) on purpose: it is one offline
+pipeline (render, sample, FastICA, diagnostics, command line) bound by the conventions above,
+and splitting it would separate the code from the layout it relies on.
 """
 
 from __future__ import annotations

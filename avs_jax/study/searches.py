@@ -21,7 +21,8 @@ import numpy as np
 
 from avs_jax.config import Params, Static
 from avs_jax.planner import PlanProblem, lattice_plans, rollout
-from avs_jax.search import Search, SearchEnv, SearchState, records
+from avs_jax.search import Search, SearchEnv, SearchState
+from avs_jax.search_state import records
 from avs_jax.study import decisions as dc
 from avs_jax.study.problems import take, warm_for
 from avs_jax.study.references import plan_scipy_fd
