@@ -19,14 +19,16 @@ import sys
 import time
 from pathlib import Path
 
+from avs_jax import compile_cache
 from avs_jax.config import Config, ConfigError, config_files, dump_toml, load_config
 from avs_jax.usage import add_overrides_option
 
 DESCRIPTION = (
     "Attention-based active visual search, vectorised in JAX and MuJoCo MJX. "
     "'run' runs a batch of search trials from a TOML config, 'config' prints a resolved "
-    "config, 'replay' draws one trial of a run; 'ica', 'scene', 'report' and 'bench' have "
-    "options of their own (avs-jax COMMAND -h)."
+    "config, 'replay' draws one trial of a run; 'ica', 'scene', 'report', 'bench' and "
+    "'cache' have options of their own (avs-jax COMMAND -h). Compiled programs are kept in "
+    "a persistent cache ('avs-jax cache' says where; AVS_JAX_COMPILE_CACHE=off turns it off)."
 )
 """The top-level ``--help`` text (plain: argparse prints it as it is)."""
 
@@ -35,8 +37,13 @@ SUBCOMMANDS = {
     "scene": ("avs_jax.scene_tools", "draw a scene family's layout or print its statistics"),
     "report": ("avs_jax.report", "tables, statistics and figures of a finished run"),
     "bench": ("avs_jax.profiling", "profile a search step or run the planner study"),
+    "cache": ("avs_jax.compile_cache", "show or clear the persistent compilation cache"),
 }
 """Subcommands whose module has its own ``main(argv) -> int`` (imported only when used)."""
+
+COMPILING = ("run", "replay", "ica", "scene", "bench")
+"""Subcommands that compile JAX programs, with the persistent compilation cache
+(:mod:`avs_jax.compile_cache`)."""
 
 USER_ERRORS = (ConfigError, OSError)
 """Errors that are the input's fault (a bad value, file or folder): one line and exit 2."""
@@ -244,8 +251,10 @@ def main(argv: list[str] | None = None) -> int:
     when interrupted."""
     argv = list(sys.argv[1:] if argv is None else argv)
     command = argv[0] if argv else ""
-    if command in SUBCOMMANDS or command in ("run", "replay"):
+    if command in COMPILING or command == "report":
         import_mjx_quietly()
+    if command in COMPILING:
+        compile_cache.enable()
     try:
         if command in SUBCOMMANDS:
             module = importlib.import_module(SUBCOMMANDS[command][0])
