@@ -3,9 +3,19 @@ compile once and every test module reuses them."""
 
 from __future__ import annotations
 
+import os
+import tempfile
+
 import pytest
 
+from avs_jax import compile_cache
 from avs_jax.config import load_config
+
+_CACHE = tempfile.TemporaryDirectory(prefix="avs-jax-test-cache-")
+os.environ[compile_cache.ENV] = _CACHE.name
+compile_cache.enable()
+"""The tests, and the ``avs-jax`` commands they start, share one persistent compilation cache
+of their own (never the user's): a program the suite compiled once loads in later processes."""
 
 TINY = [
     "camera.width=24",

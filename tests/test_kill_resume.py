@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from avs_jax import compile_cache
 from avs_jax.experiments import config_body
 
 from .conftest import TINY
@@ -26,13 +27,11 @@ SETTINGS = [
 """4 trials (NOSAL and PRIOR on 2 starts) in 4 chunks of one."""
 
 
-def avs_jax_run(out: Path, cache: Path, *extra: str) -> subprocess.Popen:
+def avs_jax_run(out: Path, *extra: str) -> subprocess.Popen:
+    """``avs-jax run`` of :data:`SETTINGS` into ``out``; it compiles into the suite's cache
+    (conftest), so the later runs load the first's programs."""
     sets = [x for o in SETTINGS for x in ("--set", o)]
-    env = {
-        **os.environ,
-        "JAX_PLATFORMS": "cpu",
-        "JAX_COMPILATION_CACHE_DIR": str(cache),  # the later runs reuse the first's compiles
-    }
+    env = {**os.environ, "JAX_PLATFORMS": "cpu"}
     return subprocess.Popen(
         [sys.executable, "-m", "avs_jax", "run", "paper.toml", *sets, "--out", str(out), *extra],
         stdout=subprocess.DEVNULL,
@@ -44,12 +43,13 @@ def avs_jax_run(out: Path, cache: Path, *extra: str) -> subprocess.Popen:
 
 @pytest.mark.skipif(not hasattr(signal, "SIGKILL"), reason="needs SIGKILL")
 def test_sigkill_between_chunks_then_resume_matches_an_uninterrupted_run(tmp_path):
-    cache = tmp_path / "jax-cache"
-    whole = avs_jax_run(tmp_path / "whole", cache)
+    whole = avs_jax_run(tmp_path / "whole")
     _, err = whole.communicate(timeout=900)
     assert whole.returncode == 0, err
+    files, _ = compile_cache.size_of(compile_cache.cache_dir())
+    assert files > 0, "avs-jax run wrote nothing to the compilation cache"
 
-    killed = avs_jax_run(tmp_path / "killed", cache)
+    killed = avs_jax_run(tmp_path / "killed")
     for line in killed.stderr:  # a progress line follows each chunk written to disk
         if line.startswith("[") and " done, " in line:
             killed.send_signal(signal.SIGKILL)
@@ -58,7 +58,7 @@ def test_sigkill_between_chunks_then_resume_matches_an_uninterrupted_run(tmp_pat
     chunks = sorted(p.name for p in (tmp_path / "killed" / "chunks").glob("chunk_*.csv"))
     assert 1 <= len(chunks) < 4, chunks
 
-    resumed = avs_jax_run(tmp_path / "killed", cache, "--resume")
+    resumed = avs_jax_run(tmp_path / "killed", "--resume")
     _, err = resumed.communicate(timeout=900)
     assert resumed.returncode == 0, err
     for name in ("trials.csv", *(f"chunks/chunk_{i:05d}.csv" for i in range(4))):
