@@ -6,12 +6,14 @@ beside the robot's views from both cameras, the ray-cast one
 (:mod:`avs_jax.sensing.camera`) and the OpenGL one (:mod:`avs_jax.sensing.opengl`), at the
 start pose and at the pose looking at the target.
 
-``avs-jax scene stats FAMILY [--layouts 3] [--views 64] [--seed 0] [--json F]`` prints, per
+``avs-jax scene stats FAMILY [--layouts 1] [--views 16] [--seed 0] [--json F]`` prints, per
 target, the share of image pixels whose colour falls in the target's colour bins (the bins
 where its top-down template histogram is non-zero, for the disaster family that of the
 humans' skin), over ray-cast views from random collision-free poses, the target's own
 pixels left out; and clutter counts per layout. This is the paper's contrast: a target
-whose colour is common in the scene gains less from top-down colour attention.
+whose colour is common in the scene gains less from top-down colour attention. The defaults
+(one layout, 16 views) answer in about a minute on a 2-core CPU, with a progress line on
+stderr per layout and target; ``--layouts 3 --views 64`` is the full measurement.
 
 Layout indices: a family with reference layouts (office, disaster) takes 0 to
 ``reference_layouts - 1`` unless ``--any-layout``; the room family has none and takes any
@@ -24,7 +26,9 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -78,8 +82,8 @@ def _parser() -> argparse.ArgumentParser:
             s.add_argument("--start", default="0", help="start index (default 0)")
             s.add_argument("--out", required=True, help="PNG file to write")
         else:
-            s.add_argument("--layouts", default="3", help="layouts 0..N-1 (default 3)")
-            s.add_argument("--views", default="64", help="random views per world (default 64)")
+            s.add_argument("--layouts", default="1", help="layouts 0..N-1 (default 1)")
+            s.add_argument("--views", default="16", help="random views per world (default 16)")
             s.add_argument("--seed", default="0", help="seed of the view poses (default 0)")
             s.add_argument("--json", default=None, help="also write the numbers to this file")
     return p
@@ -253,16 +257,24 @@ def clutter(layout) -> dict:
 
 
 def colour_stats(
-    scene: Scene, layouts: int, views: int, seed: int, targets: list[int] | None = None
+    scene: Scene,
+    layouts: int,
+    views: int,
+    seed: int,
+    targets: list[int] | None = None,
+    progress: Callable[[str], None] | None = None,
 ) -> dict:
     """Per target (``targets``, default :func:`stat_targets`): the share of non-target
     pixels (sky included) whose colour is in the target's colour bins, over ``views`` random
     collision-free views of each of layouts 0..layouts-1 (the same poses for every target);
-    per layout: :func:`clutter` counts. Returns a JSON-ready dict."""
+    per layout: :func:`clutter` counts. Returns a JSON-ready dict. ``progress`` receives a
+    line after each (target, layout)."""
     shooter = view_shooter(scene)
     clearance = scene.config.robot.radius_m
+    chosen = stat_targets(scene) if targets is None else targets
+    started = time.perf_counter()
     rows = []
-    for k in stat_targets(scene) if targets is None else targets:
+    for done_targets, k in enumerate(chosen):
         hist = colour_hist(scene, scene.world(0, k, 0), k)
         hits, total, per_layout = 0, 0, []
         for lay_i in range(layouts):
@@ -273,6 +285,12 @@ def colour_stats(
             match = in_bins(obs["rgb"], hist, scene.static.bp_chromaticity) & keep
             hits, total = hits + int(match.sum()), total + int(keep.sum())
             per_layout.append(float(match.sum() / max(keep.sum(), 1)))
+            if progress is not None:
+                step = done_targets * layouts + lay_i + 1
+                progress(
+                    f"[{step}/{len(chosen) * layouts}] target {k}, layout {lay_i}: "
+                    f"{views} views ({time.perf_counter() - started:.0f} s)"
+                )
         rows.append(
             {
                 "target": k,
@@ -480,7 +498,13 @@ def run_stats(args) -> int:
     views = parse_count("--views", args.views, 1)
     seed = parse_count("--seed", args.seed, 0)
     config = load(args)
-    stats = colour_stats(make_scene(config), layouts, views, seed)
+    stats = colour_stats(
+        make_scene(config),
+        layouts,
+        views,
+        seed,
+        progress=lambda line: print(f"{PROG} stats: {line}", file=sys.stderr, flush=True),
+    )
     print(stats_table(stats))
     if args.json:
         Path(args.json).write_text(json.dumps(stats, indent=2) + "\n")
