@@ -140,8 +140,11 @@ def test_scene_stats_prints_a_table(tmp_path, capsys):
     path = tmp_path / "stats.json"
     argv = ["stats", "room", "--layouts", "1", "--views", "2", "--json", str(path)]
     assert scene_tools.main(argv + TINY_CLI) == 0
-    text = capsys.readouterr().out
+    captured = capsys.readouterr()
+    text = captured.out
     print(text)
+    progress = [line for line in captured.err.splitlines() if " stats: [" in line]
+    assert len(progress) == 1 and "[1/1] target 0, layout 0: 2 views" in progress[0]
     assert "| target | colour | template bins |" in text
     assert "| 0: red box |" in text
     assert "| colliding boxes |" in text
@@ -174,6 +177,11 @@ def test_bad_input_is_one_line_exit_2_before_building(monkeypatch, capsys, argv,
     assert len(err.splitlines()) == 1, err
     for name in names:
         assert name in err
+
+
+def test_stats_defaults_are_a_quick_look():
+    args = scene_tools._parser().parse_args(["stats", "office"])
+    assert (args.layouts, args.views) == ("1", "16")
 
 
 def test_any_layout_lifts_the_reference_limit(monkeypatch):
