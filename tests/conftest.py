@@ -56,3 +56,32 @@ def runner(tiny_config):
     from avs_jax.experiments import Runner
 
     return Runner(tiny_config)
+
+
+_COMPILE_SECONDS: dict[str, float] = {}
+_CURRENT = ["(collection)"]
+
+
+def _on_duration(event: str, seconds: float, **_) -> None:
+    if event.startswith("/jax/core/compile/") or event.startswith("/jax/compilation_cache/"):
+        _COMPILE_SECONDS[_CURRENT[0]] = _COMPILE_SECONDS.get(_CURRENT[0], 0.0) + seconds
+
+
+def pytest_configure(config):
+    import jax
+
+    jax.monitoring.register_event_duration_secs_listener(_on_duration)
+
+
+def pytest_runtest_setup(item):
+    _CURRENT[0] = item.nodeid
+
+
+def pytest_terminal_summary(terminalreporter):
+    """The tests that spent longest tracing, lowering and compiling (fixtures included)."""
+    if not _COMPILE_SECONDS:
+        return
+    total = sum(_COMPILE_SECONDS.values())
+    terminalreporter.write_sep("=", f"JAX compile time: {total:.0f} s in this process")
+    for name, seconds in sorted(_COMPILE_SECONDS.items(), key=lambda kv: -kv[1])[:15]:
+        terminalreporter.write_line(f"{seconds:8.1f} s  {name}")
