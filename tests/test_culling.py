@@ -81,7 +81,9 @@ def test_culled_equals_plain_render(world):
 
 
 def test_small_quotas_are_flagged_where_they_change_pixels(world):
-    static = dataclasses.replace(world["static"], cull_quotas=(3, 1, 1, 1))
+    static = dataclasses.replace(
+        world["static"], quota_box=3, quota_ellipsoid=1, quota_capsule=1, quota_sphere=1
+    )
     tpl = world["runner"].template
     obs, stats = shooter(world["model"], static, tpl, render_culled_stats)(world["poses"])
     assert np.all(np.asarray(stats.crowded) > 0)
