@@ -195,7 +195,9 @@ def test_td_advantage_shrinks_with_distractors_of_the_target_colour(td_runs):
     assert gain[8] < gain[0]
 
 
-def test_every_method_runs_end_to_end(tmp_path):
+def test_the_bottom_up_methods_run_end_to_end(tmp_path):
+    """BU, BU+TD and BU+BU*TD through ``avs-jax run`` (NOSAL, PRIOR and TD run end to end
+    in the TD-against-NOSAL and replay tests above and below, and in tests/test_search.py)."""
     from avs_jax.cli import main
     from avs_jax.experiments import read_csv
 
@@ -208,7 +210,7 @@ def test_every_method_runs_end_to_end(tmp_path):
             "paper.toml",
             *sets,
             "--set",
-            "trials.methods=['NOSAL','PRIOR','BU','TD','BU+TD','BU+BU*TD']",
+            "trials.methods=['BU','BU+TD','BU+BU*TD']",
             "--set",
             "trials.layouts=1",
             "--set",
@@ -226,9 +228,7 @@ def test_every_method_runs_end_to_end(tmp_path):
     )
     assert code == 0
     rows = read_csv(tmp_path / "all" / "trials.csv")
-    assert [r["method"] for r in rows] == [
-        m for m in ("NOSAL", "PRIOR", "BU", "TD", "BU+TD", "BU+BU*TD") for _ in range(4)
-    ]
+    assert [r["method"] for r in rows] == [m for m in ("BU", "BU+TD", "BU+BU*TD") for _ in range(4)]
     assert all(r["error"] == 0 and 0 <= r["actions"] <= 4 for r in rows)
 
 

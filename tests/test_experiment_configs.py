@@ -29,7 +29,7 @@ MINIATURES = {
         "trials.targets=2",
         "trials.starts=1",
         "trials.chunk_size=2",
-        "trials.methods=['NOSAL', 'BU+TD', 'PRIOR']",
+        "trials.methods=['NOSAL', 'PRIOR']",  # one compile: the attention runs in test_attention
     ],
     "exp2_disaster.toml": SMALL
     + ["trials.starts=2", "trials.chunk_size=2", "trials.methods=['NOSAL', 'TD']"],
