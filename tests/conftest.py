@@ -11,11 +11,13 @@ import pytest
 from avs_jax import compile_cache
 from avs_jax.config import load_config
 
-_CACHE = tempfile.TemporaryDirectory(prefix="avs-jax-test-cache-")
-os.environ[compile_cache.ENV] = _CACHE.name
+_RUN = os.environ.get("PYTEST_XDIST_TESTRUNUID") or f"pid{os.getpid()}"
+_CACHE_DIR = os.path.join(tempfile.gettempdir(), f"avs-jax-test-cache-{_RUN}")
+os.environ[compile_cache.ENV] = _CACHE_DIR
 compile_cache.enable()
-"""The tests, and the ``avs-jax`` commands they start, share one persistent compilation cache
-of their own (never the user's): a program the suite compiled once loads in later processes."""
+"""The tests (every xdist worker of one run), and the ``avs-jax`` commands they start, share
+one persistent compilation cache of their own, never the user's: a program the suite compiled
+once loads in later processes."""
 
 TINY = [
     "camera.width=24",
