@@ -1,5 +1,6 @@
 """Saliency in the belief: projection, inhibition and fusion against numpy references on
-hand-made cases; the saliency modes; the host AIM callback."""
+hand-made cases; the saliency modes; the host AIM callback; the bottom-up methods end to
+end and the replay of a TD trial."""
 
 import jax
 import jax.numpy as jnp
@@ -153,51 +154,9 @@ def test_host_aim_under_vmap_equals_direct_aim_and_skips_inactive_worlds():
     assert not out[1].any() and out[0].any()
 
 
-def _td_vs_nosal(distractors: int) -> dict[str, np.ndarray]:
-    from avs_jax.experiments import Runner, chunk_trials, trial_grid
-
-    from .conftest import tiny_with
-
-    config = tiny_with(
-        "trials.methods=['NOSAL','TD']",
-        f"scene.distractors={distractors}",
-        "trials.layouts=5",
-        "trials.starts=2",
-        "trials.seeds=5",
-        "trials.max_actions=40",
-    )
-    runner = Runner(config)
-    rows = [r for c in chunk_trials(trial_grid(config), 10) for r in runner.run_trials(c)]
-    return {m: np.array([r["actions"] for r in rows if r["method"] == m]) for m in ("NOSAL", "TD")}
-
-
-@pytest.fixture(scope="module")
-def td_runs():
-    return {d: _td_vs_nosal(d) for d in (0, 8)}
-
-
-def test_td_beats_nosal_when_the_target_colour_is_unique(td_runs):
-    a = td_runs[0]
-    print(
-        f"\nno distractors, mean actions over {len(a['TD'])} trials: NOSAL "
-        f"{a['NOSAL'].mean():.2f}, TD {a['TD'].mean():.2f}"
-    )
-    assert len(a["TD"]) >= 50 and a["TD"].mean() < a["NOSAL"].mean()
-
-
-def test_td_advantage_shrinks_with_distractors_of_the_target_colour(td_runs):
-    gain = {d: 1 - r["TD"].mean() / r["NOSAL"].mean() for d, r in td_runs.items()}
-    print(
-        f"\nTD improvement over NOSAL: {100 * gain[0]:.1f} % without distractors, "
-        f"{100 * gain[8]:.1f} % with 8 red distractors (NOSAL {td_runs[8]['NOSAL'].mean():.2f}"
-        f", TD {td_runs[8]['TD'].mean():.2f})"
-    )
-    assert gain[8] < gain[0]
-
-
 def test_the_bottom_up_methods_run_end_to_end(tmp_path):
     """BU, BU+TD and BU+BU*TD through ``avs-jax run`` (NOSAL, PRIOR and TD run end to end
-    in the TD-against-NOSAL and replay tests above and below, and in tests/test_search.py)."""
+    in the replay test below, tests/test_td_against_nosal.py and tests/test_search.py)."""
     from avs_jax.cli import main
     from avs_jax.experiments import read_csv
 
