@@ -4,8 +4,8 @@ A search compiles for minutes on a CPU; with the cache a second run of the same 
 same shapes, the same static settings, the same JAX and device) loads the compiled programs
 instead. The folder is, in this order:
 
-- ``$AVS_JAX_COMPILE_CACHE`` if set: a folder, or ``off`` (also ``0``, ``false``, ``no``)
-  to run without a cache;
+- ``$AVS_JAX_COMPILE_CACHE`` if set: a folder, or ``off`` (also ``0``, ``false``, ``no`` or
+  empty) to run without a cache;
 - ``$JAX_COMPILATION_CACHE_DIR`` if set (JAX's own setting, left as it is);
 - ``$XDG_CACHE_HOME/avs_jax/jax``, else ``~/.cache/avs_jax/jax``.
 
@@ -24,7 +24,9 @@ from pathlib import Path
 ENV = "AVS_JAX_COMPILE_CACHE"
 """The environment variable that names the cache folder, or ``off``."""
 
-OFF = ("off", "0", "false", "no")
+OFF = ("off", "0", "false", "no", "")
+"""Values of :data:`ENV` that turn the cache off (case and surrounding blanks ignored; an empty
+value too, which would otherwise mean the working folder)."""
 
 MIN_COMPILE_SECONDS = 0.5
 """Programs that compile faster than this are not written (JAX's default is 1 s; the search's

@@ -16,7 +16,7 @@ def test_the_folder_follows_the_environment_in_order(tmp_path):
     assert compile_cache.cache_dir(env) == tmp_path / "jax"
     env[compile_cache.ENV] = str(tmp_path / "ours")
     assert compile_cache.cache_dir(env) == tmp_path / "ours"
-    for off in ("off", "0", "False", " no "):
+    for off in ("off", "0", "False", " no ", ""):
         assert compile_cache.cache_dir({compile_cache.ENV: off}) is None
     assert compile_cache.cache_dir({"HOME": str(tmp_path)}).parts[-2:] == ("avs_jax", "jax")
 
