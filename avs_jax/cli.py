@@ -38,10 +38,11 @@ SUBCOMMANDS = {
     "report": ("avs_jax.report", "tables, statistics and figures of a finished run"),
     "bench": ("avs_jax.profiling", "profile a search step or run the planner study"),
     "cache": ("avs_jax.compile_cache", "show or clear the persistent compilation cache"),
+    "sweep": ("avs_jax.sweep", "one run per combination of varied config values, and a table"),
 }
 """Subcommands whose module has its own ``main(argv) -> int`` (imported only when used)."""
 
-COMPILING = ("run", "replay", "ica", "scene", "bench")
+COMPILING = ("run", "replay", "ica", "scene", "bench", "sweep")
 """Subcommands that compile JAX programs, with the persistent compilation cache
 (:mod:`avs_jax.compile_cache`)."""
 
@@ -187,6 +188,11 @@ def files_used(path: str, overrides: list[str], config: Config) -> list[tuple[st
 
 def _show(args: argparse.Namespace) -> int:
     config = load_config(args.config, args.overrides)
+    if config.sweep.vary:
+        raise ConfigError(
+            f"{args.config} varies {', '.join(config.sweep.vary)} ([sweep] vary): run it with "
+            "avs-jax sweep, or pass --set 'sweep.vary=[]' for one run at the config's values"
+        )
     used = files_used(args.config, args.overrides, config)
     print("".join(f"# {what}: {which}\n" for what, which in used), end="")
     print(dump_toml(config), end="")
@@ -203,6 +209,11 @@ def _replay(args: argparse.Namespace) -> int:
 
 def _run(args: argparse.Namespace) -> int:
     config = load_config(args.config, args.overrides)
+    if config.sweep.vary:
+        raise ConfigError(
+            f"{args.config} varies {', '.join(config.sweep.vary)} ([sweep] vary): run it with "
+            "avs-jax sweep, or pass --set 'sweep.vary=[]' for one run at the config's values"
+        )
     used = files_used(args.config, args.overrides, config)
     from avs_jax import sharding
     from avs_jax.experiments import expected_trials, run_experiment, summarise

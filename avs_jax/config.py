@@ -230,6 +230,14 @@ class TrialsConfig:
 
 
 @dataclass(frozen=True)
+class SweepConfig:
+    """Config values a sweep varies (``avs-jax sweep``): each entry ``section.key=[v1, v2]``
+    with a TOML list; every combination is one run. Empty for a plain run."""
+
+    vary: tuple[str, ...] = _f(())
+
+
+@dataclass(frozen=True)
 class Config:
     """The whole run configuration."""
 
@@ -244,6 +252,7 @@ class Config:
     nav: NavConfig = field(default_factory=NavConfig)
     scene: SceneConfig = field(default_factory=SceneConfig)
     trials: TrialsConfig = field(default_factory=TrialsConfig)
+    sweep: SweepConfig = field(default_factory=SweepConfig)
 
 
 SECTIONS: dict[str, type] = get_type_hints(Config)
@@ -369,6 +378,34 @@ def _check_trials(t: Any) -> None:
         raise ConfigError(f"trials.seed = {t.seed} is not allowed: must be <= {MAX_SEED} (32 bits)")
 
 
+def sweep_axes(vary: tuple[str, ...]) -> list[tuple[str, str, list]]:
+    """(section, key, values) of each ``sweep.vary`` entry, checked: a known key of a
+    section other than ``sweep``, given once, with a non-empty TOML list of values."""
+    axes, seen = [], set()
+    for entry in vary:
+        try:
+            section, key, values = parse_override(entry)
+        except ConfigError as e:
+            raise ConfigError(f"sweep.vary entry {entry!r}: {e}") from None
+        where = f"sweep.vary entry {entry!r}"
+        if section not in SECTIONS or section == "sweep":
+            allowed = ", ".join(x for x in SECTIONS if x != "sweep")
+            raise ConfigError(f"{where}: unknown section '{section}'; allowed: {allowed}")
+        known = {f.name for f in dataclasses.fields(SECTIONS[section])}
+        if key not in known:
+            raise ConfigError(
+                f"{where}: unknown key '{section}.{key}'; allowed in [{section}]: "
+                f"{', '.join(sorted(known))}"
+            )
+        if not isinstance(values, list) or not values:
+            raise ConfigError(f"{where}: the values must be a non-empty list, like {key}=[1, 2]")
+        if (section, key) in seen:
+            raise ConfigError(f"{where}: '{section}.{key}' is varied twice")
+        seen.add((section, key))
+        axes.append((section, key, values))
+    return axes
+
+
 def validate(config: Config) -> None:
     """Check every field's range and the cross-field constraints; raise ConfigError."""
     for section in dataclasses.fields(config):
@@ -388,6 +425,7 @@ def validate(config: Config) -> None:
     if abs(cells - round(cells)) > 1e-6 or round(cells) < 2:
         raise ConfigError(f"grid.size_m / grid.cell_m = {cells:g} must be a whole number >= 2")
     _check_trials(config.trials)
+    sweep_axes(config.sweep.vary)
     if config.scene.seed > MAX_SEED:
         raise ConfigError(
             f"scene.seed = {config.scene.seed} is not allowed: must be <= {MAX_SEED} (32 bits)"
