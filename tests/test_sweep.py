@@ -33,6 +33,17 @@ def test_the_horizon_study_has_every_plan_and_execute_pair_with_execute_at_most_
         assert v.config.trials.starts == 1 and v.config.scene.family == "office"
 
 
+def test_the_cpu_horizon_study_is_the_same_sweep_with_the_cpu_camera_and_planner():
+    full, _ = sweep.variants("exp0_horizon.toml", [])
+    cpu, _ = sweep.variants("exp0_horizon_cpu.toml", [])
+    assert [v.name for v in cpu] == [v.name for v in full]
+    small = load_config("exp1_office_cpu.toml")
+    for v in cpu:
+        assert (v.config.camera, v.config.detection) == (small.camera, small.detection)
+        assert v.config.planner.restarts == small.planner.restarts
+        assert v.config.trials.max_actions == small.trials.max_actions
+
+
 def test_vary_on_the_command_line_replaces_the_configs_entry_of_that_key():
     runs, skipped = sweep.variants(
         "exp0_horizon.toml", [], ["planner.horizon=[3, 4]", "planner.execute=[3]"]
