@@ -30,7 +30,15 @@ from avs_jax.attention.saliency import (
     load_attention_basis,
 )
 from avs_jax.attention.templates import target_histogram
-from avs_jax.config import MAX_TRIALS, Config, ConfigError, dump_toml, params_of, static_of
+from avs_jax.config import (
+    MAX_TRIALS,
+    Config,
+    ConfigError,
+    dump_toml,
+    load_config,
+    params_of,
+    static_of,
+)
 from avs_jax.methods import method_named
 from avs_jax.search import Search, run_batch
 from avs_jax.search_state import RECORD_FIELDS, records
@@ -349,7 +357,7 @@ def run_experiment(
     if config_file.exists():
         if not resume:
             raise ConfigError(f"--out {out} already holds a run; pass --resume or another --out")
-        if config_body(config_file.read_text()) != config_body(resolved):
+        if not same_config(config_file, config):
             raise ConfigError(
                 f"--resume: {config_file} was made with another config; "
                 "use the same config and overrides, or another --out"
@@ -411,6 +419,15 @@ def run_experiment(
 
 def _trial_id(row: dict) -> int:
     return row["trial_id"]
+
+
+def same_config(path: Path, config: Config) -> bool:
+    """Whether the saved ``config.toml`` at ``path`` resolves to ``config``: compared as
+    values, so a folder saved before a section with defaults was added still matches."""
+    try:
+        return load_config(path) == config
+    except ConfigError:
+        return False
 
 
 def config_body(text: str) -> str:

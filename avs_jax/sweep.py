@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from avs_jax.config import Config, ConfigError, load_config, sweep_axes
+from avs_jax.config import Config, ConfigError, load_config, sweep_axes, toml_value
 from avs_jax.usage import add_overrides_option
 
 SUMMARY_FIELDS = (
@@ -49,16 +49,6 @@ class Variant:
     name: str
     overrides: tuple[str, ...]
     config: Config
-
-
-def _toml_value(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(v, list):
-        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
-    return repr(v)
 
 
 def _label(v) -> str:
@@ -88,7 +78,7 @@ def variants(
     names = [k if short.count(k) == 1 else f"{s}.{k}" for s, k, _ in axes]
     runs, skipped, accepted, reasons = [], [], set(), {}
     for combo in itertools.product(*(range(len(v)) for _, _, v in axes)):
-        sets = [f"{s}.{k}={_toml_value(v[i])}" for (s, k, v), i in zip(axes, combo)]
+        sets = [f"{s}.{k}={toml_value(v[i])}" for (s, k, v), i in zip(axes, combo)]
         name = "_".join(f"{n}={_label(v[i])}" for n, (_, _, v), i in zip(names, axes, combo))
         try:
             config = load_config(path, [*overrides, *sets, "sweep.vary=[]"])

@@ -135,3 +135,15 @@ def test_a_sweep_into_a_used_folder_without_resume_is_refused(tiny_sweep):
     out, _ = tiny_sweep
     with pytest.raises(ConfigError, match="is not empty; pass --resume"):
         sweep.main(["paper.toml", "--out", str(out), "--vary", "planner.heuristic_lambda=[0.5]"])
+
+
+def test_a_run_folder_saved_before_the_sweep_section_still_resumes(tmp_path):
+    from avs_jax.config import dump_toml
+    from avs_jax.experiments import same_config
+
+    config = load_config("exp1_office.toml")
+    old = dump_toml(config).replace("[sweep]\nvary = []\n", "")
+    assert "[sweep]" not in old
+    (tmp_path / "config.toml").write_text("# resolved by an earlier version\n" + old)
+    assert same_config(tmp_path / "config.toml", config)
+    assert not same_config(tmp_path / "config.toml", load_config("exp1_office_cpu.toml"))
