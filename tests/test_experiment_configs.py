@@ -45,6 +45,9 @@ def test_experiment_configs_are_the_papers():
     assert one.belief.prior_sigma_m == 3.5
     assert expected_trials(one) == 27 * 6
     assert expected_trials(load_config("exp1_office.toml", ["trials.seeds=40"])) == 1080 * 6
+    varied = load_config("exp1_office_layouts.toml")
+    assert (varied.trials.layouts, varied.trials.seeds) == (30, 4)
+    assert expected_trials(varied) == 1080 * 6 and varied.scene == one.scene
     two = load_config("exp2_disaster.toml")
     assert two.scene.family == "disaster" and two.trials.starts == 7
     assert two.trials.methods == ("NOSAL", "BU", "TD", "BU+TD", "BU+BU*TD")
