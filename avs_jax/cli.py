@@ -280,7 +280,12 @@ def main(argv: list[str] | None = None) -> int:
         print(error_line(command, e), file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        done = "; the finished chunks are kept: continue with --resume" if command == "run" else ""
+        kept = {"run": "chunks", "sweep": "chunks and variants"}
+        done = (
+            f"; the finished {kept[command]} are kept: continue with --resume"
+            if command in kept
+            else ""
+        )
         print(f"\navs-jax {command}: interrupted{done}", file=sys.stderr)
         return 130
 
