@@ -186,6 +186,7 @@ class NavConfig:
     replan_s: float = _f(2.0, static="nav_replan_s", gt=0.0)
     max_iterations: int = _f(4000, static="nav_max_iterations", ge=1, le=1_000_000)
     timeout_s_per_m: float = _f(3.0, traced="nav_timeout_per_m", gt=0.0)
+    bumper: bool = _f(True, static="nav_bumper")  # a stall pins the cells ahead occupied
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,7 @@
 """The navigation stack against references: the laser scan against C MuJoCo's mj_ray, the
 distance transform and inflation against numpy/scipy, the cost-to-go field against scipy's
 Dijkstra, and the controller in hand-made room worlds (a U-shaped obstacle, two rooms joined
-by a door, an enclosed goal)."""
+by a door, an enclosed goal, a box below the scan plane)."""
 
 from __future__ import annotations
 
@@ -49,6 +49,8 @@ ENCLOSURE = [
     ((17.0, 15.0, 0.5), (0.1, 1.0, 0.5)),
 ]
 """A closed square pen around (16, 15)."""
+LOW_BOX = [((10.0, 4.0, 0.1), (0.3, 0.2, 0.1))]
+"""A box 0.2 m tall in the way, below the laser's 0.3 m scan plane: no scan shows it."""
 
 
 @pytest.fixture(scope="module")
@@ -290,3 +292,31 @@ def test_belief_cell_geodesic_goes_round_walls(setup):
     assert geo[cell(0, 8), cell(0, 11)] == pytest.approx(3.0)
     assert geo[cell(15, 0), cell(15, 2)] == pytest.approx(2.0)
     assert geo[cell(15, 2), cell(15, 4)] == pytest.approx(2.0)
+
+
+@pytest.mark.parametrize("bumper", [True, False], ids=["bumper", "no bumper"])
+def test_a_stall_against_what_the_laser_misses_is_remembered(setup, bumper):
+    """The robot drives into a box below the scan plane and stalls. With ``nav.bumper`` the
+    stall pins the cells ahead occupied, so a later action to the same goal goes round;
+    without it every action pushes into the box again."""
+    config, _, params, template = setup
+    static = static_of(
+        load_config("paper.toml", [f"scene.furniture={SLOTS}", f"nav.bumper={str(bumper).lower()}"])
+    )
+    geoms = collision_geoms(template.model, template.robot_body)
+    _, model, data = world(setup, LOW_BOX, start=(10.0, 2.2, np.pi / 2))
+    goal = jnp.asarray((10.0, 6.0, np.pi / 2), jnp.float32)
+    fn = jax.jit(lambda d, m: navigate(model, d, m, goal, jnp.asarray(True), geoms, params, static))
+    log_odds, motions = empty_map(static), []
+    for _ in range(4):
+        data, log_odds, motion = fn(data, log_odds)
+        motions.append(motion)
+        if bool(motion.reached):
+            break
+    assert bool(motions[0].stalled)  # the map could not show the box
+    if bumper:
+        assert bool(motions[-1].reached) and len(motions) <= 3
+        assert np.hypot(*(np.asarray(data.qpos[:2]) - np.asarray(goal[:2]))) <= 0.11
+        assert_no_contact(np.asarray(motions[-1].trail), LOW_BOX, float(params.robot_radius) - 0.05)
+    else:
+        assert all(bool(m.stalled) and not bool(m.reached) for m in motions)

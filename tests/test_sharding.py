@@ -219,7 +219,7 @@ print(json.dumps({
     "compile_events": len(compiling),
     "again": again,
     "specs": sorted(specs),
-    "rgb": bool(np.array_equal(one.obs.rgb, split.obs.rgb)),
+    "rgb_differ": float(np.mean(np.asarray(one.obs.rgb) != np.asarray(split.obs.rgb))),
     "geom": bool(np.array_equal(one.obs.geom, split.obs.geom)),
     "pixels": bool(np.array_equal(one.pixels, split.pixels)),
     "found": bool(np.array_equal(one.progress.found, split.progress.found)),
@@ -322,11 +322,15 @@ def test_uneven_worlds_are_padded_and_the_padding_never_reaches_the_records(forc
 
 def test_split_batch_matches_one_device_at_the_first_observation_and_compiles_once(forced):
     """Running the same chunks again traces and lowers nothing; the first observation
-    (rendering, detection, the belief up to float rounding) is the one-device one."""
+    (rendering, detection, the belief up to float rounding) is the one-device one. The
+    shading of a few pixels may differ by rounding between the batch shapes (seen on a 2-core
+    CPU with mujoco 4.0.1 and 4.1.0 alike: 42 of 10,368 colour values, by up to 14 grey
+    levels); what was hit, and so the detection, may not."""
     first = forced["first"]
     assert first["compile_events"] > 0 and first["again"] == []
     assert first["specs"] == ["P('worlds',)"]  # every (non-empty) state field is split
-    assert first["rgb"] and first["geom"] and first["pixels"] and first["found"]
+    assert first["geom"] and first["pixels"] and first["found"]
+    assert first["rgb_differ"] < 0.01
     assert first["belief"] < 1e-8 and first["pose"] == 0.0
 
 

@@ -9,7 +9,8 @@ in place while the heading error is large, within the robot's speed, turn-rate a
 acceleration limits, and at the goal turns to φ. MJX physics executes every step and its
 contacts are ground truth. The action ends at the goal pose, when the goal is unreachable
 on the map as known at a segment's start (the robot may have driven towards it until the
-map showed otherwise), on a stall (0.5 s pushing without moving), or at a timeout of
+map showed otherwise), on a stall (0.5 s pushing without moving; with ``nav.bumper`` the cells
+ahead are then pinned occupied in the map), or at a timeout of
 ``robot.action_timeout_s`` plus ``nav.timeout_s_per_m`` per metre of the first field's path.
 """
 
@@ -23,7 +24,7 @@ import numpy as np
 from mujoco import mjx
 
 from avs_jax.config import Params, Static
-from avs_jax.navigation.costmap import cell_of, inflate, update_map
+from avs_jax.navigation.costmap import cell_of, inflate, mark_bump, update_map
 from avs_jax.navigation.field import cost_to_go, descend, snap_goal
 from avs_jax.navigation.scan import Scan, laser_scan
 
@@ -201,6 +202,8 @@ def navigate(
             jax.lax.while_loop(step_cond, step, init)
         )
         reached = done & ~stalled & ~blocked
+        if static.nav_bumper:
+            log_odds = jnp.where(stalled, mark_bump(log_odds, d.qpos[:3], params, static), log_odds)
         return _Segment(
             data=d,
             log_odds=log_odds,

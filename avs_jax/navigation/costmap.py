@@ -7,6 +7,10 @@ lowers the log-odds of the cells its beams crossed and raises those of the cells
 it lies more than a cell short of that beam's range). A cell is occupied when its log-odds
 is above 0 and unknown while it is exactly 0.
 
+A stall (the robot pushing without moving: something below the scan plane) pins the cells
+just ahead of the robot occupied for the rest of the trial (``nav.bumper``), as a bumper
+layer does; scans leave them alone.
+
 Inflation turns occupancy into a cost in [0, 1] from the distance to the nearest occupied
 cell: 1 within the lethal radius (robot radius plus ``nav.inflation_m``), falling as a
 square to 0 at ``nav.cost_radius_m``. The robot's centre may not enter cells nearer than
@@ -31,6 +35,13 @@ LOG_ODDS_MIN = -2.0
 LOG_ODDS_MAX = 4.0
 """Per scan, a hit adds 2 and a crossing takes 0.4, within [-2, 4]: one hit outweighs five
 crossings, so a beam grazing an obstacle's corner cell does not erase it at once."""
+LOG_ODDS_BUMPED = 8.0
+"""A bumped cell: where a stalled robot's front met something the laser does not see (below
+the scan plane). It is occupied for the rest of the trial, above every value a scan can give
+and left alone by later scans (a bumper layer)."""
+BUMPER_ARC_RAD = np.pi / 4
+BUMPER_POINTS = 9
+"""A stall marks 9 points over ±45° ahead of the robot, half a cell beyond its radius."""
 PASSABLE_SLACK_M = 1e-4
 """Float32 slack of the passability threshold (a clearance of exactly that many cells passes)."""
 HIT_DEPTH_M = 0.02
@@ -105,7 +116,20 @@ def update_map(log_odds: jax.Array, scan: Scan, pose: jax.Array, static: Static)
         .reshape(static.nav_side, static.nav_side)
     )
     change = jnp.where(hits, LOG_ODDS_HIT, jnp.where(crossed, LOG_ODDS_FREE, 0.0))
-    return jnp.clip(log_odds + change, LOG_ODDS_MIN, LOG_ODDS_MAX)
+    scanned = jnp.clip(log_odds + change, LOG_ODDS_MIN, LOG_ODDS_MAX)
+    return jnp.where(log_odds >= LOG_ODDS_BUMPED, log_odds, scanned)
+
+
+def mark_bump(log_odds: jax.Array, pose: jax.Array, params: Params, static: Static) -> jax.Array:
+    """The (S, S) log-odds with the cells just ahead of a robot stalled at (3,) ``pose``
+    pinned occupied (:data:`LOG_ODDS_BUMPED`): an arc of ±45° at the robot's radius plus half
+    a cell. The controller only drives forwards, so what stopped it lies ahead."""
+    angles = pose[2] + jnp.linspace(-BUMPER_ARC_RAD, BUMPER_ARC_RAD, BUMPER_POINTS)
+    reach = params.robot_radius + 0.5 * static.nav_cell_m
+    points = pose[:2] + reach * jnp.stack([jnp.cos(angles), jnp.sin(angles)], axis=-1)
+    ij, inside = cell_of(points, static)
+    old = log_odds[ij[:, 0], ij[:, 1]]
+    return log_odds.at[ij[:, 0], ij[:, 1]].set(jnp.where(inside, LOG_ODDS_BUMPED, old))
 
 
 def distance_to_occupied(occupied: jax.Array, reach: int) -> jax.Array:
