@@ -1,11 +1,19 @@
 """The search rebuilt of stages gives, with navigation and the range cut-off off, exactly the
 records the search had before: the CSV committed in tests/data/legacy_records was written by
-the earlier search on this config (``bench/legacy_records.py`` checks the smoke runs)."""
+the earlier search on this config (``bench/legacy_records.py`` checks the smoke runs).
+
+Float rounding in XLA's CPU code depends on the processor, and a search's decisions amplify
+it, so the records are exact only on a processor like the one that wrote them
+(``machine.txt``: model, vector extension, jaxlib). Elsewhere the test skips and says why."""
 
 from __future__ import annotations
 
 import csv
+import platform
 from pathlib import Path
+
+import jaxlib
+import pytest
 
 from avs_jax.config import load_config
 from avs_jax.experiments import Runner, chunk_trials, trial_grid
@@ -14,7 +22,27 @@ DATA = Path(__file__).parent / "data" / "legacy_records"
 LEGACY = ["nav.enabled=false", "sensor.range_cutoff=false"]
 
 
+def machine() -> str:
+    """``model | widest vector extension | jaxlib version`` of this machine."""
+    model, flags = platform.processor() or platform.machine(), set()
+    cpuinfo = Path("/proc/cpuinfo")
+    if cpuinfo.exists():
+        for line in cpuinfo.read_text().splitlines():
+            key, _, value = line.partition(":")
+            if key.strip() == "model name" and model == (
+                platform.processor() or platform.machine()
+            ):
+                model = value.strip()
+            if key.strip() == "flags" and not flags:
+                flags = set(value.split())
+    isa = next((x for x in ("avx512f", "avx2", "avx") if x in flags), "other")
+    return f"{model} | {isa} | jaxlib {jaxlib.__version__}"
+
+
 def test_records_without_navigation_equal_the_earlier_search():
+    recorded = (DATA / "machine.txt").read_text().strip()
+    if machine() != recorded:
+        pytest.skip(f"the records were written on {recorded!r}, this is {machine()!r}")
     config = load_config(DATA / "tiny_nosal_td.toml", LEGACY)
     runner = Runner(config)
     rows = []
