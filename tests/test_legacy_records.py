@@ -4,7 +4,10 @@ the earlier search on this config (``bench/legacy_records.py`` checks the smoke 
 
 Float rounding in XLA's CPU code depends on the processor, and a search's decisions amplify
 it, so the records are exact only on a processor like the one that wrote them
-(``machine.txt``: model, vector extension, jaxlib). Elsewhere the test skips and says why."""
+(``machine.txt``: model, vector extension, jaxlib). Elsewhere the test skips and says why.
+The CSV was written by the pre-stages search (commit f14c985's parent) on the machine in
+``machine.txt``; the records of the machine before it are in the repository's history.
+``bench/legacy_records.py`` compares smoke runs with records of that earlier machine."""
 
 from __future__ import annotations
 
