@@ -188,11 +188,6 @@ def files_used(path: str, overrides: list[str], config: Config) -> list[tuple[st
 
 def _show(args: argparse.Namespace) -> int:
     config = load_config(args.config, args.overrides)
-    if config.sweep.vary:
-        raise ConfigError(
-            f"{args.config} varies {', '.join(config.sweep.vary)} ([sweep] vary): run it with "
-            "avs-jax sweep, or pass --set 'sweep.vary=[]' for one run at the config's values"
-        )
     used = files_used(args.config, args.overrides, config)
     print("".join(f"# {what}: {which}\n" for what, which in used), end="")
     print(dump_toml(config), end="")

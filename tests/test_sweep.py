@@ -83,6 +83,12 @@ def test_run_refuses_a_sweep_config_and_names_the_command_to_use(capsys):
     assert "avs-jax run: error:" in err and "run it with avs-jax sweep" in err
 
 
+def test_config_shows_a_sweep_config_with_its_sweep(capsys):
+    assert cli_main(["config", "exp0_horizon.toml"]) == 0
+    out = capsys.readouterr().out
+    assert 'vary = ["planner.horizon=[2, 3, 4]", "planner.execute=[1, 2, 3, 4]"]' in out
+
+
 SWEPT = TINY + [
     "trials.layouts=1",
     "trials.starts=2",
