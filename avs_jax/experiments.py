@@ -234,7 +234,7 @@ def _plain(v):
     return v
 
 
-def _write_atomic(path: Path, text: str) -> None:
+def write_atomic(path: Path, text: str) -> None:
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     tmp.write_text(text)
     os.replace(tmp, path)
@@ -349,9 +349,9 @@ def run_experiment(
 
     k, n = sharding.check_processes(*process)
     root = Path(out)
-    _check_out(root)
+    check_out(root)
     out = _run_folder(root, k, n)
-    _check_out(out)
+    check_out(out)
     resolved = dump_toml(config)
     config_file = out / "config.toml"
     if config_file.exists():
@@ -372,7 +372,7 @@ def run_experiment(
     comment = "".join(f"# {line}".rstrip() + "\n" for line in note.splitlines())
     try:
         (out / "chunks").mkdir(parents=True, exist_ok=True)
-        _write_atomic(config_file, resolved + ("\n" + comment if comment else ""))
+        write_atomic(config_file, resolved + ("\n" + comment if comment else ""))
     except OSError as e:
         raise ConfigError(f"--out {out}: cannot write there: {e.strerror}") from None
     mine = set(sharding.process_chunks(len(chunks), k, n))
@@ -398,9 +398,9 @@ def run_experiment(
         new = runner.run_trials(
             chunk, pad_to=config.trials.chunk_size, on_cycle=on_cycle, mesh=mesh
         )
-        _write_atomic(_chunk_path(out, i), rows_to_csv(new))
+        write_atomic(_chunk_path(out, i), rows_to_csv(new))
         rows.update((r["trial_id"], r) for r in new)
-        _write_atomic(out / "trials.csv", rows_to_csv(sorted(rows.values(), key=_trial_id)))
+        write_atomic(out / "trials.csv", rows_to_csv(sorted(rows.values(), key=_trial_id)))
         ran_trials += len(chunk)
         if progress:
             elapsed = time.perf_counter() - started
@@ -413,7 +413,7 @@ def run_experiment(
             )
     ordered = sorted(rows.values(), key=_trial_id)
     if not todo:
-        _write_atomic(out / "trials.csv", rows_to_csv(ordered))
+        write_atomic(out / "trials.csv", rows_to_csv(ordered))
     return ordered
 
 
@@ -437,7 +437,7 @@ def config_body(text: str) -> str:
     return kept.rstrip("\n") + "\n"
 
 
-def _check_out(out: Path) -> None:
+def check_out(out: Path) -> None:
     """ConfigError unless ``out`` is a folder, or can be made one, that can be written."""
     if out.exists() and not out.is_dir():
         raise ConfigError(f"--out {out} is a file, not a folder")
@@ -533,25 +533,43 @@ def collect(out: Path, n_chunks: int) -> list[dict]:
     return sorted(rows, key=_trial_id)
 
 
-def _stats(values: np.ndarray) -> str:
-    if len(values) == 0:
-        return "-"
-    return f"{np.mean(values):.2f} ± {np.std(values):.2f} \\ {np.median(values):.1f}"
+def method_summaries(rows: list[dict]) -> list[dict]:
+    """Per method, in order of first appearance: ``method``, ``trials``, ``found_share`` and
+    the mean, std and median of its trials' actions (``actions_*``) and simulated search
+    times (``sim_time_*_s``), all plain floats."""
+    out = []
+    for m in dict.fromkeys(r["method"] for r in rows):
+        sel = [r for r in rows if r["method"] == m]
+        entry = {"method": m, "trials": len(sel)}
+        entry["found_share"] = float(np.mean([bool(r["found"]) for r in sel]))
+        for name, column, unit in (("actions", "actions", ""), ("sim_time", "sim_time_s", "_s")):
+            values = np.array([r[column] for r in sel], float)
+            entry[f"{name}_mean{unit}"] = float(np.mean(values))
+            entry[f"{name}_std{unit}"] = float(np.std(values))
+            entry[f"{name}_median{unit}"] = float(np.median(values))
+        out.append(entry)
+    return out
+
+
+def mean_std_median(entry: dict, name: str, unit: str = "") -> str:
+    """``mean ± std \\ median`` of one quantity of a :func:`method_summaries` entry."""
+    return (
+        f"{entry[f'{name}_mean{unit}']:.2f} ± {entry[f'{name}_std{unit}']:.2f} \\ "
+        f"{entry[f'{name}_median{unit}']:.1f}"
+    )
 
 
 def summarise(rows: list[dict]) -> str:
     """Per-method table: trials, found %, actions and simulated time as mean ± std \\ median."""
-    methods = list(dict.fromkeys(r["method"] for r in rows))
     lines = [
         "| method | trials | found % | actions | sim time (s) |",
         "| --- | --- | --- | --- | --- |",
     ]
-    for m in methods:
-        sel = [r for r in rows if r["method"] == m]
-        actions = np.array([r["actions"] for r in sel], float)
-        times = np.array([r["sim_time_s"] for r in sel], float)
-        found = 100.0 * np.mean([r["found"] for r in sel])
-        lines.append(f"| {m} | {len(sel)} | {found:.0f} | {_stats(actions)} | {_stats(times)} |")
+    for e in method_summaries(rows):
+        lines.append(
+            f"| {e['method']} | {e['trials']} | {100.0 * e['found_share']:.0f} | "
+            f"{mean_std_median(e, 'actions')} | {mean_std_median(e, 'sim_time', '_s')} |"
+        )
     return "\n".join(lines)
 
 

@@ -112,6 +112,44 @@ def travel_distance(problem: PlanProblem, xy: jax.Array, static: Static) -> jax.
     return jnp.sqrt(jnp.sum((problem.centres - xy) ** 2, axis=-1) + 1e-12)
 
 
+class UtilityTerms(NamedTuple):
+    """J's parts for one plan, each () float32: J = 1 - heuristic_term - penalty.
+
+    detection_gain: Σ b (1 - Π P(D̄)), the belief mass the plan's views would clear;
+    heuristic_term: Σ b Π P(D̄) H; penalty: obstacle and bounds penalty; poses: (N, 3).
+    """
+
+    detection_gain: jax.Array
+    heuristic_term: jax.Array
+    penalty: jax.Array
+    poses: jax.Array
+
+
+def utility_terms(
+    actions: jax.Array,
+    problem: PlanProblem,
+    params: Params,
+    static: Static,
+    beta: jax.Array | None = None,
+) -> UtilityTerms:
+    """The :class:`UtilityTerms` of a constrained (N, 2) plan (see :func:`utility`)."""
+    beta = params.beta if beta is None else beta
+    poses = rollout(problem.pose, actions)
+    cutoff = "smooth" if static.range_cutoff else "off"
+    pnd = jax.vmap(
+        lambda s: non_detection(s, problem.centres, params, static.angle_peak_one, beta, cutoff)
+    )(poses)
+    dist = travel_distance(problem, poses[-1, :2], static)
+    heuristic = 1.0 - jnp.power(params.heuristic_lambda, dist / params.heuristic_speed)
+    miss = jnp.prod(pnd, axis=0)
+    return UtilityTerms(
+        jnp.sum(problem.belief * (1.0 - miss)),
+        jnp.sum(problem.belief * miss * heuristic),
+        penalty(poses, problem.pose, problem.obstacles, params, static),
+        poses,
+    )
+
+
 def utility(
     actions: jax.Array,
     problem: PlanProblem,
@@ -123,16 +161,8 @@ def utility(
 
     ``beta`` overrides the angle model's β (the annealed planner's smoothed model).
     """
-    beta = params.beta if beta is None else beta
-    poses = rollout(problem.pose, actions)
-    cutoff = "smooth" if static.range_cutoff else "off"
-    pnd = jax.vmap(
-        lambda s: non_detection(s, problem.centres, params, static.angle_peak_one, beta, cutoff)
-    )(poses)
-    dist = travel_distance(problem, poses[-1, :2], static)
-    heuristic = 1.0 - jnp.power(params.heuristic_lambda, dist / params.heuristic_speed)
-    miss = jnp.sum(problem.belief * jnp.prod(pnd, axis=0) * heuristic)
-    return 1.0 - miss - penalty(poses, problem.pose, problem.obstacles, params, static)
+    t = utility_terms(actions, problem, params, static, beta)
+    return 1.0 - t.heuristic_term - t.penalty
 
 
 def to_actions(z: jax.Array, params: Params) -> jax.Array:

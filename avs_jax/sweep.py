@@ -23,9 +23,14 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-
 from avs_jax.config import Config, ConfigError, load_config, sweep_axes, toml_value
+from avs_jax.experiments import (
+    check_out,
+    mean_std_median,
+    method_summaries,
+    run_experiment,
+    write_atomic,
+)
 from avs_jax.usage import add_overrides_option
 
 SUMMARY_FIELDS = (
@@ -100,26 +105,7 @@ def variants(
 
 def summary_rows(name: str, rows: list[dict]) -> list[dict]:
     """Per-method summary of one variant's trial rows (see :data:`SUMMARY_FIELDS`)."""
-    out = []
-    for method in dict.fromkeys(r["method"] for r in rows):
-        sel = [r for r in rows if r["method"] == method]
-        actions = np.array([r["actions"] for r in sel], float)
-        times = np.array([r["sim_time_s"] for r in sel], float)
-        out.append(
-            {
-                "variant": name,
-                "method": method,
-                "trials": len(sel),
-                "found_share": float(np.mean([bool(r["found"]) for r in sel])),
-                "actions_mean": float(actions.mean()),
-                "actions_std": float(actions.std()),
-                "actions_median": float(np.median(actions)),
-                "sim_time_mean_s": float(times.mean()),
-                "sim_time_std_s": float(times.std()),
-                "sim_time_median_s": float(np.median(times)),
-            }
-        )
-    return out
+    return [{"variant": name, **entry} for entry in method_summaries(rows)]
 
 
 def sweep_markdown(summary: list[dict], skipped: list[tuple[str, str]], command: str) -> str:
@@ -138,9 +124,7 @@ def sweep_markdown(summary: list[dict], skipped: list[tuple[str, str]], command:
     for r in summary:
         lines.append(
             f"| {r['variant']} | {r['method']} | {r['trials']} | {100 * r['found_share']:.0f} % | "
-            f"{r['actions_mean']:.2f} ± {r['actions_std']:.2f} \\ {r['actions_median']:.1f} | "
-            f"{r['sim_time_mean_s']:.1f} ± {r['sim_time_std_s']:.1f} \\ "
-            f"{r['sim_time_median_s']:.1f} |"
+            f"{mean_std_median(r, 'actions')} | {mean_std_median(r, 'sim_time', '_s')} |"
         )
     if skipped:
         lines += ["", "Skipped combinations (the config rejects them):", ""]
@@ -154,13 +138,8 @@ def write_summary(out: Path, summary: list[dict], skipped, command: str) -> None
     writer = csv.DictWriter(buf, fieldnames=SUMMARY_FIELDS, lineterminator="\n")
     writer.writeheader()
     writer.writerows(summary)
-    for name, text in (
-        ("sweep.csv", buf.getvalue()),
-        ("sweep.md", sweep_markdown(summary, skipped, command)),
-    ):
-        tmp = out / f".{name}.tmp"
-        tmp.write_text(text)
-        tmp.replace(out / name)
+    write_atomic(out / "sweep.csv", buf.getvalue())
+    write_atomic(out / "sweep.md", sweep_markdown(summary, skipped, command))
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -188,13 +167,10 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str]) -> int:
     """``avs-jax sweep``: see the module docstring."""
-    from avs_jax.experiments import run_experiment
-
     args = _parser().parse_args(argv)
     runs, skipped = variants(args.config, args.overrides, args.vary)
     out = Path(args.out or Path("runs") / Path(args.config).stem)
-    if out.exists() and not out.is_dir():
-        raise ConfigError(f"--out {out} is a file; give a folder")
+    check_out(out)
     if out.exists() and any(out.iterdir()) and not args.resume:
         raise ConfigError(f"--out {out} is not empty; pass --resume or another --out")
     if args.resume and not out.is_dir():

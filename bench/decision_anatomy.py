@@ -27,9 +27,8 @@ import numpy as np
 
 from avs_jax.config import load_config
 from avs_jax.experiments import Runner, trial_grid, trial_key
-from avs_jax.planner import lattice_plans, penalty, rollout, travel_distance, utility
+from avs_jax.planner import lattice_plans, utility_terms
 from avs_jax.search import SearchEnv
-from avs_jax.sensing.model import non_detection
 
 
 def main() -> None:
@@ -64,26 +63,12 @@ def main() -> None:
     unit = np.array(list(itertools.product(turns, steps)), np.float32)
     scale = np.array([params.turn_max, params.step_max], np.float32)
     plans = jnp.asarray(lattice_plans(unit, static.horizon) * scale)
-    cutoff = "smooth" if static.range_cutoff else "off"
 
     @jax.jit
     def parts(actions, problem, params=params):
-        poses = rollout(problem.pose, actions)
-        pnd = jax.vmap(lambda s: non_detection(s, problem.centres, params, False, None, cutoff))(
-            poses
-        )
-        dist = travel_distance(problem, poses[-1, :2], static)
-        h = 1.0 - jnp.power(params.heuristic_lambda, dist / params.heuristic_speed)
-        miss = jnp.prod(pnd, axis=0)
-        return jnp.stack(
-            [
-                utility(actions, problem, params, static),
-                jnp.sum(problem.belief * (1.0 - miss)),
-                jnp.sum(problem.belief * miss * h),
-                penalty(poses, problem.pose, problem.obstacles, params, static),
-                jnp.linalg.norm(poses[-1, :2] - problem.pose[:2]),
-            ]
-        )
+        t = utility_terms(actions, problem, params, static)
+        moved = jnp.linalg.norm(t.poses[-1, :2] - problem.pose[:2])
+        return jnp.stack([1.0 - t.heuristic_term - t.penalty, *t[:3], moved])
 
     lattice_parts = jax.jit(jax.vmap(parts, in_axes=(0, None, None)))
     one = jax.jit(lambda st: search.plan_problem(st, params))

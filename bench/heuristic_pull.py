@@ -27,9 +27,9 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from avs_jax.belief import cell_centres
 from avs_jax.config import load_config, params_of, static_of
-from avs_jax.planner import PlanProblem, lattice_plans, rollout, travel_distance, utility
-from avs_jax.sensing.model import non_detection
+from avs_jax.planner import PlanProblem, lattice_plans, travel_distance, utility, utility_terms
 
 
 def drained_belief(centres: np.ndarray, at: np.ndarray, radius: float, residual: float):
@@ -53,11 +53,7 @@ def main() -> None:
 
     config = load_config(args.config)
     static, params = static_of(config), params_of(config)
-    n = static.grid_side
-    cell = static.cell_m
-    ix, iy = np.meshgrid(np.arange(n), np.arange(n))
-    centres = np.stack([(ix.ravel() + 0.5) * cell, (iy.ravel() + 0.5) * cell], 1)
-    centres = centres.astype(np.float32)
+    centres = np.asarray(cell_centres(static.grid_side, static.cell_m))
     at = np.array(args.at, np.float32)
     pose = jnp.array([at[0], at[1], np.deg2rad(args.heading_deg)], jnp.float32)
 
@@ -73,14 +69,11 @@ def main() -> None:
         problem = PlanProblem(pose, belief, jnp.asarray(centres), obstacles, jnp.zeros((0, 0)))
 
         def parts(a):
-            poses = rollout(pose, a)
-            pnd = jax.vmap(lambda s: non_detection(s, problem.centres, p, False, None, "smooth"))(
-                poses
-            )
-            d = travel_distance(problem, poses[-1, :2], static)
+            t = utility_terms(a, problem, p, static)
+            d = travel_distance(problem, t.poses[-1, :2], static)
             h = 1.0 - jnp.power(p.heuristic_lambda, d / p.heuristic_speed)
-            gain = jnp.sum(belief * (1.0 - jnp.prod(pnd, axis=0)))
-            return gain, jnp.sum(belief * h), jnp.linalg.norm(poses[-1, :2] - pose[:2])
+            moved = jnp.linalg.norm(t.poses[-1, :2] - pose[:2])
+            return t.detection_gain, jnp.sum(belief * h), moved
 
         js = jax.vmap(lambda a: utility(a, problem, p, static))(plans)
         gains, hs, moved = jax.vmap(parts)(plans)

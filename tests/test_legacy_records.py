@@ -27,17 +27,13 @@ LEGACY = ["nav.enabled=false", "sensor.range_cutoff=false"]
 
 def machine() -> str:
     """``model | widest vector extension | jaxlib version`` of this machine."""
-    model, flags = platform.processor() or platform.machine(), set()
+    info = {}
     cpuinfo = Path("/proc/cpuinfo")
-    if cpuinfo.exists():
-        for line in cpuinfo.read_text().splitlines():
-            key, _, value = line.partition(":")
-            if key.strip() == "model name" and model == (
-                platform.processor() or platform.machine()
-            ):
-                model = value.strip()
-            if key.strip() == "flags" and not flags:
-                flags = set(value.split())
+    for line in cpuinfo.read_text().splitlines() if cpuinfo.exists() else []:
+        key, _, value = line.partition(":")
+        info.setdefault(key.strip(), value.strip())  # the first processor's
+    model = info.get("model name") or platform.processor() or platform.machine()
+    flags = set(info.get("flags", "").split())
     isa = next((x for x in ("avx512f", "avx2", "avx") if x in flags), "other")
     return f"{model} | {isa} | jaxlib {jaxlib.__version__}"
 
