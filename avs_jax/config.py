@@ -156,7 +156,7 @@ class PlannerConfig:
     heuristic_lambda: float = _f(0.9, traced="heuristic_lambda", ge=0.0, le=1.0)
     heuristic_speed_mps: float = _f(0.7, traced="heuristic_speed", gt=0.0)
     turn_max_deg: float = _f(180.0, traced="turn_max", unit="deg", gt=0.0, le=180.0)
-    step_max_m: float = _f(1.0, traced="step_max", gt=0.0)
+    step_max_m: float = _f(1.0, static="step_max_m", traced="step_max", gt=0.0)
     obstacle_penalty: float = _f(1.0, traced="obstacle_penalty", ge=0.0)
     bounds_penalty: float = _f(1.0, traced="bounds_penalty", ge=0.0)
     margin_m: float = _f(0.4, traced="margin", ge=0.0)
@@ -527,6 +527,8 @@ class _StaticDerived:
     nav_replan_s: float
     nav_lookahead_m: float
     nav_cost_radius_m: float
+    horizon: int
+    step_max_m: float
     cull_tiles_x: int
     cull_tiles_y: int
     quota_box: int

@@ -6,7 +6,9 @@ forward. A plan is (N, 2) float32. The utility of a plan from pose s_0 (paper eq
     J(u) = 1 - Σ_τ b(τ) Π_i P(D̄ | s_i, τ) · H(s_N, τ),   H = 1 - λ^(‖s_N - τ‖ / V)
 
 minus smooth penalties for poses in the inflated navigation map's obstacles and near or
-outside the map edge.
+outside the map edge. With ``belief.occlusion_aware`` a pose's detection of a cell is
+scaled by the cell's visibility from it over the navigation map
+(:mod:`avs_jax.sensing.visibility`): P(D̄) = 1 - v · (1 - P(D̄)).
 
 The planner, :func:`plan_optax`, maximises J with autodiff gradients and optax (Adam, SGD
 with momentum or L-BFGS, see :data:`OPTIMIZERS`): K restarts (one warm, the others seeded by
@@ -27,7 +29,9 @@ import numpy as np
 import optax
 
 from avs_jax.config import Params, Static
+from avs_jax.grids import bilinear
 from avs_jax.sensing.model import non_detection
+from avs_jax.sensing.visibility import ViewTable, visible_from
 
 
 class PlanProblem(NamedTuple):
@@ -37,7 +41,9 @@ class PlanProblem(NamedTuple):
     obstacles: (m, m) float32 in [0, 1], indexed [iy, ix]: the inflated navigation map's
     goal cost (``nav_cell_m`` cells), or with navigation off the camera's occupancy of the belief
     cells; geodesic: (G, G) float32 wall-respecting distances between belief cells for
-    ``planner.heuristic_distance = "geodesic"``, else (0, 0).
+    ``planner.heuristic_distance = "geodesic"``, else (0, 0); view: with
+    ``belief.occlusion_aware`` (and navigation on) the :class:`ViewTable` of the belief cells
+    around the robot, which J's detection then respects, else None (J is occlusion-blind).
     """
 
     pose: jax.Array
@@ -45,6 +51,7 @@ class PlanProblem(NamedTuple):
     centres: jax.Array
     obstacles: jax.Array
     geodesic: jax.Array
+    view: ViewTable | None = None
 
 
 class Plan(NamedTuple):
@@ -65,19 +72,6 @@ def rollout(pose: jax.Array, actions: jax.Array) -> jax.Array:
     return jax.lax.scan(step, pose, actions)[1]
 
 
-def _bilinear(grid: jax.Array, xy: jax.Array, cell_m: float) -> jax.Array:
-    """Bilinear interpolation of a (n, n) cell grid at (..., 2) points, clamped at edges."""
-    n = grid.shape[0]
-    g = jnp.clip(xy / cell_m - 0.5, 0.0, n - 1.0)
-    i0 = jnp.clip(jnp.floor(g).astype(jnp.int32), 0, n - 2)
-    f = g - i0
-    x0, y0 = i0[..., 0], i0[..., 1]
-    fx, fy = f[..., 0], f[..., 1]
-    v00, v10 = grid[y0, x0], grid[y0, x0 + 1]
-    v01, v11 = grid[y0 + 1, x0], grid[y0 + 1, x0 + 1]
-    return (v00 * (1 - fx) + v10 * fx) * (1 - fy) + (v01 * (1 - fx) + v11 * fx) * fy
-
-
 def penalty(
     poses: jax.Array, start: jax.Array, obstacles: jax.Array, params: Params, static: Static
 ) -> jax.Array:
@@ -91,11 +85,11 @@ def penalty(
     """
     xy = poses[:, :2]
     if static.nav_enabled:
-        occ = jnp.sum(_bilinear(obstacles, xy, static.nav_cell_m))
+        occ = jnp.sum(bilinear(obstacles, xy, static.nav_cell_m))
     else:
         prev = jnp.concatenate([start[None, :2], xy[:-1]], axis=0)
         samples = jnp.concatenate([xy, 0.5 * (xy + prev)], axis=0)
-        occ = jnp.sum(_bilinear(obstacles, samples, static.cell_m))
+        occ = jnp.sum(bilinear(obstacles, samples, static.cell_m))
     lo = jax.nn.relu(params.margin - xy)
     hi = jax.nn.relu(xy - (static.size_m - params.margin))
     return params.obstacle_penalty * occ + params.bounds_penalty * jnp.sum(lo**2 + hi**2)
@@ -108,7 +102,7 @@ def travel_distance(problem: PlanProblem, xy: jax.Array, static: Static) -> jax.
     if static.heuristic_distance == "geodesic":
         n = static.grid_side
         rows = problem.geodesic.T.reshape(-1, n, n)  # (G targets, n, n) over source cells
-        return jax.vmap(lambda g: _bilinear(g, xy, static.cell_m))(rows)
+        return jax.vmap(lambda g: bilinear(g, xy, static.cell_m))(rows)
     return jnp.sqrt(jnp.sum((problem.centres - xy) ** 2, axis=-1) + 1e-12)
 
 
@@ -139,6 +133,9 @@ def utility_terms(
     pnd = jax.vmap(
         lambda s: non_detection(s, problem.centres, params, static.angle_peak_one, beta, cutoff)
     )(poses)
+    if problem.view is not None:
+        seen = jax.vmap(lambda s: visible_from(problem.view, s[:2]))(poses)
+        pnd = 1.0 - seen * (1.0 - pnd)
     dist = travel_distance(problem, poses[-1, :2], static)
     heuristic = 1.0 - jnp.power(params.heuristic_lambda, dist / params.heuristic_speed)
     miss = jnp.prod(pnd, axis=0)

@@ -50,6 +50,7 @@ from avs_jax.search_state import (
 from avs_jax.sensing.camera import Observation
 from avs_jax.sensing.culling import renderer
 from avs_jax.sensing.detection import detect
+from avs_jax.sensing.visibility import view_table
 from avs_jax.sharding import mesh_of, per_device
 from avs_jax.world.batch import WorldBatch, WorldInfo
 from avs_jax.world.physics import execute_action, place_robot, pose_of
@@ -252,9 +253,11 @@ class Search:
                 geodesic = belief_cell_geodesic(costmap, s)
         else:
             obstacles = state.nav.occupancy
-        return PlanProblem(
-            pose_of(state.data), state.belief.belief, self.centres, obstacles, geodesic
-        )
+        pose = pose_of(state.data)
+        view = None
+        if s.nav_enabled and s.occlusion_aware:
+            view = view_table(state.nav.log_odds, pose[:2], self.centres, s)
+        return PlanProblem(pose, state.belief.belief, self.centres, obstacles, geodesic, view)
 
     def plan(self, key: jax.Array, state: SearchState, params: Params) -> Plan:
         """N actions (:class:`Plan`) from the current belief and map."""
