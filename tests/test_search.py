@@ -7,6 +7,7 @@ import mujoco
 import numpy as np
 import pytest
 
+from avs_jax.config import load_config
 from avs_jax.experiments import chunk_trials, trial_grid, trial_key
 from avs_jax.search import SearchEnv, run_batch
 from avs_jax.search_state import records
@@ -138,11 +139,9 @@ TWO_ROOMS = [((4.5, 5.0, 1.0), (4.5, 0.1, 1.0)), ((15.6, 5.0, 1.0), (4.4, 0.1, 1
 """A wall across the room at y = 5 m with a 1.2 m door at x in [9, 10.2]."""
 
 
-def test_nosal_leaves_its_room_through_the_door_and_finds_the_target(runner, tiny_config):
-    """Two rooms: the robot starts in the small one, the target is in the large one; the
-    navigation stack takes it through the door (the straight-driving robot could not). Every
-    robot ends in the far room; whether it finds the target within the tiny config's 40
-    actions is the search's part and varies with float rounding between processors."""
+def two_room_records(runner, tiny_config) -> dict:
+    """NOSAL in two rooms, the robot starting in the small one and the target in the large
+    one (2 targets x 2 starts, padded to the chunk size): the first four records."""
     from avs_jax.world.batch import make_batch
     from avs_jax.world.room import layout_from_boxes
 
@@ -160,6 +159,30 @@ def test_nosal_leaves_its_room_through_the_door_and_finds_the_target(runner, tin
     rec = jax.tree.map(lambda x: x[:4], records(final, batch.info))
     found, actions, final_y = rec["found"], rec["actions"], np.round(rec["final_y"], 2)
     print(f"\ntwo rooms: found {found.tolist()}, actions {actions.tolist()}, final y {final_y}")
+    return rec
+
+
+def test_nosal_leaves_its_room_through_the_door_and_finds_the_target(runner, tiny_config):
+    """The navigation stack takes the robot through the door (the straight-driving robot
+    could not). Every robot ends in the far room; whether it finds the target within the tiny
+    config's 40 actions is the search's part and varies with float rounding between
+    processors."""
+    rec = two_room_records(runner, tiny_config)
     assert np.all(rec["stalls"] == 0) and np.all(rec["error"] == 0)
     assert np.all(rec["final_y"] > 5.1)  # every robot went through the door
     assert rec["found"].sum() >= 2  # 2 of 4 on an AVX2 CPU, 3 of 4 where first checked
+
+
+def test_an_occlusion_aware_search_runs_and_leaves_its_room():
+    """With ``belief.occlusion_aware`` (the belief keeps what walls hid, J reads its view
+    table over the navigation map) the search runs without error and every robot goes
+    through the door. In this small world the robots also leave with J occlusion-blind, so
+    this checks the whole step, not J's part (tests/test_visibility.py does that)."""
+    from avs_jax.experiments import Runner
+
+    from .conftest import TINY
+
+    config = load_config("paper.toml", TINY + ["belief.occlusion_aware=true"])
+    rec = two_room_records(Runner(config), config)
+    assert np.all(rec["error"] == 0)
+    assert np.all(rec["final_y"] > 5.1)
