@@ -164,6 +164,8 @@ class PlannerConfig:
     heuristic_distance: str = _f(
         "euclidean", static="heuristic_distance", choices=("euclidean", "geodesic")
     )
+    # J sees only cells in line of sight over the navigation map (sensing/visibility.py)
+    occlusion_aware: bool = _f(False, static="planner_occlusion")
 
 
 @dataclass(frozen=True)
@@ -448,6 +450,17 @@ def validate(config: Config) -> None:
         raise ConfigError(
             f"grid.cell_m / nav.cell_m = {ratio:g} must be a whole number for "
             'planner.heuristic_distance = "geodesic"'
+        )
+    if p.occlusion_aware and not n.enabled:
+        raise ConfigError(
+            "planner.occlusion_aware = true needs the navigation map: nav.enabled = false is "
+            "not allowed with it"
+        )
+    if p.occlusion_aware and p.horizon * p.step_max_m > g.size_m:
+        raise ConfigError(
+            f"planner.horizon x planner.step_max_m = {p.horizon * p.step_max_m:g} m must be <= "
+            f"grid.size_m = {g.size_m:g} with planner.occlusion_aware = true (the view table "
+            "covers every pose a plan can reach)"
         )
     if n.lookahead_m < n.cell_m:
         raise ConfigError(f"nav.lookahead_m = {n.lookahead_m} must be >= nav.cell_m = {n.cell_m}")

@@ -6,7 +6,7 @@ forward. A plan is (N, 2) float32. The utility of a plan from pose s_0 (paper eq
     J(u) = 1 - Σ_τ b(τ) Π_i P(D̄ | s_i, τ) · H(s_N, τ),   H = 1 - λ^(‖s_N - τ‖ / V)
 
 minus smooth penalties for poses in the inflated navigation map's obstacles and near or
-outside the map edge. With ``belief.occlusion_aware`` a pose's detection of a cell is
+outside the map edge. With ``planner.occlusion_aware`` a pose's detection of a cell is
 scaled by the cell's visibility from it over the navigation map
 (:mod:`avs_jax.sensing.visibility`): P(D̄) = 1 - v · (1 - P(D̄)).
 
@@ -42,7 +42,7 @@ class PlanProblem(NamedTuple):
     goal cost (``nav_cell_m`` cells), or with navigation off the camera's occupancy of the belief
     cells; geodesic: (G, G) float32 wall-respecting distances between belief cells for
     ``planner.heuristic_distance = "geodesic"``, else (0, 0); view: with
-    ``belief.occlusion_aware`` (and navigation on) the :class:`ViewTable` of the belief cells
+    ``planner.occlusion_aware`` the :class:`ViewTable` of the belief cells
     around the robot, which J's detection then respects, else None (J is occlusion-blind).
     """
 

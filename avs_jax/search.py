@@ -255,7 +255,7 @@ class Search:
             obstacles = state.nav.occupancy
         pose = pose_of(state.data)
         view = None
-        if s.nav_enabled and s.occlusion_aware:
+        if s.planner_occlusion:
             view = view_table(state.nav.log_odds, pose[:2], self.centres, s)
         return PlanProblem(pose, state.belief.belief, self.centres, obstacles, geodesic, view)
 

@@ -400,3 +400,17 @@ def test_a_grid_other_than_the_worlds_size_is_refused(workdir, capsys):
 )
 def test_bad_navigation_values_are_refused(workdir, capsys, override, field):
     assert fails(capsys, run_args(override)).startswith(field)
+
+
+@pytest.mark.parametrize(
+    "overrides, says",
+    [
+        (["nav.enabled=false"], "nav.enabled = false is not allowed"),
+        (["planner.step_max_m=7"], "planner.horizon x planner.step_max_m = 21 m must be <="),
+    ],
+)
+def test_an_occlusion_aware_planner_needs_the_map_and_a_reach_within_it(
+    workdir, capsys, overrides, says
+):
+    msg = fails(capsys, run_args("planner.occlusion_aware=true", *overrides))
+    assert msg.startswith("planner.") and says in msg

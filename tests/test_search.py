@@ -182,7 +182,8 @@ def test_an_occlusion_aware_search_runs_and_leaves_its_room():
 
     from .conftest import TINY
 
-    config = load_config("paper.toml", TINY + ["belief.occlusion_aware=true"])
+    occlusion = ["belief.occlusion_aware=true", "planner.occlusion_aware=true"]
+    config = load_config("paper.toml", TINY + occlusion)
     rec = two_room_records(Runner(config), config)
     assert np.all(rec["error"] == 0)
     assert np.all(rec["final_y"] > 5.1)

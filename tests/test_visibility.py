@@ -12,7 +12,7 @@ from avs_jax import planner as pl
 from avs_jax.config import load_config, params_of, static_of
 from avs_jax.sensing import visibility as vis
 
-CONFIG = load_config("paper.toml", ["belief.occlusion_aware=true"])
+CONFIG = load_config("paper.toml", ["belief.occlusion_aware=true", "planner.occlusion_aware=true"])
 STATIC = static_of(CONFIG)
 PARAMS = params_of(CONFIG)
 CENTRES = bel.cell_centres(STATIC.grid_side, STATIC.cell_m)

@@ -1,7 +1,8 @@
 """Line of sight over the navigation map, for the planner's occlusion-aware J.
 
 With ``belief.occlusion_aware`` the belief keeps cells the camera could not see. J must then
-not count on seeing them either, or it keeps choosing views of walls. J's view model: a
+not count on seeing them either (``planner.occlusion_aware``), or it keeps choosing views of
+walls. J's view model: a
 belief cell is visible from a point when the segment from the point to the cell's centre,
 stopped half a belief cell short (as :func:`avs_jax.belief.hidden_cells` allows), crosses no
 occupied navigation cell. Unknown cells are transparent, and occupied cells are dilated by
