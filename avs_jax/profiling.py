@@ -45,6 +45,7 @@ from avs_jax.navigation.costmap import Costmap, cell_of
 from avs_jax.navigation.field import Field, cost_to_go, snap_goal
 from avs_jax.planner import rollout
 from avs_jax.search import Search, SearchEnv, SearchState, sighting
+from avs_jax.sensing.visibility import view_table
 from avs_jax.timing import device_description, median_seconds
 from avs_jax.usage import UsageError, add_overrides_option
 from avs_jax.world.batch import WorldBatch
@@ -290,6 +291,15 @@ def profile_step(
         calls["attend"] = _attend_on_device(search, batch, runs, answer)
     parts = act_part_runs(search, batch, runs, params) if s.nav_enabled else {}
     calls.update(parts)
+    if s.planner_occlusion:
+        state_now = runs["plan"].args[1]
+        table = functools.partial(view_table, centres=search.centres, static=s)
+        calls["view table"] = _run(
+            batch,
+            search.batched(table, 2, with_model=False),
+            state_now.nav.log_odds,
+            state_now.pose[:, :2],
+        )
     calls["step"] = runs["step"]
 
     tracing = jax.profiler.trace(str(trace_dir)) if trace_dir is not None else nullcontext()
@@ -306,6 +316,7 @@ def profile_step(
     result = {
         "stages": stages,
         "plan": times["plan"],
+        "view_table": times.get("view table"),
         "sum": sum(stages.values()),
         "step": times["step"],
         "parts": {},
@@ -358,6 +369,9 @@ def step_table(result: dict[str, Any]) -> str:
                 label = f"  part of act: {part} ({calls:.1f} {unit} x {each * 1e3:.3f} ms)"
                 row(label, t_part, f"({100 * t_part / total:.1f} %)", first.get(part))
     row(f"plan (once per {result['execute']} actions)", result["plan"], "", first["plan"])
+    if result.get("view_table") is not None:
+        view = result["view_table"]
+        row("  part of plan: view table", view, "", first["view table"])
     row("**sum of the step's stage medians**", total, "100 %", None)
     row("**measured step** (Search.step_to, batched)", result["step"], "", first["step"])
     return "\n".join(lines)
