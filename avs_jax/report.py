@@ -77,6 +77,10 @@ NEEDED_COLUMNS = (
 )
 """The columns of trials.csv the report reads."""
 
+NAVIGATION_COLUMNS = ("path_length_m", "stalls", "unreachable", "rooms_entered")
+"""The columns of trials.csv the navigation table reads; runs recorded before a column existed
+get no navigation table."""
+
 DESCRIPTION = (
     "The paper's results tables, bootstrap intervals, paired tests and figures of a run "
     "folder: DIR/report.md (also printed), report.csv, report.json and figures/*.png "
@@ -283,12 +287,31 @@ def method_block(
     for name, col in QUANTITIES:
         values = np.array([r[col] for r in rows], np.float64)
         out[name] = _mean_block(values, rng_for(seed, "mean", name, *labels), n_boot)
+    out["navigation"] = navigation_block(rows)
     out["vs_baseline"] = (
         None
         if base_rows is None or labels[-1] == BASELINE
         else _versus_baseline(rows, base_rows, labels, n_boot, seed, n_perm)
     )
     return out
+
+
+def navigation_block(rows: list[dict]) -> dict | None:
+    """How the trials drove: path per action (m), stalls and unreachable goals per 100
+    actions, and rooms entered per trial (mean, and trials per count); None when a column is
+    missing or there are no rows."""
+    if not rows or any(c not in r for r in rows for c in NAVIGATION_COLUMNS):
+        return None
+    actions = sum(int(r["actions"]) for r in rows)
+    per = 1.0 / actions if actions else math.nan
+    rooms = [int(r["rooms_entered"]) for r in rows]
+    return {
+        "path_per_action_m": sum(float(r["path_length_m"]) for r in rows) * per,
+        "stalls_pct": 100.0 * sum(int(r["stalls"]) for r in rows) * per,
+        "unreachable_pct": 100.0 * sum(int(r["unreachable"]) for r in rows) * per,
+        "rooms_entered_mean": float(np.mean(rooms)),
+        "rooms_entered_trials": {str(k): rooms.count(k) for k in sorted(set(rooms))},
+    }
 
 
 def target_labels(config: Config) -> list[str]:
@@ -391,6 +414,21 @@ def _scope_markdown(scope: dict) -> list[str]:
             f"| {m} | {b['trials']} | {b['missing']} | {_num(b['found_pct'], 1)} "
             f"| {_num(b['targets_found_mean'], 2)} | {b['truncated']} | {b['errors']} |"
         )
+    driven = {m: b["navigation"] for m, b in scope["methods"].items() if b.get("navigation")}
+    if driven:
+        lines += [
+            "",
+            "| Method | path per action (m) | stalls (% of actions) "
+            "| unreachable goals (% of actions) | rooms entered per trial: mean (trials: count) |",
+            "| --- | --- | --- | --- | --- |",
+        ]
+        for m, nav in driven.items():
+            counts = ", ".join(f"{k}: {v}" for k, v in nav["rooms_entered_trials"].items())
+            lines.append(
+                f"| {m} | {_num(nav['path_per_action_m'], 2)} | {_num(nav['stalls_pct'], 2)} "
+                f"| {_num(nav['unreachable_pct'], 2)} | {_num(nav['rooms_entered_mean'], 2)} "
+                f"({counts}) |"
+            )
     tested = {m: b["vs_baseline"] for m, b in scope["methods"].items() if b["vs_baseline"]}
     if tested:
         lines += [
@@ -465,6 +503,10 @@ CSV_COLUMNS = (
         for q in ("actions", "time")
         for s in ("mean", "mean_lo", "mean_hi", "std", "median")
     ),
+    "path_per_action_m",
+    "stalls_pct",
+    "unreachable_pct",
+    "rooms_entered_mean",
     "pairs",
     *(f"improvement_{q}_{s}" for q in ("actions", "time") for s in ("pct", "lo", "hi")),
     "mean_diff_actions",
@@ -488,6 +530,8 @@ def csv_rows(report: dict) -> list[dict]:
                 row.update({f"{q}_mean": b[q]["mean"], f"{q}_std": b[q]["std"]})
                 row.update({f"{q}_median": b[q]["median"]})
                 row[f"{q}_mean_lo"], row[f"{q}_mean_hi"] = b[q]["ci"]
+            row.update(b["navigation"] or {})
+            row.pop("rooms_entered_trials", None)
             vs = b["vs_baseline"]
             if vs is not None and vs["pairs"]:
                 row["pairs"] = vs["pairs"]

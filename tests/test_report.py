@@ -203,6 +203,43 @@ def test_synthetic_report_matches_a_direct_computation(tmp_path, synthetic_confi
     assert float(td["improvement_time_pct"]) == want["vs_baseline"]["time"]["improvement_pct"]
 
 
+def test_navigation_table_matches_a_direct_computation(tmp_path, synthetic_config, capsys):
+    rows = synthetic_rows(synthetic_config)
+    rng = np.random.default_rng(5)
+    for r in rows:
+        r["path_length_m"] = float(rng.uniform(0.0, 2.0)) * r["actions"]
+        r["stalls"] = int(rng.integers(0, 4))
+        r["unreachable"] = int(rng.integers(0, 3))
+        r["rooms_entered"] = int(rng.integers(1, 5))
+    folder = write_run(tmp_path / "run", synthetic_config, rows)
+    rep = run_report(folder, "--bootstrap", "50")
+    table = direct(folder / "trials.csv")
+    for method in ("NOSAL", "PRIOR", "TD"):
+        mine = [r for r in table if r["method"] == method]
+        actions = sum(float(r["actions"]) for r in mine)
+        nav = scope(rep, "all targets")[method]["navigation"]
+        want = sum(float(r["path_length_m"]) for r in mine) / actions
+        assert nav["path_per_action_m"] == pytest.approx(want, rel=1e-12)
+        want = 100 * sum(float(r["stalls"]) for r in mine) / actions
+        assert nav["stalls_pct"] == pytest.approx(want, rel=1e-12)
+        want = 100 * sum(float(r["unreachable"]) for r in mine) / actions
+        assert nav["unreachable_pct"] == pytest.approx(want, rel=1e-12)
+        rooms = [int(r["rooms_entered"]) for r in mine]
+        assert nav["rooms_entered_mean"] == pytest.approx(np.mean(rooms), rel=1e-12)
+        assert nav["rooms_entered_trials"] == {str(k): rooms.count(k) for k in set(rooms)}
+    md = capsys.readouterr().out
+    assert md.count("| Method | path per action (m) |") == 3  # all targets and each target
+    folder = write_run(tmp_path / "older", synthetic_config, None)
+    fields = [f for f in CSV_FIELDS if f != "rooms_entered"]  # recorded before it existed
+    with open(folder / "trials.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows(rows)
+    rep = run_report(folder, "--bootstrap", "50")
+    assert scope(rep, "all targets")["NOSAL"]["navigation"] is None
+    assert "path per action" not in (folder / "report.md").read_text()
+
+
 def test_bootstrap_is_seeded_and_about_the_right_width(tmp_path, synthetic_config):
     folder = write_run(tmp_path / "run", synthetic_config, synthetic_rows(synthetic_config))
     first = run_report(folder, "--seed", "3")
