@@ -177,13 +177,20 @@ def test_an_occlusion_aware_search_runs_and_leaves_its_room():
     """With ``belief.occlusion_aware`` (the belief keeps what walls hid, J reads its view
     table over the navigation map) the search runs without error and every robot goes
     through the door. In this small world the robots also leave with J occlusion-blind, so
-    this checks the whole step, not J's part (tests/test_visibility.py does that)."""
+    this checks the whole step (batch equals single, no retrace), not J's part
+    (tests/test_visibility.py does that)."""
     from avs_jax.experiments import Runner
 
     from .conftest import TINY
 
     occlusion = ["belief.occlusion_aware=true", "planner.occlusion_aware=true"]
     config = load_config("paper.toml", TINY + occlusion)
-    rec = two_room_records(Runner(config), config)
+    occluded = Runner(config)
+    rec = two_room_records(occluded, config)
     assert np.all(rec["error"] == 0)
     assert np.all(rec["final_y"] > 5.1)
+    chunk = chunk_trials(trial_grid(config), config.trials.chunk_size)[0][:2]
+    batched = occluded.run_trials(chunk)  # batch equals single with the view table too
+    assert batched == [occluded.run_trials([t])[0] for t in chunk]
+    fns = [occluded.search_for("NOSAL").reset_batch, occluded.search_for("NOSAL").cycle_batch]
+    assert all(f._cache_size() == 1 for fn in fns for f in fn.compiled.values())
