@@ -164,7 +164,7 @@ class PlannerConfig:
     heuristic_distance: str = _f(
         "euclidean", static="heuristic_distance", choices=("euclidean", "geodesic")
     )
-    # J sees only cells in line of sight over the navigation map (sensing/visibility.py)
+    # J sees only cells in line of sight over the navigation map (navigation/visibility.py)
     occlusion_aware: bool = _f(False, static="planner_occlusion")
 
 

@@ -8,7 +8,7 @@ forward. A plan is (N, 2) float32. The utility of a plan from pose s_0 (paper eq
 minus smooth penalties for poses in the inflated navigation map's obstacles and near or
 outside the map edge. With ``planner.occlusion_aware`` a pose's detection of a cell is
 scaled by the cell's visibility from it over the navigation map
-(:mod:`avs_jax.sensing.visibility`): P(D̄) = 1 - v · (1 - P(D̄)).
+(:mod:`avs_jax.navigation.visibility`): P(D̄) = 1 - v · (1 - P(D̄)).
 
 The planner, :func:`plan_optax`, maximises J with autodiff gradients and optax (Adam, SGD
 with momentum or L-BFGS, see :data:`OPTIMIZERS`): K restarts (one warm, the others seeded by
@@ -30,8 +30,8 @@ import optax
 
 from avs_jax.config import Params, Static
 from avs_jax.grids import bilinear
+from avs_jax.navigation.visibility import ViewTable, visible_from
 from avs_jax.sensing.model import non_detection
-from avs_jax.sensing.visibility import ViewTable, visible_from
 
 
 class PlanProblem(NamedTuple):

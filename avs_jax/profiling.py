@@ -43,9 +43,9 @@ from avs_jax.config import Config, ConfigError, Params, Static, load_config, sta
 from avs_jax.methods import METHOD_NAMES, method_named
 from avs_jax.navigation.costmap import Costmap, cell_of
 from avs_jax.navigation.field import Field, cost_to_go, snap_goal
+from avs_jax.navigation.visibility import view_table
 from avs_jax.planner import rollout
 from avs_jax.search import Search, SearchEnv, SearchState, sighting
-from avs_jax.sensing.visibility import view_table
 from avs_jax.timing import device_description, median_seconds
 from avs_jax.usage import UsageError, add_overrides_option
 from avs_jax.world.batch import WorldBatch

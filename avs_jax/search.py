@@ -36,6 +36,7 @@ from avs_jax.navigation.controller import TRAIL_POINTS, navigate
 from avs_jax.navigation.costmap import Costmap, empty_map, inflate, update_map
 from avs_jax.navigation.field import belief_cell_geodesic
 from avs_jax.navigation.scan import Scan, collision_geoms, laser_scan
+from avs_jax.navigation.visibility import view_table
 from avs_jax.planner import Plan, PlanProblem, plan_optax, rollout
 from avs_jax.search_state import (
     ERROR_BELIEF,
@@ -50,7 +51,6 @@ from avs_jax.search_state import (
 from avs_jax.sensing.camera import Observation
 from avs_jax.sensing.culling import renderer
 from avs_jax.sensing.detection import detect
-from avs_jax.sensing.visibility import view_table
 from avs_jax.sharding import mesh_of, per_device
 from avs_jax.world.batch import WorldBatch, WorldInfo
 from avs_jax.world.physics import execute_action, place_robot, pose_of

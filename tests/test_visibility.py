@@ -10,7 +10,7 @@ import pytest
 from avs_jax import belief as bel
 from avs_jax import planner as pl
 from avs_jax.config import load_config, params_of, static_of
-from avs_jax.sensing import visibility as vis
+from avs_jax.navigation import visibility as vis
 
 CONFIG = load_config("paper.toml", ["belief.occlusion_aware=true", "planner.occlusion_aware=true"])
 STATIC = static_of(CONFIG)

@@ -27,6 +27,7 @@ import jax.numpy as jnp
 
 from avs_jax.config import Static
 from avs_jax.grids import bilinear
+from avs_jax.navigation.costmap import cell_of
 
 LATTICE_M = 0.25
 """Spacing of the view table's lattice of points."""
@@ -78,16 +79,13 @@ def line_of_sight(
     delta = centres[None, :, :] - origins[:, None, :]
     d = jnp.sqrt(jnp.sum(delta**2, axis=-1))
     stop = d - 0.5 * static.cell_m
-    side = static.nav_side
 
     def sample(visible, k):
         t = (k + 0.5) / SAMPLES
         r = t * stop
         xy = origins[:, None, :] + (r / jnp.maximum(d, 1e-6))[..., None] * delta
-        ij = jnp.floor(xy / static.nav_cell_m).astype(jnp.int32)
-        inside = jnp.all((ij >= 0) & (ij < side), axis=-1)
-        ij = jnp.clip(ij, 0, side - 1)
-        blocked = opaque[ij[..., 1], ij[..., 0]] & inside & (r >= SKIP_M)
+        ij, inside = cell_of(xy, static)
+        blocked = opaque[ij[..., 0], ij[..., 1]] & inside & (r >= SKIP_M)
         return visible & ~blocked, None
 
     start = jnp.ones(d.shape, bool)
