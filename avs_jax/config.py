@@ -166,6 +166,8 @@ class PlannerConfig:
     )
     # J sees only cells in line of sight over the navigation map (navigation/visibility.py)
     occlusion_aware: bool = _f(False, static="planner_occlusion")
+    # J's goal cost is 1 at poses the navigation stack cannot reach from the robot
+    reachability_aware: bool = _f(False, static="planner_reachability")
 
 
 @dataclass(frozen=True)
@@ -454,6 +456,11 @@ def validate(config: Config) -> None:
     if p.occlusion_aware and not n.enabled:
         raise ConfigError(
             "planner.occlusion_aware = true needs the navigation map: nav.enabled = false is "
+            "not allowed with it"
+        )
+    if p.reachability_aware and not n.enabled:
+        raise ConfigError(
+            "planner.reachability_aware = true needs the navigation map: nav.enabled = false is "
             "not allowed with it"
         )
     if p.occlusion_aware and p.horizon * p.step_max_m > g.size_m:

@@ -39,7 +39,8 @@ class PlanProblem(NamedTuple):
 
     pose: (3,) float32 (x, y, φ); belief: (G,) float32; centres: (G, 2) float32;
     obstacles: (m, m) float32 in [0, 1], indexed [iy, ix]: the inflated navigation map's
-    goal cost (``nav_cell_m`` cells), or with navigation off the camera's occupancy of the belief
+    goal cost (``nav_cell_m`` cells; with ``planner.reachability_aware`` 1 also at cells the
+    stack has no path to), or with navigation off the camera's occupancy of the belief
     cells; geodesic: (G, G) float32 wall-respecting distances between belief cells for
     ``planner.heuristic_distance = "geodesic"``, else (0, 0); view: with
     ``planner.occlusion_aware`` the :class:`ViewTable` of the belief cells

@@ -41,8 +41,8 @@ from mujoco import mjx
 
 from avs_jax.config import Config, ConfigError, Params, Static, load_config, static_of
 from avs_jax.methods import METHOD_NAMES, method_named
-from avs_jax.navigation.costmap import Costmap, cell_of
-from avs_jax.navigation.field import Field, cost_to_go, snap_goal
+from avs_jax.navigation.costmap import Costmap, cell_of, inflate
+from avs_jax.navigation.field import Field, cost_to_go, reachable_goal_cost, snap_goal
 from avs_jax.navigation.visibility import view_table
 from avs_jax.planner import rollout
 from avs_jax.search import Search, SearchEnv, SearchState, sighting
@@ -291,8 +291,9 @@ def profile_step(
         calls["attend"] = _attend_on_device(search, batch, runs, answer)
     parts = act_part_runs(search, batch, runs, params) if s.nav_enabled else {}
     calls.update(parts)
+    state_now = runs["plan"].args[1]
+    plan_parts = []
     if s.planner_occlusion:
-        state_now = runs["plan"].args[1]
         table = functools.partial(view_table, centres=search.centres, static=s)
         calls["view table"] = _run(
             batch,
@@ -300,6 +301,20 @@ def profile_step(
             state_now.nav.log_odds,
             state_now.pose[:, :2],
         )
+        plan_parts.append("view table")
+    if s.planner_reachability:
+
+        def closed_goal_cost(log_odds, xy, p):
+            return reachable_goal_cost(inflate(log_odds, p, s), xy, s)
+
+        calls["reachability"] = _run(
+            batch,
+            search.batched(closed_goal_cost, 2, with_model=False),
+            state_now.nav.log_odds,
+            state_now.pose[:, :2],
+            params,
+        )
+        plan_parts.append("reachability")
     calls["step"] = runs["step"]
 
     tracing = jax.profiler.trace(str(trace_dir)) if trace_dir is not None else nullcontext()
@@ -316,7 +331,7 @@ def profile_step(
     result = {
         "stages": stages,
         "plan": times["plan"],
-        "view_table": times.get("view table"),
+        "plan_parts": {n: times[n] for n in plan_parts},
         "sum": sum(stages.values()),
         "step": times["step"],
         "parts": {},
@@ -369,9 +384,8 @@ def step_table(result: dict[str, Any]) -> str:
                 label = f"  part of act: {part} ({calls:.1f} {unit} x {each * 1e3:.3f} ms)"
                 row(label, t_part, f"({100 * t_part / total:.1f} %)", first.get(part))
     row(f"plan (once per {result['execute']} actions)", result["plan"], "", first["plan"])
-    if result.get("view_table") is not None:
-        view = result["view_table"]
-        row("  part of plan: view table", view, "", first["view table"])
+    for part, t_part in result.get("plan_parts", {}).items():
+        row(f"  part of plan: {part}", t_part, "", first[part])
     row("**sum of the step's stage medians**", total, "100 %", None)
     row("**measured step** (Search.step_to, batched)", result["step"], "", first["step"])
     return "\n".join(lines)

@@ -34,7 +34,7 @@ from avs_jax.config import Params, Static
 from avs_jax.methods import Method, method_named
 from avs_jax.navigation.controller import TRAIL_POINTS, navigate
 from avs_jax.navigation.costmap import Costmap, empty_map, inflate, update_map
-from avs_jax.navigation.field import belief_cell_geodesic
+from avs_jax.navigation.field import belief_cell_geodesic, reachable_goal_cost
 from avs_jax.navigation.scan import Scan, collision_geoms, laser_scan
 from avs_jax.navigation.visibility import view_table
 from avs_jax.planner import Plan, PlanProblem, plan_optax, rollout
@@ -245,15 +245,17 @@ class Search:
     def plan_problem(self, state: SearchState, params: Params) -> PlanProblem:
         """The planner's inputs at the current state."""
         s = self.static
+        pose = pose_of(state.data)
         geodesic = jnp.zeros((0, 0), jnp.float32)
         if s.nav_enabled:
             costmap = self.costmap(state.nav, params)
             obstacles = costmap.goal_cost
+            if s.planner_reachability:
+                obstacles = reachable_goal_cost(costmap, pose[:2], s)
             if s.heuristic_distance == "geodesic":
                 geodesic = belief_cell_geodesic(costmap, s)
         else:
             obstacles = state.nav.occupancy
-        pose = pose_of(state.data)
         view = None
         if s.planner_occlusion:
             view = view_table(state.nav.log_odds, pose[:2], self.centres, s)

@@ -414,3 +414,8 @@ def test_an_occlusion_aware_planner_needs_the_map_and_a_reach_within_it(
 ):
     msg = fails(capsys, run_args("planner.occlusion_aware=true", *overrides))
     assert msg.startswith("planner.") and says in msg
+
+
+def test_a_reachability_aware_planner_needs_the_map(workdir, capsys):
+    msg = fails(capsys, run_args("planner.reachability_aware=true", "nav.enabled=false"))
+    assert msg.startswith("planner.reachability_aware") and "nav.enabled = false" in msg

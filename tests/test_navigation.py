@@ -20,12 +20,20 @@ from avs_jax.navigation.controller import navigate
 from avs_jax.navigation.costmap import (
     HIT_DEPTH_M,
     Costmap,
+    cell_centres,
     distance_to_occupied,
     empty_map,
     inflate,
     update_map,
 )
-from avs_jax.navigation.field import NEIGHBOURS, belief_cell_geodesic, cost_to_go
+from avs_jax.navigation.field import (
+    NEIGHBOURS,
+    belief_cell_geodesic,
+    cost_to_go,
+    reach_sweeps,
+    reachable_cells,
+    reachable_goal_cost,
+)
 from avs_jax.navigation.scan import beam_angles, collision_geoms, laser_scan
 from avs_jax.world.batch import make_batch, world_mj_model, world_model
 from avs_jax.world.families import family_template
@@ -204,6 +212,59 @@ def test_cost_to_go_equals_dijkstra_on_random_grids(setup, seed):
     settled = want <= want[robot]
     np.testing.assert_allclose(got[settled], want[settled], rtol=2e-5)
     assert np.all(got[np.isfinite(want)] >= want[np.isfinite(want)] * (1 - 2e-5))
+
+
+def grid_graph(through: np.ndarray) -> csr_matrix:
+    """The 8-connected moves between ``through`` cells as a unit-weight scipy graph."""
+    side = through.shape[0]
+    rows, cols = [], []
+    for dy, dx in NEIGHBOURS:
+        for y in range(side):
+            for x in range(side):
+                ny, nx = y + dy, x + dx
+                if 0 <= ny < side and 0 <= nx < side and through[y, x] and through[ny, nx]:
+                    rows.append(y * side + x)
+                    cols.append(ny * side + nx)
+    return csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(side * side,) * 2)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_reachable_cells_are_those_within_so_many_steps(seed):
+    """The flood equals scipy's unit-weight shortest paths: a cell is reached after k sweeps
+    exactly when a path of at most k moves through passable cells joins it to the robot,
+    whose own cell counts as passable; with enough sweeps it is the robot's component."""
+    rng = np.random.default_rng(seed)
+    passable = rng.random((40, 40)) > 0.35
+    robot = (20, 17)
+    passable[robot] = False  # the robot may stand in a cell it could not enter
+    cm = Costmap(*(jnp.zeros((40, 40)),) * 3, jnp.asarray(passable))
+    through = passable.copy()
+    through[robot] = True
+    hops = dijkstra(grid_graph(through), indices=robot[0] * 40 + robot[1]).reshape(40, 40)
+    flood = jax.jit(reachable_cells, static_argnums=2)
+    for sweeps in (0, 3, 10, 200):
+        got = np.asarray(flood(cm, jnp.array(robot), sweeps))
+        assert np.array_equal(got, hops <= sweeps), sweeps
+    assert 0 < np.isfinite(hops).sum() < 40 * 40  # some cells are cut off, some reached
+
+
+def test_a_reachability_aware_goal_cost_closes_a_pen(setup):
+    """The closed pen's inside, free on the map, gets goal cost 1; outside it the map's own
+    goal cost is kept. The flood covers twice the plan's reach."""
+    _, static, params, _ = setup
+    assert reach_sweeps(static) == round(2 * static.horizon * static.step_max_m / static.nav_cell_m)
+    centres = np.asarray(cell_centres(static))
+    log_odds = np.full((static.nav_side,) * 2, -0.4, np.float32)
+    inside = (np.abs(centres[..., 0] - 15.0) < 1.0) & (np.abs(centres[..., 1] - 15.0) < 1.0)
+    ring = (np.abs(centres[..., 0] - 15.0) < 1.1) & (np.abs(centres[..., 1] - 15.0) < 1.1)
+    log_odds[ring & ~inside] = 2.0
+    cm = inflate(jnp.asarray(log_odds), params, static)
+    robot = jnp.array([13.0, 15.0], jnp.float32)  # 2 m from the pen's centre, outside it
+    cost = np.asarray(jax.jit(lambda c, r: reachable_goal_cost(c, r, static))(cm, robot))
+    assert np.all(cost[inside] == 1.0)
+    outside = ~ring & (np.linalg.norm(centres - np.asarray(robot), axis=-1) < 3.0)
+    np.testing.assert_array_equal(cost[outside], np.asarray(cm.goal_cost)[outside])
+    assert np.asarray(cm.goal_cost)[inside].min() == 0.0  # the pen's centre alone is free
 
 
 @pytest.fixture(scope="module")

@@ -185,3 +185,41 @@ def test_occupied_and_outside_poses_are_penalised():
         pl.penalty(pl.rollout(inside.pose, a), inside.pose, inside.obstacles, PARAMS, STATIC)
     )
     assert p_edge > 0 and p_in == 0
+
+
+def test_a_reachability_aware_plan_stays_out_of_a_closed_pen():
+    """All belief mass over a closed 6 m pen beside the robot (free inside, walls all round)
+    and 2 m steps: the plan on the map's goal cost alone jumps over the wall into the pen,
+    where the stack has no path; on the reachability-aware goal cost every planned pose is
+    one the robot can reach."""
+    from avs_jax.navigation.costmap import cell_centres, cell_of, inflate
+    from avs_jax.navigation.field import reachable_goal_cost
+
+    config = load_config("paper.toml", ["planner.restarts=16", "planner.step_max_m=2"])
+    static, params = static_of(config), params_of(config)
+    pen = np.array([14.5, 12.5])
+    nav = np.asarray(cell_centres(static))
+    inside = np.all(np.abs(nav - pen) < 3.0, axis=-1)
+    ring = np.all(np.abs(nav - pen) < 3.1, axis=-1)
+    log_odds = np.where(ring & ~inside, 2.0, -0.4).astype(np.float32)
+    costmap = inflate(jnp.asarray(log_odds), params, static)
+    pose = jnp.array([10.8, 12.5, 0.0], jnp.float32)
+    belief = np.full(static.n_cells, 1e-6, np.float32)
+    belief[np.all(np.abs(np.asarray(CENTRES) - pen) < 3.0, axis=-1)] = 1.0
+    blind = pl.PlanProblem(
+        pose,
+        jnp.asarray(belief / belief.sum()),
+        CENTRES,
+        costmap.goal_cost,
+        jnp.zeros((0, 0), jnp.float32),
+    )
+    aware = blind._replace(obstacles=reachable_goal_cost(costmap, pose[:2], static))
+    plan = jax.jit(lambda k, p: pl.plan_optax(k, p, jnp.zeros((3, 2)), params, static))
+
+    def in_pen(problem):
+        poses = pl.rollout(pose, plan(jax.random.key(0), problem).actions)
+        ij, _ = cell_of(poses[:, :2], static)
+        return inside[np.asarray(ij[..., 0]), np.asarray(ij[..., 1])]
+
+    assert in_pen(blind).all()
+    assert not in_pen(aware).any()

@@ -173,18 +173,20 @@ def test_nosal_leaves_its_room_through_the_door_and_finds_the_target(runner, tin
     assert rec["found"].sum() >= 2  # 2 of 4 on an AVX2 CPU, 3 of 4 where first checked
 
 
-def test_an_occlusion_aware_search_runs_and_leaves_its_room():
-    """With ``belief.occlusion_aware`` (the belief keeps what walls hid, J reads its view
-    table over the navigation map) the search runs without error and every robot goes
-    through the door. In this small world the robots also leave with J occlusion-blind, so
-    this checks the whole step (batch equals single, no retrace), not J's part
-    (tests/test_visibility.py does that)."""
+def test_an_occlusion_and_reachability_aware_search_runs_and_leaves_its_room():
+    """With ``belief.occlusion_aware`` (the belief keeps what walls hid),
+    ``planner.occlusion_aware`` (J reads its view table over the navigation map) and
+    ``planner.reachability_aware`` (J's goal cost closes what the stack cannot reach) the
+    search runs without error and every robot goes through the door. In this small world
+    the robots also leave without J's two switches, so this checks the whole step (batch
+    equals single, no retrace), not J's parts (tests/test_visibility.py,
+    tests/test_planner.py and tests/test_navigation.py do that)."""
     from avs_jax.experiments import Runner
 
     from .conftest import TINY
 
     occlusion = ["belief.occlusion_aware=true", "planner.occlusion_aware=true"]
-    config = load_config("paper.toml", TINY + occlusion)
+    config = load_config("paper.toml", TINY + occlusion + ["planner.reachability_aware=true"])
     occluded = Runner(config)
     rec = two_room_records(occluded, config)
     assert np.all(rec["error"] == 0)

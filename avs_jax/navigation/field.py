@@ -30,6 +30,10 @@ NEIGHBOURS = np.array(
 
 SWEEPS_PER_CHECK = 4
 
+REACH_PATH_FACTOR = 2.0
+"""J's reachability mask (``planner.reachability_aware``) admits poses joined to the robot by
+a path of at most this many times the plan's reach (``horizon x step_max_m``)."""
+
 
 class Field(NamedTuple):
     """A cost-to-go field. values: (S, S) float32 (:data:`UNREACHED` where no path is known);
@@ -130,6 +134,37 @@ def descend(values: jax.Array, start: jax.Array, steps: int) -> jax.Array:
         return jnp.where(v[k] < values[ij[0], ij[1]], nb[k], ij)
 
     return jax.lax.fori_loop(0, steps, move, start)
+
+
+def reach_sweeps(static: Static) -> int:
+    """Steps of the reachability flood: a path of :data:`REACH_PATH_FACTOR` times the plan's
+    reach, in navigation cells (an 8-connected step covers at least one cell)."""
+    reach_m = REACH_PATH_FACTOR * static.horizon * static.step_max_m
+    return int(np.ceil(reach_m / static.nav_cell_m))
+
+
+def reachable_cells(costmap: Costmap, robot: jax.Array, sweeps: int) -> jax.Array:
+    """(S, S) bool: the cells joined to the (2,) int32 ``robot`` cell by an 8-connected path
+    of at most ``sweeps`` steps through passable cells (the moves :func:`edge_costs`
+    allows, so the robot's own cell counts as passable)."""
+    passable = costmap.passable.at[robot[0], robot[1]].set(True)
+    start = jnp.zeros_like(passable).at[robot[0], robot[1]].set(True)
+
+    def grow(_, reached):
+        near = reached
+        for dy, dx in NEIGHBOURS:
+            near = near | _shift(reached, int(dy), int(dx), False)
+        return near & passable
+
+    return jax.lax.fori_loop(0, sweeps, grow, start)
+
+
+def reachable_goal_cost(costmap: Costmap, robot_xy: jax.Array, static: Static) -> jax.Array:
+    """(S, S) float32 goal cost for a reachability-aware planner: the map's ``goal_cost``,
+    and 1 at cells not reached from the robot's (2,) position within :func:`reach_sweeps`."""
+    robot_cell, _ = cell_of(robot_xy, static)
+    reached = reachable_cells(costmap, robot_cell, reach_sweeps(static))
+    return jnp.where(reached, costmap.goal_cost, 1.0)
 
 
 def belief_cell_geodesic(costmap: Costmap, static: Static) -> jax.Array:
