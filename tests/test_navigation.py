@@ -170,11 +170,10 @@ def test_distance_transform_and_inflation_match_numpy(setup):
     assert np.array_equal(np.asarray(cm.passable), want_passable)
 
 
-def reference_field(passable: np.ndarray, weight: np.ndarray, goal, robot, cell: float):
-    """Dijkstra (scipy, float64) on the 8-connected grid with the field's step costs."""
-    side = passable.shape[0]
-    through = passable.copy()
-    through[robot] = True
+def grid_graph(through: np.ndarray, weight: np.ndarray | None = None, cell: float = 1.0):
+    """The 8-connected moves between ``through`` cells as a scipy graph: each move costs
+    ``cell`` x its length in cells x the mean ``weight`` of its ends, or 1 without weights."""
+    side = through.shape[0]
     rows, cols, costs = [], [], []
     for dy, dx in NEIGHBOURS:
         for y in range(side):
@@ -183,9 +182,20 @@ def reference_field(passable: np.ndarray, weight: np.ndarray, goal, robot, cell:
                 if 0 <= ny < side and 0 <= nx < side and through[y, x] and through[ny, nx]:
                     rows.append(y * side + x)
                     cols.append(ny * side + nx)
-                    step = cell * np.hypot(dy, dx) * 0.5 * (weight[y, x] + weight[ny, nx])
-                    costs.append(step)
-    graph = csr_matrix((costs, (rows, cols)), shape=(side * side, side * side))
+                    if weight is None:
+                        costs.append(1.0)
+                    else:
+                        mean = 0.5 * (weight[y, x] + weight[ny, nx])
+                        costs.append(cell * np.hypot(dy, dx) * mean)
+    return csr_matrix((costs, (rows, cols)), shape=(side * side, side * side))
+
+
+def reference_field(passable: np.ndarray, weight: np.ndarray, goal, robot, cell: float):
+    """Dijkstra (scipy, float64) on the 8-connected grid with the field's step costs."""
+    side = passable.shape[0]
+    through = passable.copy()
+    through[robot] = True
+    graph = grid_graph(through, weight, cell)
     return dijkstra(graph, indices=goal[0] * side + goal[1]).reshape(side, side)
 
 
@@ -212,20 +222,6 @@ def test_cost_to_go_equals_dijkstra_on_random_grids(setup, seed):
     settled = want <= want[robot]
     np.testing.assert_allclose(got[settled], want[settled], rtol=2e-5)
     assert np.all(got[np.isfinite(want)] >= want[np.isfinite(want)] * (1 - 2e-5))
-
-
-def grid_graph(through: np.ndarray) -> csr_matrix:
-    """The 8-connected moves between ``through`` cells as a unit-weight scipy graph."""
-    side = through.shape[0]
-    rows, cols = [], []
-    for dy, dx in NEIGHBOURS:
-        for y in range(side):
-            for x in range(side):
-                ny, nx = y + dy, x + dx
-                if 0 <= ny < side and 0 <= nx < side and through[y, x] and through[ny, nx]:
-                    rows.append(y * side + x)
-                    cols.append(ny * side + nx)
-    return csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(side * side,) * 2)
 
 
 @pytest.mark.parametrize("seed", [0, 1])
