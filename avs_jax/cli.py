@@ -36,6 +36,7 @@ SUBCOMMANDS = {
     "ica": ("avs_jax.attention.ica", "train or show the AIM ICA basis"),
     "scene": ("avs_jax.scene_tools", "draw a scene family's layout or print its statistics"),
     "report": ("avs_jax.report", "tables, statistics and figures of a finished run"),
+    "merge": ("avs_jax.merge", "join runs of one config, made method by method, into one run"),
     "bench": ("avs_jax.profiling", "profile a search step or run the planner study"),
     "cache": ("avs_jax.compile_cache", "show or clear the persistent compilation cache"),
     "sweep": ("avs_jax.sweep", "one run per combination of varied config values, and a table"),

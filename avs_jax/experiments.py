@@ -17,7 +17,7 @@ import io
 import os
 import sys
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -240,10 +240,10 @@ def write_atomic(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
-def rows_to_csv(rows: Iterable[dict]) -> str:
-    """Trial rows as CSV text with the columns of :data:`CSV_FIELDS`."""
+def rows_to_csv(rows: Iterable[dict], fields: Sequence[str] = CSV_FIELDS) -> str:
+    """Trial rows as CSV text with the columns ``fields`` (default :data:`CSV_FIELDS`)."""
     buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=CSV_FIELDS, lineterminator="\n")
+    writer = csv.DictWriter(buf, fieldnames=list(fields), lineterminator="\n")
     writer.writeheader()
     for row in rows:
         writer.writerow(row)

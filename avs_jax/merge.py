@@ -1,0 +1,127 @@
+"""``avs-jax merge``: one run folder from runs of one config made method by method.
+
+On a CPU a user often runs each method on its own (``--set 'trials.methods=["TD"]'``), and
+the report then has no method to pair with NOSAL. Trials of different methods on the same
+(layout, target, start, seed) share their PRNG key (:func:`avs_jax.experiments.trial_key`
+leaves the method out), so such runs pair up exactly as the methods of one run do. The merge
+checks that the runs' configs agree in everything but ``trials.methods``, that no method is
+in two runs, and writes ``OUT/config.toml`` (the common config with the runs' methods in the
+order given) and ``OUT/trials.csv`` (every row, its ``trial_id`` renumbered to the merged
+trial grid). ``avs-jax report OUT`` then pairs every method with NOSAL, and
+``avs-jax replay OUT --trial K`` re-runs a merged trial with the key it ran with. The merged
+folder holds no ``chunks/``: it is for reports and replays, not for ``--resume``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from avs_jax.config import Config, ConfigError, dump_toml, to_dict
+from avs_jax.experiments import CSV_FIELDS, check_out, rows_to_csv, trial_grid, write_atomic
+from avs_jax.report import load_run
+
+
+def _without_methods(config: Config) -> Config:
+    return dataclasses.replace(config, trials=dataclasses.replace(config.trials, methods=()))
+
+
+def config_differences(a: Config, b: Config) -> list[str]:
+    """``section.key`` of every value in which two configs differ, ``trials.methods`` aside."""
+    da, db = to_dict(_without_methods(a)), to_dict(_without_methods(b))
+    return [
+        f"{section}.{key}"
+        for section in da
+        for key in da[section]
+        if da[section][key] != db.get(section, {}).get(key)
+    ]
+
+
+def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
+    """Write the merged run of ``run_dirs`` into ``out`` (see the module); returns its rows.
+
+    Raises:
+      ConfigError, before anything is written: fewer than two runs; a folder that is not a
+        finished run (:func:`avs_jax.report.load_run`); configs that differ in any value but
+        ``trials.methods`` (naming the values); a method in two runs; an ``out`` that holds
+        a run or is one of the inputs.
+    """
+    if len(run_dirs) < 2:
+        raise ConfigError(f"merge needs at least two run folders, got {len(run_dirs)}")
+    out = Path(out)
+    check_out(out)
+    if (out / "config.toml").exists() or (out / "trials.csv").exists():
+        raise ConfigError(f"--out {out} already holds a run; use another --out")
+    runs = [load_run(d) for d in run_dirs]
+    if any(out.resolve() == r.path.resolve() for r in runs):
+        raise ConfigError(f"--out {out} is one of the runs to merge; use another --out")
+    first = runs[0]
+    owner: dict[str, Path] = {}
+    for run in runs:
+        differ = config_differences(first.config, run.config)
+        if differ:
+            raise ConfigError(
+                f"{run.path} was made with another config than {first.path}: "
+                f"{', '.join(differ)} differ (only trials.methods may)"
+            )
+        for method in run.config.trials.methods:
+            if method in owner:
+                raise ConfigError(
+                    f"method {method} is in both {owner[method]} and {run.path}; "
+                    "each method may come from one run"
+                )
+            owner[method] = run.path
+        columns = [k for k in CSV_FIELDS if k in run.rows[0]]
+        if columns != [k for k in CSV_FIELDS if k in first.rows[0]]:
+            raise ConfigError(
+                f"{run.path}/trials.csv has other columns than {first.path}/trials.csv "
+                "(made by another version); runs to merge must have the same"
+            )
+    methods = tuple(owner)
+    merged = dataclasses.replace(
+        first.config, trials=dataclasses.replace(first.config.trials, methods=methods)
+    )
+    ids = {(t.method, t.layout, t.target, t.start, t.seed): t.trial_id for t in trial_grid(merged)}
+    rows = []
+    for run in runs:
+        for row in run.rows:
+            key = (row["method"], row["layout"], row["target"], row["start"], row["seed"])
+            rows.append({**row, "trial_id": ids[key]})
+    rows.sort(key=lambda r: r["trial_id"])
+    note = "".join(
+        f"# merged: {', '.join(run.config.trials.methods)} from {run.path}\n" for run in runs
+    )
+    out.mkdir(parents=True, exist_ok=True)
+    write_atomic(out / "config.toml", dump_toml(merged) + "\n" + note)
+    write_atomic(out / "trials.csv", rows_to_csv(rows, columns))
+    return rows
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="avs-jax merge",
+        description="Join runs of one config, made method by method, into one run folder "
+        "(config.toml, trials.csv) that avs-jax report pairs method by method.",
+    )
+    p.add_argument("run_dirs", nargs="+", help="run folders (config.toml and trials.csv)")
+    p.add_argument("--out", required=True, help="folder to write the merged run into")
+    return p
+
+
+def main(argv: list[str]) -> int:
+    """``avs-jax merge RUN_DIR... --out DIR``; returns 0, or 2 with one ``avs-jax merge:
+    error: ...`` line on stderr (nothing written) for runs that cannot be merged."""
+    from avs_jax.cli import error_line
+
+    args = _parser().parse_args(argv)
+    try:
+        rows = merge_runs(args.out, args.run_dirs)
+    except (ConfigError, OSError) as e:
+        print(error_line("merge", e), file=sys.stderr)
+        return 2
+    methods = sorted({r["method"] for r in rows})
+    print(f"{len(rows)} trials of {', '.join(methods)} in {Path(args.out) / 'trials.csv'}")
+    return 0
