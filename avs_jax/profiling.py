@@ -305,7 +305,7 @@ def profile_step(
     if s.planner_reachability:
 
         def closed_goal_cost(log_odds, xy, p):
-            return reachable_goal_cost(inflate(log_odds, p, s), xy, s)
+            return reachable_goal_cost(inflate(log_odds, p, s), xy, p, s)
 
         calls["reachability"] = _run(
             batch,

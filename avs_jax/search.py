@@ -251,7 +251,7 @@ class Search:
             costmap = self.costmap(state.nav, params)
             obstacles = costmap.goal_cost
             if s.planner_reachability:
-                obstacles = reachable_goal_cost(costmap, pose[:2], s)
+                obstacles = reachable_goal_cost(costmap, pose[:2], params, s)
             if s.heuristic_distance == "geodesic":
                 geodesic = belief_cell_geodesic(costmap, s)
         else:

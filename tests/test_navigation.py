@@ -30,6 +30,7 @@ from avs_jax.navigation.field import (
     NEIGHBOURS,
     belief_cell_geodesic,
     cost_to_go,
+    departure_cells,
     reach_sweeps,
     reachable_cells,
     reachable_goal_cost,
@@ -256,11 +257,43 @@ def test_a_reachability_aware_goal_cost_closes_a_pen(setup):
     log_odds[ring & ~inside] = 2.0
     cm = inflate(jnp.asarray(log_odds), params, static)
     robot = jnp.array([13.0, 15.0], jnp.float32)  # 2 m from the pen's centre, outside it
-    cost = np.asarray(jax.jit(lambda c, r: reachable_goal_cost(c, r, static))(cm, robot))
+    cost = np.asarray(jax.jit(lambda c, r: reachable_goal_cost(c, r, params, static))(cm, robot))
     assert np.all(cost[inside] == 1.0)
     outside = ~ring & (np.linalg.norm(centres - np.asarray(robot), axis=-1) < 3.0)
     np.testing.assert_array_equal(cost[outside], np.asarray(cm.goal_cost)[outside])
     assert np.asarray(cm.goal_cost)[inside].min() == 0.0  # the pen's centre alone is free
+
+
+def test_footprint_escape_frees_a_robot_the_map_has_closed_in(setup):
+    """Four occupied cells two cells from the robot, one each way (as bumper arcs can leave
+    them): every neighbour of its cell is impassable, so no path leaves it. With
+    ``nav.footprint_escape`` a path may start through the cells under the robot, and the
+    goal 5 m away is reachable, at about its distance."""
+    import dataclasses
+
+    _, static, params, _ = setup
+    log_odds = np.full((static.nav_side,) * 2, -0.4, np.float32)
+    robot, goal = np.array([100, 100]), np.array([100, 150])
+    for dy, dx in ((0, 2), (0, -2), (2, 0), (-2, 0)):
+        log_odds[robot[0] + dy, robot[1] + dx] = 8.0
+    cm = inflate(jnp.asarray(log_odds), params, static)
+    around = np.asarray(cm.passable)[robot[0] - 1 : robot[0] + 2, robot[1] - 1 : robot[1] + 2]
+    assert not around[np.arange(9).reshape(3, 3) != 4].any()  # all 8 neighbours closed
+    for escape in (False, True):
+        s = dataclasses.replace(static, nav_footprint_escape=escape)
+        field = cost_to_go(cm, jnp.asarray(goal), jnp.asarray(robot), params, s)
+        xy = jnp.asarray((robot[::-1] + 0.5) * s.nav_cell_m, jnp.float32)
+        cost = np.asarray(reachable_goal_cost(cm, xy, params, s))
+        departure = departure_cells(jnp.asarray(robot), params, s)
+        reached = np.asarray(reachable_cells(cm, jnp.asarray(robot), 100, departure))
+        assert bool(field.reachable) == escape
+        assert (cost[goal[0], goal[1]] < 1.0) == escape
+        if not escape:
+            assert reached.sum() == 1  # the robot's own cell
+        else:
+            assert reached.sum() > 100**2
+            value = float(field.values[robot[0], robot[1]])
+            assert 5.0 <= value < 5.0 * (1 + float(params.nav_cost_weight))
 
 
 @pytest.fixture(scope="module")

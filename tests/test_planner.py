@@ -213,7 +213,7 @@ def test_a_reachability_aware_plan_stays_out_of_a_closed_pen():
         costmap.goal_cost,
         jnp.zeros((0, 0), jnp.float32),
     )
-    aware = blind._replace(obstacles=reachable_goal_cost(costmap, pose[:2], static))
+    aware = blind._replace(obstacles=reachable_goal_cost(costmap, pose[:2], params, static))
     plan = jax.jit(lambda k, p: pl.plan_optax(k, p, jnp.zeros((3, 2)), params, static))
 
     def in_pen(problem):

@@ -71,10 +71,23 @@ def _shift(grid: jax.Array, dy: int, dx: int, fill: float) -> jax.Array:
     return padded[1 + dy : 1 + dy + size, 1 + dx : 1 + dx + size]
 
 
+def departure_cells(robot: jax.Array, params: Params, static: Static) -> jax.Array:
+    """(S, S) bool: the cells a path may start through even when impassable. The robot's own
+    (2,) cell; with ``nav.footprint_escape`` also every cell whose centre lies within the
+    robot's radius of that cell's centre (the robot stands there, so nothing can)."""
+    own = jnp.zeros((static.nav_side,) * 2, bool).at[robot[0], robot[1]].set(True)
+    if not static.nav_footprint_escape:
+        return own
+    centres = jnp.asarray(cell_centres(static))
+    here = centres[robot[0], robot[1]]
+    return own | (jnp.sum((centres - here) ** 2, axis=-1) <= params.robot_radius**2)
+
+
 def edge_costs(costmap: Costmap, robot: jax.Array, params: Params, static: Static) -> jax.Array:
     """(8, S, S) float32 cost of the step from each cell to each neighbour (inf where either
-    end is impassable). The robot's own (2,) cell may be left even when impassable."""
-    passable = costmap.passable.at[robot[0], robot[1]].set(True)
+    end is impassable). The :func:`departure_cells` of the robot's (2,) cell count as
+    passable."""
+    passable = costmap.passable | departure_cells(robot, params, static)
     weight = 1.0 + params.nav_cost_weight * costmap.cost
     out = []
     for dy, dx in NEIGHBOURS:
@@ -143,11 +156,16 @@ def reach_sweeps(static: Static) -> int:
     return int(np.ceil(reach_m / static.nav_cell_m))
 
 
-def reachable_cells(costmap: Costmap, robot: jax.Array, sweeps: int) -> jax.Array:
+def reachable_cells(
+    costmap: Costmap, robot: jax.Array, sweeps: int, departure: jax.Array | None = None
+) -> jax.Array:
     """(S, S) bool: the cells joined to the (2,) int32 ``robot`` cell by an 8-connected path
     of at most ``sweeps`` steps through passable cells (the moves :func:`edge_costs`
-    allows, so the robot's own cell counts as passable)."""
+    allows): the robot's own cell, and the (S, S) bool ``departure`` cells if given
+    (:func:`departure_cells`), count as passable."""
     passable = costmap.passable.at[robot[0], robot[1]].set(True)
+    if departure is not None:
+        passable = passable | departure
     start = jnp.zeros_like(passable).at[robot[0], robot[1]].set(True)
 
     def grow(_, reached):
@@ -159,11 +177,15 @@ def reachable_cells(costmap: Costmap, robot: jax.Array, sweeps: int) -> jax.Arra
     return jax.lax.fori_loop(0, sweeps, grow, start)
 
 
-def reachable_goal_cost(costmap: Costmap, robot_xy: jax.Array, static: Static) -> jax.Array:
+def reachable_goal_cost(
+    costmap: Costmap, robot_xy: jax.Array, params: Params, static: Static
+) -> jax.Array:
     """(S, S) float32 goal cost for a reachability-aware planner: the map's ``goal_cost``,
-    and 1 at cells not reached from the robot's (2,) position within :func:`reach_sweeps`."""
+    and 1 at cells not reached from the robot's (2,) position within :func:`reach_sweeps`
+    (by the moves :func:`edge_costs` allows)."""
     robot_cell, _ = cell_of(robot_xy, static)
-    reached = reachable_cells(costmap, robot_cell, reach_sweeps(static))
+    departure = departure_cells(robot_cell, params, static)
+    reached = reachable_cells(costmap, robot_cell, reach_sweeps(static), departure)
     return jnp.where(reached, costmap.goal_cost, 1.0)
 
 
