@@ -59,6 +59,7 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
     if any(out.resolve() == r.path.resolve() for r in runs):
         raise ConfigError(f"--out {out} is one of the runs to merge; use another --out")
     first = runs[0]
+    columns = [k for k in CSV_FIELDS if k in first.rows[0]]
     owner: dict[str, Path] = {}
     for run in runs:
         differ = config_differences(first.config, run.config)
@@ -74,8 +75,7 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
                     "each method may come from one run"
                 )
             owner[method] = run.path
-        columns = [k for k in CSV_FIELDS if k in run.rows[0]]
-        if columns != [k for k in CSV_FIELDS if k in first.rows[0]]:
+        if [k for k in CSV_FIELDS if k in run.rows[0]] != columns:
             raise ConfigError(
                 f"{run.path}/trials.csv has other columns than {first.path}/trials.csv "
                 "(made by another version); runs to merge must have the same"

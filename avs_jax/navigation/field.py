@@ -161,12 +161,10 @@ def reachable_cells(
 ) -> jax.Array:
     """(S, S) bool: the cells joined to the (2,) int32 ``robot`` cell by an 8-connected path
     of at most ``sweeps`` steps through passable cells (the moves :func:`edge_costs`
-    allows): the robot's own cell, and the (S, S) bool ``departure`` cells if given
-    (:func:`departure_cells`), count as passable."""
-    passable = costmap.passable.at[robot[0], robot[1]].set(True)
-    if departure is not None:
-        passable = passable | departure
-    start = jnp.zeros_like(passable).at[robot[0], robot[1]].set(True)
+    allows): the (S, S) bool ``departure`` cells (:func:`departure_cells`; by default the
+    robot's own cell) count as passable."""
+    start = jnp.zeros_like(costmap.passable).at[robot[0], robot[1]].set(True)
+    passable = costmap.passable | (start if departure is None else departure)
 
     def grow(_, reached):
         near = reached
