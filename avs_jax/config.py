@@ -191,6 +191,8 @@ class NavConfig:
     max_iterations: int = _f(4000, static="nav_max_iterations", ge=1, le=1_000_000)
     timeout_s_per_m: float = _f(3.0, traced="nav_timeout_per_m", gt=0.0)
     bumper: bool = _f(True, static="nav_bumper")  # a stall pins the cells ahead occupied
+    # which: "arc" (±45° just ahead) or "contact" (where probes below the scan plane touch)
+    bumper_marks: str = _f("arc", static="nav_bumper_marks", choices=("arc", "contact"))
     # paths may start through the robot's own footprint, however the map has marked it
     footprint_escape: bool = _f(False, static="nav_footprint_escape")
 

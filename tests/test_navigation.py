@@ -24,6 +24,9 @@ from avs_jax.navigation.costmap import (
     distance_to_occupied,
     empty_map,
     inflate,
+    mark_bump,
+    mark_contact,
+    pin_occupied,
     update_map,
 )
 from avs_jax.navigation.field import (
@@ -35,7 +38,16 @@ from avs_jax.navigation.field import (
     reachable_cells,
     reachable_goal_cost,
 )
-from avs_jax.navigation.scan import beam_angles, collision_geoms, laser_scan
+from avs_jax.navigation.scan import (
+    PROBE_ARC_RAD,
+    PROBE_BEARINGS,
+    PROBE_DEPTH_M,
+    PROBE_LEVELS,
+    beam_angles,
+    collision_geoms,
+    contact_probe,
+    laser_scan,
+)
 from avs_jax.world.batch import make_batch, world_mj_model, world_model
 from avs_jax.world.families import family_template
 from avs_jax.world.physics import place_robot
@@ -384,15 +396,80 @@ def test_belief_cell_geodesic_goes_round_walls(setup):
     assert geo[cell(15, 2), cell(15, 4)] == pytest.approx(2.0)
 
 
-@pytest.mark.parametrize("bumper", [True, False], ids=["bumper", "no bumper"])
-def test_a_stall_against_what_the_laser_misses_is_remembered(setup, bumper):
-    """The robot drives into a box below the scan plane and stalls. With ``nav.bumper`` the
-    stall pins the cells ahead occupied, so a later action to the same goal goes round;
-    without it every action pushes into the box again."""
-    config, _, params, template = setup
-    static = static_of(
-        load_config("paper.toml", [f"scene.furniture={SLOTS}", f"nav.bumper={str(bumper).lower()}"])
+def test_contact_probe_equals_mj_ray_and_marks_only_what_is_there(setup):
+    """A robot pressed against the end of the door's wall, heading into the door. The probe's
+    rays equal C MuJoCo's mj_ray at the same heights (the low box beside it included); its
+    marks all lie on the wall, while the bumper arc also marks cells in the open door."""
+    _, static, params, template = setup
+    boxes = DOOR + [((9.3, 9.375, 0.1), (0.1, 0.075, 0.1))]  # a low box to its right
+    pose = (8.95, 9.6, np.pi / 3)
+    layout, model, data = world(setup, boxes, start=pose)
+    geoms = collision_geoms(template.model, template.robot_body)
+    reach = float(params.robot_radius) + static.nav_cell_m
+    pose_j = jnp.asarray(pose, jnp.float32)
+    points, hit = jax.jit(lambda d: contact_probe(model, d, pose_j, geoms, reach, static))(data)
+
+    mj = world_mj_model(template, layout)
+    mjd = mujoco.MjData(mj)
+    mjd.qpos[:3] = pose
+    mujoco.mj_forward(mj, mjd)
+    group, gid = np.array([1, 0, 0, 0, 0, 0], np.uint8), np.zeros(1, np.int32)
+    expected_points, expected_hit = [], []
+    for level in PROBE_LEVELS:
+        origin = np.array([pose[0], pose[1], level * static.nav_height_m])
+        for a in pose[2] + np.linspace(-PROBE_ARC_RAD, PROBE_ARC_RAD, PROBE_BEARINGS):
+            vec = np.array([np.cos(a), np.sin(a), 0.0])
+            dist = mujoco.mj_ray(mj, mjd, origin, vec, group, 1, template.robot_body, gid)
+            expected_hit.append(0 <= dist <= reach)
+            expected_points.append(origin[:2] + (dist + PROBE_DEPTH_M) * vec[:2])
+    expected_hit = np.array(expected_hit)
+    np.testing.assert_array_equal(np.asarray(hit), expected_hit)
+    assert expected_hit[:PROBE_BEARINGS].sum() > expected_hit[-PROBE_BEARINGS:].sum() > 0
+    np.testing.assert_allclose(
+        np.asarray(points)[expected_hit], np.array(expected_points)[expected_hit], atol=1e-4
     )
+
+    cell = static.nav_cell_m
+    walls = [((10, -0.1, 1), (10, 0.1, 1)), ((10, 20.1, 1), (10, 0.1, 1))]
+    walls += [((-0.1, 10, 1), (0.1, 10, 1)), ((20.1, 10, 1), (0.1, 10, 1))]
+
+    def marked_centres(log_odds):
+        iy, ix = np.nonzero(np.asarray(log_odds) > 0)
+        return np.stack([(ix + 0.5) * cell, (iy + 0.5) * cell], axis=1)
+
+    contact_map = mark_contact(empty_map(static), pose_j, points, hit, params, static)
+    contact = marked_centres(contact_map)
+    cells = np.floor(np.asarray(points)[expected_hit] / cell).astype(int)
+    assert set(map(tuple, contact.round(2))) == {
+        (round((ix + 0.5) * cell, 2), round((iy + 0.5) * cell, 2)) for ix, iy in cells
+    }
+    twice = jnp.asarray([[9.95, 9.95], [9.95, 9.95]], jnp.float32)
+    for mask in ([True, False], [False, True]):  # a point left out does not undo one kept
+        pinned = pin_occupied(empty_map(static), twice, jnp.asarray(mask), static)
+        assert float(pinned[99, 99]) > 0 and int((np.asarray(pinned) != 0).sum()) == 1
+    arc = marked_centres(mark_bump(empty_map(static), pose_j, params, static))
+    assert len(contact) >= 3
+    assert box_distance(contact, boxes + walls).max() <= cell * np.sqrt(0.5) + 1e-6
+    assert box_distance(arc, boxes + walls).max() > 0.15  # the arc reaches into the door
+    nothing = mark_contact(empty_map(static), pose_j, points, hit & False, params, static)
+    np.testing.assert_array_equal(
+        np.asarray(nothing), np.asarray(mark_bump(empty_map(static), pose_j, params, static))
+    )
+
+
+@pytest.mark.parametrize(
+    "bumper, marks",
+    [(True, "arc"), (True, "contact"), (False, "arc")],
+    ids=["bumper arc", "bumper contact", "no bumper"],
+)
+def test_a_stall_against_what_the_laser_misses_is_remembered(setup, bumper, marks):
+    """The robot drives into a box below the scan plane and stalls. With ``nav.bumper`` the
+    stall pins cells occupied (an arc ahead, or where the contact probe touches the box), so
+    a later action to the same goal goes round; without it every action pushes into the box
+    again."""
+    config, _, params, template = setup
+    overrides = [f"nav.bumper={str(bumper).lower()}", f"nav.bumper_marks={marks}"]
+    static = static_of(load_config("paper.toml", [f"scene.furniture={SLOTS}", *overrides]))
     geoms = collision_geoms(template.model, template.robot_body)
     _, model, data = world(setup, LOW_BOX, start=(10.0, 2.2, np.pi / 2))
     goal = jnp.asarray((10.0, 6.0, np.pi / 2), jnp.float32)

@@ -9,8 +9,9 @@ in place while the heading error is large, within the robot's speed, turn-rate a
 acceleration limits, and at the goal turns to φ. MJX physics executes every step and its
 contacts are ground truth. The action ends at the goal pose, when the goal is unreachable
 on the map as known at a segment's start (the robot may have driven towards it until the
-map showed otherwise), on a stall (0.5 s pushing without moving; with ``nav.bumper`` the cells
-ahead are then pinned occupied in the map), or at a timeout of
+map showed otherwise), on a stall (0.5 s pushing without moving; with ``nav.bumper`` cells
+ahead, or those where probes touch what stopped it, are then pinned occupied in the map), or
+at a timeout of
 ``robot.action_timeout_s`` plus ``nav.timeout_s_per_m`` per metre of the first field's path.
 """
 
@@ -24,9 +25,9 @@ import numpy as np
 from mujoco import mjx
 
 from avs_jax.config import Params, Static
-from avs_jax.navigation.costmap import cell_of, inflate, mark_bump, update_map
+from avs_jax.navigation.costmap import cell_of, inflate, mark_bump, mark_contact, update_map
 from avs_jax.navigation.field import cost_to_go, descend, snap_goal
-from avs_jax.navigation.scan import Scan, laser_scan
+from avs_jax.navigation.scan import Scan, contact_probe, laser_scan
 
 TURN_GAIN = 3.0
 TURN_TOLERANCE_RAD = 0.02
@@ -113,6 +114,14 @@ def navigate(
       (data with the robot at rest, the updated log-odds, :class:`NavMotion`).
     """
     dt = static.timestep_s
+
+    def bump(d: mjx.Data, log_odds: jax.Array) -> jax.Array:
+        pose = d.qpos[:3]
+        if static.nav_bumper_marks == "arc":
+            return mark_bump(log_odds, pose, params, static)
+        reach = params.robot_radius + static.nav_cell_m
+        points, hit = contact_probe(model, d, pose, geoms, reach, static)
+        return mark_contact(log_odds, pose, points, hit, params, static)
 
     def segment(c: _Segment) -> _Segment:
         log_odds, _ = scan_and_map(model, c.data, c.log_odds, geoms, static)
@@ -203,7 +212,7 @@ def navigate(
         )
         reached = done & ~stalled & ~blocked
         if static.nav_bumper:
-            log_odds = jnp.where(stalled, mark_bump(log_odds, d.qpos[:3], params, static), log_odds)
+            log_odds = jnp.where(stalled, bump(d, log_odds), log_odds)
         return _Segment(
             data=d,
             log_odds=log_odds,

@@ -7,9 +7,11 @@ lowers the log-odds of the cells its beams crossed and raises those of the cells
 it lies more than a cell short of that beam's range). A cell is occupied when its log-odds
 is above 0 and unknown while it is exactly 0.
 
-A stall (the robot pushing without moving: something below the scan plane) pins the cells
-just ahead of the robot occupied for the rest of the trial (``nav.bumper``), as a bumper
-layer does; scans leave them alone.
+A stall (the robot pushing without moving: something below the scan plane) pins cells
+occupied for the rest of the trial (``nav.bumper``), as a bumper layer does; scans leave them
+alone. ``nav.bumper_marks`` says which: ``"arc"``, an arc just ahead of the robot, or
+``"contact"``, where short probes below the scan plane touch what stopped it (the arc where
+none does).
 
 Inflation turns occupancy into a cost in [0, 1] from the distance to the nearest occupied
 cell: 1 within the lethal radius (robot radius plus ``nav.inflation_m``), falling as a
@@ -120,16 +122,50 @@ def update_map(log_odds: jax.Array, scan: Scan, pose: jax.Array, static: Static)
     return jnp.where(log_odds >= LOG_ODDS_BUMPED, log_odds, scanned)
 
 
-def mark_bump(log_odds: jax.Array, pose: jax.Array, params: Params, static: Static) -> jax.Array:
-    """The (S, S) log-odds with the cells just ahead of a robot stalled at (3,) ``pose``
-    pinned occupied (:data:`LOG_ODDS_BUMPED`): an arc of ±45° at the robot's radius plus half
-    a cell. The controller only drives forwards, so what stopped it lies ahead."""
+def bumper_arc(pose: jax.Array, params: Params, static: Static) -> jax.Array:
+    """(:data:`BUMPER_POINTS`, 2) float32 points just ahead of a robot at (3,) ``pose``: an
+    arc of ±45° at the robot's radius plus half a cell. The controller only drives forwards,
+    so what stopped it lies ahead."""
     angles = pose[2] + jnp.linspace(-BUMPER_ARC_RAD, BUMPER_ARC_RAD, BUMPER_POINTS)
     reach = params.robot_radius + 0.5 * static.nav_cell_m
-    points = pose[:2] + reach * jnp.stack([jnp.cos(angles), jnp.sin(angles)], axis=-1)
+    return pose[:2] + reach * jnp.stack([jnp.cos(angles), jnp.sin(angles)], axis=-1)
+
+
+def pin_occupied(
+    log_odds: jax.Array, points: jax.Array, mask: jax.Array, static: Static
+) -> jax.Array:
+    """The (S, S) log-odds with the cells of the (P, 2) ``points`` where the (P,) ``mask``
+    holds pinned occupied (:data:`LOG_ODDS_BUMPED`); points outside the map are ignored."""
     ij, inside = cell_of(points, static)
-    old = log_odds[ij[:, 0], ij[:, 1]]
-    return log_odds.at[ij[:, 0], ij[:, 1]].set(jnp.where(inside, LOG_ODDS_BUMPED, old))
+    # a maximum, not a set: points left out may share a cell with points kept
+    value = jnp.where(inside & mask, LOG_ODDS_BUMPED, -jnp.inf)
+    return log_odds.at[ij[:, 0], ij[:, 1]].max(value)
+
+
+def mark_bump(log_odds: jax.Array, pose: jax.Array, params: Params, static: Static) -> jax.Array:
+    """The (S, S) log-odds with the :func:`bumper_arc` of a robot stalled at (3,) ``pose``
+    pinned occupied."""
+    points = bumper_arc(pose, params, static)
+    return pin_occupied(log_odds, points, jnp.ones(points.shape[0], bool), static)
+
+
+def mark_contact(
+    log_odds: jax.Array,
+    pose: jax.Array,
+    points: jax.Array,
+    hit: jax.Array,
+    params: Params,
+    static: Static,
+) -> jax.Array:
+    """The (S, S) log-odds with the cells where a robot stalled at (3,) ``pose`` touched
+    something pinned occupied: the (P, 2) contact-probe ``points`` where (P,) ``hit``
+    (:func:`avs_jax.navigation.scan.contact_probe`), or the :func:`bumper_arc` where no
+    probe met anything."""
+    touched = jnp.any(hit)
+    arc = bumper_arc(pose, params, static)
+    points = jnp.concatenate([points, arc])
+    mask = jnp.concatenate([hit, jnp.full(arc.shape[0], ~touched)])
+    return pin_occupied(log_odds, points, mask, static)
 
 
 def distance_to_occupied(occupied: jax.Array, reach: int) -> jax.Array:

@@ -3,6 +3,8 @@
 Only the geoms the robot can collide with are cast against (walls, furniture footprints,
 debris piles), so the navigation map shows what the robot can actually hit; visual clutter,
 which has no contacts, is invisible to it. The rays use mjx's per-type ray functions.
+The contact probe casts the same rays, short and below the scan plane, where a stalled robot
+touches something the laser does not see.
 """
 
 from __future__ import annotations
@@ -21,6 +23,14 @@ from avs_jax.config import Static
 
 RAY_TYPES = (mjx.GeomType.SPHERE, mjx.GeomType.CAPSULE, mjx.GeomType.ELLIPSOID, mjx.GeomType.BOX)
 """Collision geom types the laser sees (planes are floors: a level scan never meets them)."""
+
+
+PROBE_ARC_RAD = np.pi / 2
+PROBE_BEARINGS = 19
+PROBE_LEVELS = (1 / 6, 1 / 2, 5 / 6)
+PROBE_DEPTH_M = 0.02
+"""The contact probe: 19 bearings over ±90° (10° apart) at three heights below the scan
+plane; a hit point is moved 2 cm into the surface before it is binned."""
 
 
 class Scan(NamedTuple):
@@ -63,6 +73,32 @@ def beam_angles(static: Static) -> np.ndarray:
     return np.linspace(-fov / 2, fov / 2, static.nav_beams).astype(np.float32)
 
 
+def nearest_hits(
+    model: mjx.Model,
+    data: mjx.Data,
+    origin: jax.Array,
+    dirs: jax.Array,
+    geoms: tuple[tuple[int, np.ndarray], ...],
+) -> jax.Array:
+    """(R,) float32 distance from the (3,) ``origin`` along each of the (R, 3) unit ``dirs``
+    to the first of ``geoms`` (inf where none is met)."""
+    nearest = jnp.full(dirs.shape[0], jnp.inf, jnp.float32)
+    for gtype, ids in geoms:
+        rot = data.geom_xmat[ids]  # (K, 3, 3)
+        local_origin = jnp.einsum("kji,kj->ki", rot, origin - data.geom_xpos[ids])
+        local_dirs = jnp.einsum("kji,rj->rki", rot, dirs)  # (R, K, 3)
+        size = model.geom_size[ids]
+        fn = jax.vmap(functools.partial(ray_geom, geomtype=mjx.GeomType(gtype)))  # over K
+        dist = jax.vmap(lambda v, fn=fn, s=size, p=local_origin: fn(s, p, v))(local_dirs)
+        nearest = jnp.minimum(nearest, jnp.min(dist, axis=1))
+    return nearest
+
+
+def level_dirs(bearing: jax.Array) -> jax.Array:
+    """(R, 3) float32 horizontal unit vectors at the (R,) world bearings."""
+    return jnp.stack([jnp.cos(bearing), jnp.sin(bearing), jnp.zeros_like(bearing)], axis=-1)
+
+
 def laser_scan(
     model: mjx.Model,
     data: mjx.Data,
@@ -74,16 +110,35 @@ def laser_scan(
     :func:`collision_geoms`. Needs ``data``'s geom frames to be current (after a step or
     ``mjx.forward``)."""
     origin = jnp.stack([pose[0], pose[1], jnp.float32(static.nav_height_m)])
-    bearing = pose[2] + jnp.asarray(beam_angles(static))
-    dirs = jnp.stack([jnp.cos(bearing), jnp.sin(bearing), jnp.zeros_like(bearing)], axis=-1)
-    nearest = jnp.full(dirs.shape[0], jnp.inf, jnp.float32)
-    for gtype, ids in geoms:
-        rot = data.geom_xmat[ids]  # (K, 3, 3)
-        local_origin = jnp.einsum("kji,kj->ki", rot, origin - data.geom_xpos[ids])
-        local_dirs = jnp.einsum("kji,rj->rki", rot, dirs)  # (R, K, 3)
-        size = model.geom_size[ids]
-        fn = jax.vmap(functools.partial(ray_geom, geomtype=mjx.GeomType(gtype)))  # over K
-        dist = jax.vmap(lambda v, fn=fn, s=size, p=local_origin: fn(s, p, v))(local_dirs)
-        nearest = jnp.minimum(nearest, jnp.min(dist, axis=1))
+    dirs = level_dirs(pose[2] + jnp.asarray(beam_angles(static)))
+    nearest = nearest_hits(model, data, origin, dirs, geoms)
     hit = nearest <= static.nav_range_m
     return Scan(jnp.where(hit, nearest, jnp.float32(static.nav_range_m)), hit)
+
+
+def contact_probe(
+    model: mjx.Model,
+    data: mjx.Data,
+    pose: jax.Array,
+    geoms: tuple[tuple[int, np.ndarray], ...],
+    reach_m: float | jax.Array,
+    static: Static,
+) -> tuple[jax.Array, jax.Array]:
+    """Where a stalled robot touches what stopped it: short level rays from the robot's
+    centre over ±:data:`PROBE_ARC_RAD` of its heading, at :data:`PROBE_LEVELS` fractions of
+    ``nav.height_m`` (below the scan plane, which the laser covers), out to ``reach_m``.
+
+    Returns (P, 2) float32 hit points (x, y), moved :data:`PROBE_DEPTH_M` into the surface,
+    and (P,) bool, whether each ray met a collision geom within ``reach_m``.
+    """
+    bearing = pose[2] + jnp.linspace(-PROBE_ARC_RAD, PROBE_ARC_RAD, PROBE_BEARINGS)
+    dirs = level_dirs(bearing)
+    points, hits = [], []
+    for level in PROBE_LEVELS:
+        origin = jnp.stack([pose[0], pose[1], jnp.float32(level * static.nav_height_m)])
+        dist = nearest_hits(model, data, origin, dirs, geoms)
+        hit = dist <= reach_m
+        depth = jnp.where(hit, dist, 0.0) + PROBE_DEPTH_M
+        points.append(pose[:2] + depth[:, None] * dirs[:, :2])
+        hits.append(hit)
+    return jnp.concatenate(points), jnp.concatenate(hits)
