@@ -11,8 +11,8 @@ contacts are ground truth. The action ends at the goal pose, when the goal is un
 on the map as known at a segment's start (the robot may have driven towards it until the
 map showed otherwise), on a stall (0.5 s pushing without moving; with ``nav.bumper`` cells
 ahead, or those where probes touch what stopped it, are then pinned occupied in the map), or
-at a timeout of
-``robot.action_timeout_s`` plus ``nav.timeout_s_per_m`` per metre of the first field's path.
+at a timeout of ``robot.action_timeout_s`` plus ``nav.timeout_s_per_m`` per metre of the
+first field's path.
 """
 
 from __future__ import annotations
