@@ -72,6 +72,13 @@ ENCLOSURE = [
 """A closed square pen around (16, 15)."""
 LOW_BOX = [((10.0, 4.0, 0.1), (0.3, 0.2, 0.1))]
 """A box 0.2 m tall in the way, below the laser's 0.3 m scan plane: no scan shows it."""
+OUTER_WALLS = [
+    ((10, -0.1, 1), (10, 0.1, 1)),
+    ((10, 20.1, 1), (10, 0.1, 1)),
+    ((-0.1, 10, 1), (0.1, 10, 1)),
+    ((20.1, 10, 1), (0.1, 10, 1)),
+]
+"""The room's four walls, as (centre, half size) boxes."""
 
 
 @pytest.fixture(scope="module")
@@ -108,6 +115,25 @@ def box_depth(points: np.ndarray, boxes) -> np.ndarray:
     return out
 
 
+def c_ray_distances(setup, layout, pose, height: float, bearings: np.ndarray) -> np.ndarray:
+    """(R,) float64 distance from (x, y, ``height``) of the robot at ``pose`` along each
+    level world bearing to the first wall or colliding slot (not targets), by C MuJoCo's
+    mj_ray; inf where none is met."""
+    _, _, _, template = setup
+    mj = world_mj_model(template, layout)
+    mjd = mujoco.MjData(mj)
+    mjd.qpos[:3] = np.asarray(pose)
+    mujoco.mj_forward(mj, mjd)
+    group, gid = np.array([1, 0, 0, 0, 0, 0], np.uint8), np.zeros(1, np.int32)
+    origin = np.array([pose[0], pose[1], height], np.float64)
+    out = []
+    for a in np.asarray(bearings, np.float64):
+        vec = np.array([np.cos(a), np.sin(a), 0.0])
+        dist = mujoco.mj_ray(mj, mjd, origin, vec, group, 1, template.robot_body, gid)
+        out.append(dist if dist >= 0 else np.inf)
+    return np.array(out)
+
+
 def test_laser_scan_equals_mj_ray_on_the_collision_geoms(setup):
     config, static, _, template = setup
     boxes = DOOR + U_SHAPE
@@ -116,19 +142,9 @@ def test_laser_scan_equals_mj_ray_on_the_collision_geoms(setup):
     pose = jnp.asarray([6.0, 6.0, 0.7], jnp.float32)
     scan = jax.jit(lambda d: laser_scan(model, d, pose, geoms, static))(data)
 
-    mj = world_mj_model(template, layout)
-    mjd = mujoco.MjData(mj)
-    mjd.qpos[:3] = np.asarray(pose)
-    mujoco.mj_forward(mj, mjd)
-    group = np.array([1, 0, 0, 0, 0, 0], np.uint8)  # walls and colliding slots; not targets
-    gid = np.zeros(1, np.int32)
     origin = np.array([6.0, 6.0, static.nav_height_m])
-    expected = []
-    for a in beam_angles(static).astype(np.float64) + 0.7:
-        vec = np.array([np.cos(a), np.sin(a), 0.0])
-        dist = mujoco.mj_ray(mj, mjd, origin, vec, group, 1, template.robot_body, gid)
-        expected.append(dist if dist >= 0 else np.inf)
-    expected = np.array(expected)
+    bearings = beam_angles(static).astype(np.float64) + 0.7
+    expected = c_ray_distances(setup, layout, pose, static.nav_height_m, bearings)
     hit = np.isfinite(expected) & (expected <= static.nav_range_m)
     assert hit.sum() > 200
     np.testing.assert_array_equal(np.asarray(scan.hit), hit)
@@ -138,10 +154,8 @@ def test_laser_scan_equals_mj_ray_on_the_collision_geoms(setup):
     side, cell = static.nav_side, static.nav_cell_m
     iy, ix = np.nonzero(log_odds > 0)
     centres = np.stack([(ix + 0.5) * cell, (iy + 0.5) * cell], axis=1)
-    walls = [((10, -0.1, 1), (10, 0.1, 1)), ((10, 20.1, 1), (10, 0.1, 1))]
-    walls += [((-0.1, 10, 1), (0.1, 10, 1)), ((20.1, 10, 1), (0.1, 10, 1))]
     # every occupied cell holds a surface the C ray caster hit (within its half diagonal)
-    assert box_distance(centres, boxes + walls).max() <= cell * np.sqrt(0.5) + 1e-6
+    assert box_distance(centres, boxes + OUTER_WALLS).max() <= cell * np.sqrt(0.5) + 1e-6
     ends = origin[:2] + (expected[hit, None] + HIT_DEPTH_M) * np.stack(
         [np.cos(beam_angles(static)[hit] + 0.7), np.sin(beam_angles(static)[hit] + 0.7)], axis=1
     )
@@ -151,7 +165,7 @@ def test_laser_scan_equals_mj_ray_on_the_collision_geoms(setup):
     crossed = np.stack([(fx + 0.5) * cell, (fy + 0.5) * cell], axis=1)
     # a crossed cell overlaps free space (a beam may graze an obstacle's corner cell)
     assert len(crossed) > 1000
-    assert box_depth(crossed, boxes + walls).max() <= cell * np.sqrt(0.5) + 1e-6
+    assert box_depth(crossed, boxes + OUTER_WALLS).max() <= cell * np.sqrt(0.5) + 1e-6
 
 
 def test_distance_transform_and_inflation_match_numpy(setup):
@@ -326,9 +340,7 @@ def drive(setup):
 
 
 def assert_no_contact(trail: np.ndarray, boxes, radius: float) -> None:
-    walls = [((10, -0.1, 1), (10, 0.1, 1)), ((-0.1, 10, 1), (0.1, 10, 1))]
-    walls += [((10, 20.1, 1), (10, 0.1, 1)), ((20.1, 10, 1), (0.1, 10, 1))]
-    clearance = box_distance(trail, boxes + walls)
+    clearance = box_distance(trail, boxes + OUTER_WALLS)
     assert clearance.min() > radius, clearance.min()
 
 
@@ -409,29 +421,25 @@ def test_contact_probe_equals_mj_ray_and_marks_only_what_is_there(setup):
     pose_j = jnp.asarray(pose, jnp.float32)
     points, hit = jax.jit(lambda d: contact_probe(model, d, pose_j, geoms, reach, static))(data)
 
-    mj = world_mj_model(template, layout)
-    mjd = mujoco.MjData(mj)
-    mjd.qpos[:3] = pose
-    mujoco.mj_forward(mj, mjd)
-    group, gid = np.array([1, 0, 0, 0, 0, 0], np.uint8), np.zeros(1, np.int32)
-    expected_points, expected_hit = [], []
-    for level in PROBE_LEVELS:
-        origin = np.array([pose[0], pose[1], level * static.nav_height_m])
-        for a in pose[2] + np.linspace(-PROBE_ARC_RAD, PROBE_ARC_RAD, PROBE_BEARINGS):
-            vec = np.array([np.cos(a), np.sin(a), 0.0])
-            dist = mujoco.mj_ray(mj, mjd, origin, vec, group, 1, template.robot_body, gid)
-            expected_hit.append(0 <= dist <= reach)
-            expected_points.append(origin[:2] + (dist + PROBE_DEPTH_M) * vec[:2])
-    expected_hit = np.array(expected_hit)
+    bearings = pose[2] + np.linspace(-PROBE_ARC_RAD, PROBE_ARC_RAD, PROBE_BEARINGS)
+    dist = np.concatenate(
+        [
+            c_ray_distances(setup, layout, pose, level * static.nav_height_m, bearings)
+            for level in PROBE_LEVELS
+        ]
+    )
+    expected_hit = dist <= reach
+    level_dir = np.tile(
+        np.stack([np.cos(bearings), np.sin(bearings)], axis=1), (len(PROBE_LEVELS), 1)
+    )
+    expected_points = np.asarray(pose[:2]) + (dist[:, None] + PROBE_DEPTH_M) * level_dir
     np.testing.assert_array_equal(np.asarray(hit), expected_hit)
     assert expected_hit[:PROBE_BEARINGS].sum() > expected_hit[-PROBE_BEARINGS:].sum() > 0
     np.testing.assert_allclose(
-        np.asarray(points)[expected_hit], np.array(expected_points)[expected_hit], atol=1e-4
+        np.asarray(points)[expected_hit], expected_points[expected_hit], atol=1e-4
     )
 
     cell = static.nav_cell_m
-    walls = [((10, -0.1, 1), (10, 0.1, 1)), ((10, 20.1, 1), (10, 0.1, 1))]
-    walls += [((-0.1, 10, 1), (0.1, 10, 1)), ((20.1, 10, 1), (0.1, 10, 1))]
 
     def marked_centres(log_odds):
         iy, ix = np.nonzero(np.asarray(log_odds) > 0)
@@ -447,14 +455,13 @@ def test_contact_probe_equals_mj_ray_and_marks_only_what_is_there(setup):
     for mask in ([True, False], [False, True]):  # a point left out does not undo one kept
         pinned = pin_occupied(empty_map(static), twice, jnp.asarray(mask), static)
         assert float(pinned[99, 99]) > 0 and int((np.asarray(pinned) != 0).sum()) == 1
-    arc = marked_centres(mark_bump(empty_map(static), pose_j, params, static))
+    arc_map = mark_bump(empty_map(static), pose_j, params, static)
+    arc = marked_centres(arc_map)
     assert len(contact) >= 3
-    assert box_distance(contact, boxes + walls).max() <= cell * np.sqrt(0.5) + 1e-6
-    assert box_distance(arc, boxes + walls).max() > 0.15  # the arc reaches into the door
+    assert box_distance(contact, boxes + OUTER_WALLS).max() <= cell * np.sqrt(0.5) + 1e-6
+    assert box_distance(arc, boxes + OUTER_WALLS).max() > 0.15  # the arc reaches into the door
     nothing = mark_contact(empty_map(static), pose_j, points, hit & False, params, static)
-    np.testing.assert_array_equal(
-        np.asarray(nothing), np.asarray(mark_bump(empty_map(static), pose_j, params, static))
-    )
+    np.testing.assert_array_equal(np.asarray(nothing), np.asarray(arc_map))
 
 
 @pytest.mark.parametrize(
