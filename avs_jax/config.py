@@ -194,7 +194,7 @@ class NavConfig:
     # which: "arc" (±45° just ahead) or "contact" (where probes below the scan plane touch)
     bumper_marks: str = _f("arc", static="nav_bumper_marks", choices=("arc", "contact"))
     # paths may start through the robot's own footprint, however the map has marked it
-    footprint_escape: bool = _f(False, static="nav_footprint_escape")
+    footprint_escape: bool = _f(True, static="nav_footprint_escape")
 
 
 @dataclass(frozen=True)
