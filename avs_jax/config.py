@@ -179,6 +179,8 @@ class NavConfig:
     fov_deg: float = _f(270.0, static="nav_fov_rad", unit="deg", gt=0.0, le=360.0)
     range_m: float = _f(30.0, static="nav_range_m", gt=0.0)
     height_m: float = _f(0.3, static="nav_height_m", gt=0.0)
+    # a second scan plane below the first (0: none), for what lies under it
+    low_height_m: float = _f(0.0, static="nav_low_height_m", ge=0.0)
     cell_m: float = _f(0.1, static="nav_cell_m", gt=0.0)
     unknown_free: bool = _f(True, static="nav_unknown_free")
     inflation_m: float = _f(0.1, traced="nav_inflation", ge=0.0)
@@ -472,6 +474,11 @@ def validate(config: Config) -> None:
             f"planner.horizon x planner.step_max_m = {p.horizon * p.step_max_m:g} m must be <= "
             f"grid.size_m = {g.size_m:g} with planner.occlusion_aware = true (the view table "
             "covers every pose a plan can reach)"
+        )
+    if n.low_height_m > 0 and n.low_height_m >= n.height_m:
+        raise ConfigError(
+            f"nav.low_height_m = {n.low_height_m} must be 0 (no second plane) or < "
+            f"nav.height_m = {n.height_m}"
         )
     if n.lookahead_m < n.cell_m:
         raise ConfigError(f"nav.lookahead_m = {n.lookahead_m} must be >= nav.cell_m = {n.cell_m}")

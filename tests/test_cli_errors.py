@@ -395,6 +395,8 @@ def test_a_grid_other_than_the_worlds_size_is_refused(workdir, capsys):
         ("nav.cost_radius_m=0.3", "nav.cost_radius_m"),
         ("nav.lookahead_m=0.01", "nav.lookahead_m"),
         ("nav.beams=2", "nav.beams"),
+        ("nav.low_height_m=0.3", "nav.low_height_m = 0.3 must be 0 (no second plane) or <"),
+        ("nav.low_height_m=-0.1", "nav.low_height_m = -0.1 is not allowed"),
         ("planner.heuristic_distance=manhattan", "planner.heuristic_distance"),
     ],
 )

@@ -47,6 +47,7 @@ from avs_jax.navigation.scan import (
     collision_geoms,
     contact_probe,
     laser_scan,
+    scan_heights,
 )
 from avs_jax.world.batch import make_batch, world_mj_model, world_model
 from avs_jax.world.families import family_template
@@ -147,8 +148,9 @@ def test_laser_scan_equals_mj_ray_on_the_collision_geoms(setup):
     expected = c_ray_distances(setup, layout, pose, static.nav_height_m, bearings)
     hit = np.isfinite(expected) & (expected <= static.nav_range_m)
     assert hit.sum() > 200
-    np.testing.assert_array_equal(np.asarray(scan.hit), hit)
-    np.testing.assert_allclose(np.asarray(scan.ranges)[hit], expected[hit], atol=1e-4)
+    assert scan.hit.shape == scan.ranges.shape == (1, static.nav_beams)  # one plane
+    np.testing.assert_array_equal(np.asarray(scan.hit[0]), hit)
+    np.testing.assert_allclose(np.asarray(scan.ranges[0])[hit], expected[hit], atol=1e-4)
 
     log_odds = np.asarray(update_map(empty_map(static), scan, pose, static))
     side, cell = static.nav_side, static.nav_cell_m
@@ -166,6 +168,41 @@ def test_laser_scan_equals_mj_ray_on_the_collision_geoms(setup):
     # a crossed cell overlaps free space (a beam may graze an obstacle's corner cell)
     assert len(crossed) > 1000
     assert box_depth(crossed, boxes + OUTER_WALLS).max() <= cell * np.sqrt(0.5) + 1e-6
+
+
+def test_a_low_scan_plane_sees_what_the_upper_one_passes_over(setup):
+    """With ``nav.low_height_m`` the scan has a second plane, equal to C mj_ray at that
+    height; the low box's cells are hit, and the upper plane, which crosses them, does not
+    clear them."""
+    _, _, _, template = setup
+    config = load_config("paper.toml", [f"scene.furniture={SLOTS}", "nav.low_height_m=0.1"])
+    static = static_of(config)
+    assert scan_heights(static) == (static.nav_height_m, 0.1)
+    layout, model, data = world(setup, LOW_BOX, start=(10.0, 2.2, np.pi / 2))
+    geoms = collision_geoms(template.model, template.robot_body)
+    pose = jnp.asarray([10.0, 2.2, np.pi / 2], jnp.float32)
+    scan = jax.jit(lambda d: laser_scan(model, d, pose, geoms, static))(data)
+    assert scan.hit.shape == (2, static.nav_beams)
+    bearings = beam_angles(static).astype(np.float64) + np.pi / 2
+    for plane, height in enumerate(scan_heights(static)):
+        expected = c_ray_distances(setup, layout, pose, height, bearings)
+        hit = np.isfinite(expected) & (expected <= static.nav_range_m)
+        np.testing.assert_array_equal(np.asarray(scan.hit[plane]), hit)
+        np.testing.assert_allclose(np.asarray(scan.ranges[plane])[hit], expected[hit], atol=1e-4)
+
+    cell = static.nav_cell_m
+    iy, ix = np.mgrid[0 : static.nav_side, 0 : static.nav_side]
+    centres = np.stack([(ix.ravel() + 0.5) * cell, (iy.ravel() + 0.5) * cell], axis=1)
+    facing = (box_depth(centres, LOW_BOX) > 0) & (centres[:, 1] < 3.8 + cell)
+    facing = facing.reshape(static.nav_side, static.nav_side)  # the box's row seen from y=2.2
+    upper_only = type(scan)(scan.ranges[:1], scan.hit[:1])
+    upper = np.asarray(update_map(empty_map(static), upper_only, pose, static))
+    both = np.asarray(update_map(empty_map(static), scan, pose, static))
+    assert facing.sum() == 6
+    assert np.all(upper[facing] < 0)  # crossed: the upper laser sees past the box
+    assert np.all(both[facing] > 0)
+    marked = np.nonzero(both.ravel() > 0)[0]
+    assert box_distance(centres[marked], LOW_BOX + OUTER_WALLS).max() <= cell * np.sqrt(0.5) + 1e-6
 
 
 def test_distance_transform_and_inflation_match_numpy(setup):
@@ -494,3 +531,21 @@ def test_a_stall_against_what_the_laser_misses_is_remembered(setup, bumper, mark
         assert_no_contact(np.asarray(motions[-1].trail), LOW_BOX, float(params.robot_radius) - 0.05)
     else:
         assert all(bool(m.stalled) and not bool(m.reached) for m in motions)
+
+
+def test_a_low_laser_goes_round_the_box_without_a_stall(setup):
+    """The same box and goal with a second scan plane at 0.1 m: the first action's map shows
+    the box, and the robot reaches the goal round it without touching it."""
+    _, _, params, template = setup
+    static = static_of(
+        load_config("paper.toml", [f"scene.furniture={SLOTS}", "nav.low_height_m=0.1"])
+    )
+    geoms = collision_geoms(template.model, template.robot_body)
+    _, model, data = world(setup, LOW_BOX, start=(10.0, 2.2, np.pi / 2))
+    goal = jnp.asarray((10.0, 6.0, np.pi / 2), jnp.float32)
+    data, _, motion = jax.jit(
+        lambda d, m: navigate(model, d, m, goal, jnp.asarray(True), geoms, params, static)
+    )(data, empty_map(static))
+    assert not bool(motion.stalled) and bool(motion.reached)
+    assert np.hypot(*(np.asarray(data.qpos[:2]) - np.asarray(goal[:2]))) <= 0.11
+    assert_no_contact(np.asarray(motion.trail), LOW_BOX, float(params.robot_radius) - 0.05)

@@ -4,8 +4,11 @@ The map covers the square world with ``nav_side`` x ``nav_side`` cells of ``nav.
 indexed [iy, ix] like the belief grid (cell centres at ((ix + ½) c, (iy + ½) c)). Each scan
 lowers the log-odds of the cells its beams crossed and raises those of the cells they hit
 (costmap ray tracing, done per cell: a cell is crossed by the beam nearest its bearing when
-it lies more than a cell short of that beam's range). A cell is occupied when its log-odds
-is above 0 and unknown while it is exactly 0.
+it lies more than a cell short of that beam's range). With two scan planes a cell is hit
+when either plane hits it and crossed only when both cross it, so the upper laser passing
+over a low obstacle does not erase what the lower one saw (a column is free only if it is
+free at every height, as in a voxel layer). A cell is occupied when its log-odds is above 0
+and unknown while it is exactly 0.
 
 A stall (the robot pushing without moving: something below the scan plane) pins cells
 occupied for the rest of the trial (``nav.bumper``), as a bumper layer does; scans leave them
@@ -88,7 +91,7 @@ def cell_of(xy: jax.Array, static: Static) -> tuple[jax.Array, jax.Array]:
 
 
 def update_map(log_odds: jax.Array, scan: Scan, pose: jax.Array, static: Static) -> jax.Array:
-    """Fold one scan taken at (3,) ``pose`` into the (S, S) float32 log-odds."""
+    """Fold one scan (its L planes) taken at (3,) ``pose`` into the (S, S) float32 log-odds."""
     angles = beam_angles(static)
     spacing = float(angles[1] - angles[0])
     delta = jnp.asarray(cell_centres(static)) - pose[:2]
@@ -101,20 +104,20 @@ def update_map(log_odds: jax.Array, scan: Scan, pose: jax.Array, static: Static)
         in_fan = jnp.ones_like(d, bool)
     else:
         in_fan = (beam >= 0) & (beam < static.nav_beams)
-    reach = scan.ranges[jnp.clip(beam, 0, static.nav_beams - 1)]
-    crossed = in_fan & (d < reach - static.nav_cell_m)
+    reach = scan.ranges[:, jnp.clip(beam, 0, static.nav_beams - 1)]  # (L, S, S)
+    crossed = in_fan & jnp.all(d < reach - static.nav_cell_m, axis=0)
 
     bearing_beams = pose[2] + jnp.asarray(angles)
     into = scan.ranges + HIT_DEPTH_M  # a hit on a cell boundary marks the cell behind it
-    ends = pose[:2] + into[:, None] * jnp.stack(
+    ends = pose[:2] + into[..., None] * jnp.stack(
         [jnp.cos(bearing_beams), jnp.sin(bearing_beams)], axis=-1
     )
-    ij, _ = cell_of(ends, static)  # hits on the world's outer walls mark the edge cells
+    ij, _ = cell_of(ends.reshape(-1, 2), static)  # outer-wall hits mark the edge cells
     flat = ij[:, 0] * static.nav_side + ij[:, 1]
     hits = (
         jnp.zeros(static.nav_side**2, bool)
         .at[flat]
-        .max(scan.hit)
+        .max(scan.hit.reshape(-1))
         .reshape(static.nav_side, static.nav_side)
     )
     change = jnp.where(hits, LOG_ODDS_HIT, jnp.where(crossed, LOG_ODDS_FREE, 0.0))

@@ -1,4 +1,5 @@
-"""The laser scan: a planar fan of rays at ``nav.height_m`` against the collision geoms.
+"""The laser scan: a planar fan of rays at ``nav.height_m`` against the collision geoms, and
+with ``nav.low_height_m`` > 0 a second fan below it (a low laser) for what lies under the first.
 
 Only the geoms the robot can collide with are cast against (walls, furniture footprints,
 debris piles), so the navigation map shows what the robot can actually hit; visual clutter,
@@ -34,8 +35,8 @@ plane; a hit point is moved 2 cm into the surface before it is binned."""
 
 
 class Scan(NamedTuple):
-    """One laser scan. ranges: (R,) float32 distance to the first hit along each beam
-    (``nav.range_m`` where nothing was hit); hit: (R,) bool."""
+    """One laser scan over L planes (:func:`scan_heights`). ranges: (L, R) float32 distance to
+    the first hit along each beam (``nav.range_m`` where nothing was hit); hit: (L, R) bool."""
 
     ranges: jax.Array
     hit: jax.Array
@@ -61,6 +62,13 @@ def collision_geoms(model: mujoco.MjModel, robot_body: int) -> tuple[tuple[int, 
         for t in RAY_TYPES
         if np.any(touch & (model.geom_type == t))
     )
+
+
+def scan_heights(static: Static) -> tuple[float, ...]:
+    """The heights (m) of the scan planes: ``nav.height_m``, then ``nav.low_height_m`` if set."""
+    if static.nav_low_height_m > 0:
+        return (static.nav_height_m, static.nav_low_height_m)
+    return (static.nav_height_m,)
 
 
 def beam_angles(static: Static) -> np.ndarray:
@@ -106,12 +114,16 @@ def laser_scan(
     geoms: tuple[tuple[int, np.ndarray], ...],
     static: Static,
 ) -> Scan:
-    """Cast the fan from (3,) ``pose`` at ``nav.height_m``; ``geoms`` from
+    """Cast the fan from (3,) ``pose`` at each of :func:`scan_heights`; ``geoms`` from
     :func:`collision_geoms`. Needs ``data``'s geom frames to be current (after a step or
     ``mjx.forward``)."""
-    origin = jnp.stack([pose[0], pose[1], jnp.float32(static.nav_height_m)])
     dirs = level_dirs(pose[2] + jnp.asarray(beam_angles(static)))
-    nearest = nearest_hits(model, data, origin, dirs, geoms)
+    nearest = jnp.stack(
+        [
+            nearest_hits(model, data, jnp.stack([pose[0], pose[1], jnp.float32(h)]), dirs, geoms)
+            for h in scan_heights(static)
+        ]
+    )
     hit = nearest <= static.nav_range_m
     return Scan(jnp.where(hit, nearest, jnp.float32(static.nav_range_m)), hit)
 
