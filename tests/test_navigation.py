@@ -43,6 +43,7 @@ from avs_jax.navigation.scan import (
     PROBE_BEARINGS,
     PROBE_DEPTH_M,
     PROBE_LEVELS,
+    Scan,
     beam_angles,
     collision_geoms,
     contact_probe,
@@ -170,13 +171,20 @@ def test_laser_scan_equals_mj_ray_on_the_collision_geoms(setup):
     assert box_depth(crossed, boxes + OUTER_WALLS).max() <= cell * np.sqrt(0.5) + 1e-6
 
 
-def test_a_low_scan_plane_sees_what_the_upper_one_passes_over(setup):
+@pytest.fixture(scope="module")
+def low_laser_static():
+    """The setup's :class:`Static` with a second scan plane at 0.1 m."""
+    return static_of(
+        load_config("paper.toml", [f"scene.furniture={SLOTS}", "nav.low_height_m=0.1"])
+    )
+
+
+def test_a_low_scan_plane_sees_what_the_upper_one_passes_over(setup, low_laser_static):
     """With ``nav.low_height_m`` the scan has a second plane, equal to C mj_ray at that
     height; the low box's cells are hit, and the upper plane, which crosses them, does not
     clear them."""
     _, _, _, template = setup
-    config = load_config("paper.toml", [f"scene.furniture={SLOTS}", "nav.low_height_m=0.1"])
-    static = static_of(config)
+    static = low_laser_static
     assert scan_heights(static) == (static.nav_height_m, 0.1)
     layout, model, data = world(setup, LOW_BOX, start=(10.0, 2.2, np.pi / 2))
     geoms = collision_geoms(template.model, template.robot_body)
@@ -191,11 +199,10 @@ def test_a_low_scan_plane_sees_what_the_upper_one_passes_over(setup):
         np.testing.assert_allclose(np.asarray(scan.ranges[plane])[hit], expected[hit], atol=1e-4)
 
     cell = static.nav_cell_m
-    iy, ix = np.mgrid[0 : static.nav_side, 0 : static.nav_side]
-    centres = np.stack([(ix.ravel() + 0.5) * cell, (iy.ravel() + 0.5) * cell], axis=1)
+    centres = cell_centres(static).reshape(-1, 2).astype(np.float64)
     facing = (box_depth(centres, LOW_BOX) > 0) & (centres[:, 1] < 3.8 + cell)
     facing = facing.reshape(static.nav_side, static.nav_side)  # the box's row seen from y=2.2
-    upper_only = type(scan)(scan.ranges[:1], scan.hit[:1])
+    upper_only = Scan(scan.ranges[:1], scan.hit[:1])
     upper = np.asarray(update_map(empty_map(static), upper_only, pose, static))
     both = np.asarray(update_map(empty_map(static), scan, pose, static))
     assert facing.sum() == 6
@@ -533,13 +540,11 @@ def test_a_stall_against_what_the_laser_misses_is_remembered(setup, bumper, mark
         assert all(bool(m.stalled) and not bool(m.reached) for m in motions)
 
 
-def test_a_low_laser_goes_round_the_box_without_a_stall(setup):
+def test_a_low_laser_goes_round_the_box_without_a_stall(setup, low_laser_static):
     """The same box and goal with a second scan plane at 0.1 m: the first action's map shows
     the box, and the robot reaches the goal round it without touching it."""
     _, _, params, template = setup
-    static = static_of(
-        load_config("paper.toml", [f"scene.furniture={SLOTS}", "nav.low_height_m=0.1"])
-    )
+    static = low_laser_static
     geoms = collision_geoms(template.model, template.robot_body)
     _, model, data = world(setup, LOW_BOX, start=(10.0, 2.2, np.pi / 2))
     goal = jnp.asarray((10.0, 6.0, np.pi / 2), jnp.float32)
