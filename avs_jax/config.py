@@ -238,6 +238,7 @@ class TrialsConfig:
     seed: int = _f(0, ge=0)
     max_actions: int = _f(100, static="max_actions", ge=1)
     chunk_size: int = _f(32, ge=1)
+    trace: bool = _f(False)  # write per-cycle rows to OUT/chunks/trace_*.csv (avs_jax.trace)
 
 
 @dataclass(frozen=True)

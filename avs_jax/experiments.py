@@ -42,6 +42,7 @@ from avs_jax.config import (
 from avs_jax.methods import method_named
 from avs_jax.search import Search, run_batch
 from avs_jax.search_state import RECORD_FIELDS, records
+from avs_jax.trace import TRACE_FIELDS, TraceRecorder
 from avs_jax.world.batch import WorldBatch, make_batch
 from avs_jax.world.families import check_trials, family_of, family_template
 from avs_jax.world.layout import Layout
@@ -196,13 +197,16 @@ class Runner:
         pad_to: int | None = None,
         on_cycle: Callable[[int, int], None] | None = None,
         mesh: jax.sharding.Mesh | None = None,
+        trace: list[dict] | None = None,
     ) -> list[dict]:
         """Run trials of one method as one batch, padded to ``pad_to`` (default: the chunk
         size) by repeating the last trial, so that every run of a trial uses the same
         compiled batch shape and so gives the same record.
 
         With a ``mesh`` (see :func:`avs_jax.sharding.make_world_mesh`) the batch is padded further
-        to a multiple of its devices and its worlds are split over them."""
+        to a multiple of its devices and its worlds are split over them. With a ``trace``
+        list, the trials' per-cycle rows (:data:`~avs_jax.trace.TRACE_FIELDS`) are appended
+        to it."""
         pad_to = pad_to or self.config.trials.chunk_size
         methods = {t.method for t in trials}
         if len(methods) != 1:
@@ -218,7 +222,19 @@ class Runner:
             batch, keys = sharding.shard_batch(batch, mesh), sharding.shard_worlds(keys, mesh)
             params = sharding.replicate(params, mesh)
         method = trials[0].method
-        final = run_batch(self.search_for(method), batch, keys, params, method, on_cycle)
+        recorder = None
+        if trace is not None:
+            recorder = TraceRecorder(
+                [t.trial_id for t in trials],
+                np.asarray(batch.info.target_active),
+                self.static.grid_side,
+                self.static.cell_m,
+                self.config.sensor.d_max_m,
+            )
+        search = self.search_for(method)
+        final = run_batch(search, batch, keys, params, method, on_cycle, recorder)
+        if recorder is not None:
+            trace += recorder.rows
         rec = records(final, batch.info)
         rows = []
         for i, trial in enumerate(trials):
@@ -318,6 +334,10 @@ def _chunk_path(out: Path, index: int) -> Path:
     return out / "chunks" / f"chunk_{index:05d}.csv"
 
 
+def _trace_path(out: Path, index: int) -> Path:
+    return out / "chunks" / f"trace_{index:05d}.csv"
+
+
 def run_experiment(
     config: Config,
     out: str | Path,
@@ -395,9 +415,12 @@ def run_experiment(
                     flush=True,
                 )
 
+        trace = [] if config.trials.trace else None
         new = runner.run_trials(
-            chunk, pad_to=config.trials.chunk_size, on_cycle=on_cycle, mesh=mesh
+            chunk, pad_to=config.trials.chunk_size, on_cycle=on_cycle, mesh=mesh, trace=trace
         )
+        if trace is not None:  # before the chunk file, whose presence marks the chunk done
+            write_atomic(_trace_path(out, i), rows_to_csv(trace, TRACE_FIELDS))
         write_atomic(_chunk_path(out, i), rows_to_csv(new))
         rows.update((r["trial_id"], r) for r in new)
         write_atomic(out / "trials.csv", rows_to_csv(sorted(rows.values(), key=_trial_id)))

@@ -546,6 +546,7 @@ def run_batch(
     params: Params,
     method: Method | str = "NOSAL",
     on_cycle: Callable[[int, int], None] | None = None,
+    on_state: Callable[[int, SearchState], None] | None = None,
 ) -> SearchState:
     """Run B searches of one method to the end (all found, error, or max actions).
 
@@ -553,8 +554,12 @@ def run_batch(
       keys: (B,) PRNG keys, one per trial.
       method: the method (its prior; the search's attention must be the method's).
       on_cycle: optional progress callback (cycle, worlds still searching).
+      on_state: optional callback (cycle, batched state) with the state after the first
+        observation (cycle 0) and after each decision cycle (see :mod:`avs_jax.trace`).
     """
     state = SearchEnv(search, batch, params, method).reset(keys)
+    if on_state is not None:
+        on_state(0, state)
     for c in range(max_cycles(search.static)):
         remaining = int(np.sum(~np.asarray(state.done)))
         if on_cycle is not None:
@@ -562,6 +567,8 @@ def run_batch(
         if remaining == 0:
             break
         state = search.cycle_batch(batch, state, params)
+        if on_state is not None:
+            on_state(c + 1, state)
     return state
 
 

@@ -1,0 +1,155 @@
+"""Per-decision traces: where each search was after every decision cycle.
+
+With ``trials.trace = true`` a run writes, beside each chunk's records, one row per trial and
+decision cycle (cycle 0 is the state after the first observation; cycle c > 0 the state after
+the c-th plan's E executed actions) to ``OUT/chunks/trace_NNNNN.csv``. A trial's rows stop
+at the cycle in which it ended, so its last row holds the totals of its ``trials.csv`` record.
+Stall and unreachable counts are cumulative: a stall in cycle c happened during that cycle's
+actions, and the robot stands near where it stalled at the cycle's pose.
+
+:func:`read_trace` gathers the rows of a run folder (its shard folders included).
+"""
+
+from __future__ import annotations
+
+import csv
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from avs_jax import belief as bel
+from avs_jax.search_state import SearchState
+
+TRACE_FIELDS = (
+    "trial_id",
+    "cycle",
+    "actions",
+    "x",
+    "y",
+    "phi",
+    "sim_time_s",
+    "path_length_m",
+    "stalls",
+    "unreachable",
+    "targets_found",
+    "done",
+    "belief_near",
+    "belief_entropy",
+)
+"""The trace's columns. x, y (m), phi (rad, in [-π, π)): the robot's pose; belief_near: the
+belief mass of the cells whose centres lie within d_max of the robot (what one view could
+still drain); belief_entropy: -Σ b ln b of the belief grid (nats)."""
+
+_INTS = {"trial_id", "cycle", "actions", "stalls", "unreachable", "targets_found"}
+_BOOLS = {"done"}
+
+
+class TraceRecorder:
+    """Collects trace rows of the first ``len(trial_ids)`` worlds of a batch (the rest is
+    padding) while each still searches.
+
+    Args:
+      trial_ids: the trial id of each real world, in batch order.
+      target_active: (B, T) bool the batch's active targets (padding targets count as found
+        only in ``done``, never in ``targets_found``).
+      grid_side, cell_m: the belief grid.
+      d_max: the detector's range (m).
+    """
+
+    def __init__(
+        self,
+        trial_ids: Sequence[int],
+        target_active: np.ndarray,
+        grid_side: int,
+        cell_m: float,
+        d_max: float,
+    ):
+        self.trial_ids = [int(t) for t in trial_ids]
+        n = len(self.trial_ids)
+        self.target_active = np.asarray(target_active, bool)[:n]
+        self.centres = np.asarray(bel.cell_centres(grid_side, cell_m), np.float64)
+        self.d_max = float(d_max)
+        self.rows: list[dict] = []
+        self._ended = np.zeros(n, bool)
+
+    def __call__(self, cycle: int, state: SearchState) -> None:
+        """Book ``state`` (batched) as the end of decision cycle ``cycle``."""
+        n = len(self.trial_ids)
+        p = state.progress
+        pose = np.asarray(state.data.qpos[:n, :3], np.float64)
+        b = np.asarray(state.belief.belief[:n], np.float64)
+        near = np.hypot(*(self.centres[None] - pose[:, None, :2]).transpose(2, 0, 1))
+        belief_near = np.sum(np.where(near <= self.d_max, b, 0.0), axis=1)
+        entropy = -np.sum(np.where(b > 0, b * np.log(np.where(b > 0, b, 1.0)), 0.0), axis=1)
+        found = np.sum(np.asarray(p.found[:n]) & self.target_active, axis=1)
+        done = np.asarray(p.done[:n])
+        columns = {
+            "actions": np.asarray(p.actions[:n]),
+            "sim_time_s": np.asarray(p.sim_time_s[:n], np.float64),
+            "path_length_m": np.asarray(p.path_length_m[:n], np.float64),
+            "stalls": np.asarray(p.stalls[:n]),
+            "unreachable": np.asarray(p.unreachable[:n]),
+        }
+        phi = (pose[:, 2] + np.pi) % (2 * np.pi) - np.pi
+        for i in np.flatnonzero(~self._ended):
+            self.rows.append(
+                {
+                    "trial_id": self.trial_ids[i],
+                    "cycle": int(cycle),
+                    "actions": int(columns["actions"][i]),
+                    "x": round(float(pose[i, 0]), 4),
+                    "y": round(float(pose[i, 1]), 4),
+                    "phi": round(float(phi[i]), 4),
+                    "sim_time_s": round(float(columns["sim_time_s"][i]), 3),
+                    "path_length_m": round(float(columns["path_length_m"][i]), 4),
+                    "stalls": int(columns["stalls"][i]),
+                    "unreachable": int(columns["unreachable"][i]),
+                    "targets_found": int(found[i]),
+                    "done": bool(done[i]),
+                    "belief_near": float(f"{belief_near[i]:.6g}"),
+                    "belief_entropy": round(float(entropy[i]), 5),
+                }
+            )
+        self._ended |= done
+
+
+def trace_files(run: str | Path) -> list[Path]:
+    """The trace files of a run folder and of its shard folders, in path order."""
+    root = Path(run)
+    return sorted(root.glob("chunks/trace_*.csv")) + sorted(
+        root.glob("shard-*-of-*/chunks/trace_*.csv")
+    )
+
+
+def read_trace(run: str | Path) -> list[dict]:
+    """Every trace row of a run (see :data:`TRACE_FIELDS`), typed, ordered by trial and cycle.
+
+    Raises:
+      FileNotFoundError naming the folder if it holds no trace (a run without
+      ``trials.trace = true``).
+      ValueError naming the file and line of a row that does not parse.
+    """
+    files = trace_files(run)
+    if not files:
+        raise FileNotFoundError(
+            f"{run}: no chunks/trace_*.csv; the run was made without trials.trace = true"
+        )
+    rows = []
+    for path in files:
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            for row in reader:
+                try:
+                    rows.append({k: _typed(k, v) for k, v in row.items()})
+                except (KeyError, TypeError, ValueError):
+                    raise ValueError(f"{path}, line {reader.line_num}: bad row {row}") from None
+    return sorted(rows, key=lambda r: (r["trial_id"], r["cycle"]))
+
+
+def _typed(column: str, text: str) -> int | float | bool:
+    if column in _INTS:
+        return int(text)
+    if column in _BOOLS:
+        return {"True": True, "False": False}[text]
+    return float(text)

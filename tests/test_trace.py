@@ -1,0 +1,140 @@
+"""Per-decision traces (``trials.trace``): the recorder against a hand-made state, and a
+traced run whose rows end in its trials.csv records."""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from avs_jax import experiments
+from avs_jax.config import load_config
+from avs_jax.experiments import read_csv, run_experiment
+from avs_jax.trace import TRACE_FIELDS, TraceRecorder, read_trace
+
+from .conftest import TINY
+
+
+def fake_state(pose, belief, found, done, actions):
+    """A batched state with only what the recorder reads."""
+    n = len(pose)
+    zeros = np.zeros(n)
+    progress = SimpleNamespace(
+        found=np.asarray(found, bool),
+        done=np.asarray(done, bool),
+        actions=np.asarray(actions, np.int32),
+        sim_time_s=zeros,
+        path_length_m=zeros,
+        stalls=zeros.astype(int),
+        unreachable=zeros.astype(int),
+    )
+    qpos = np.zeros((n, 7))
+    qpos[:, :3] = pose
+    return SimpleNamespace(
+        progress=progress,
+        data=SimpleNamespace(qpos=qpos),
+        belief=SimpleNamespace(belief=np.asarray(belief, np.float32)),
+    )
+
+
+def test_recorder_books_near_mass_and_entropy_and_stops_at_the_end():
+    """A 4 x 4 grid of 1 m cells, d_max 1.2 m. World 0 stands at (0.5, 0.5): cells (0, 0),
+    (1, 0) and (0, 1) lie within 1.2 m (centres 0, 1 and 1 m away), (1, 1) does not
+    (1.41 m). World 2 is padding."""
+    b0 = np.zeros(16)
+    b0[[0, 1, 4, 5, 15]] = [0.1, 0.2, 0.3, 0.15, 0.25]  # cells (0,0), (1,0), (0,1), (1,1), (3,3)
+    uniform = np.full(16, 1 / 16)
+    recorder = TraceRecorder(
+        [7, 9], np.array([[True, False], [True, True], [True, True]]), 4, 1.0, 1.2
+    )
+    pose = [[0.5, 0.5, 3 * np.pi], [2.0, 2.0, 0.0], [0.0, 0.0, 0.0]]
+    found = [[False, True], [True, False], [True, True]]
+    recorder(0, fake_state(pose, [b0, uniform, uniform], found, [False, False, False], [0, 0, 0]))
+    recorder(1, fake_state(pose, [b0, uniform, uniform], found, [True, False, True], [2, 2, 2]))
+    recorder(2, fake_state(pose, [b0, uniform, uniform], found, [True, True, True], [2, 4, 2]))
+
+    assert [(r["trial_id"], r["cycle"]) for r in recorder.rows] == [
+        (7, 0),
+        (9, 0),
+        (7, 1),
+        (9, 1),
+        (9, 2),
+    ]
+    assert all(list(r) == list(TRACE_FIELDS) for r in recorder.rows)
+    first = recorder.rows[0]
+    assert first["belief_near"] == pytest.approx(0.6, rel=1e-6)
+    entropy = -sum(p * np.log(p) for p in [0.1, 0.2, 0.3, 0.15, 0.25])
+    assert first["belief_entropy"] == pytest.approx(entropy, abs=1e-5)
+    assert first["phi"] == pytest.approx(-np.pi, abs=1e-4)  # 3π wrapped into [-π, π)
+    assert first["targets_found"] == 0  # its second target is padding, not a find
+    # World 1 at (2, 2): the centres (1.5, 1.5), (2.5, 1.5), (1.5, 2.5), (2.5, 2.5) are
+    # 0.71 m away, the next ones 1.58 m: four cells of 1/16.
+    assert recorder.rows[1]["belief_near"] == pytest.approx(0.25, rel=1e-6)
+    assert recorder.rows[1]["belief_entropy"] == pytest.approx(np.log(16), abs=1e-5)
+    assert recorder.rows[1]["targets_found"] == 1
+    assert [r["done"] for r in recorder.rows] == [False, False, True, False, True]
+
+
+@pytest.fixture(scope="module")
+def traced_run(runner, tmp_path_factory, monkeypatch_module):
+    """The tiny config's 2 trials per method (NOSAL, PRIOR) with the trace on, one chunk
+    each, padded to the chunk size of 10: (config, run folder, rows)."""
+    config = load_config(
+        "paper.toml",
+        TINY + ["trials.layouts=1", "trials.starts=2", "trials.seeds=1", "trials.trace=true"],
+    )
+    monkeypatch_module.setattr(experiments, "Runner", lambda c: runner)  # reuse compiles
+    out = tmp_path_factory.mktemp("traced")
+    rows = run_experiment(config, out, progress=False)
+    return config, out, rows
+
+
+@pytest.fixture(scope="module")
+def monkeypatch_module():
+    with pytest.MonkeyPatch.context() as mp:
+        yield mp
+
+
+def test_traced_run_ends_each_trace_in_its_trials_record(traced_run):
+    config, out, rows = traced_run
+    assert sorted(p.name for p in (out / "chunks").glob("trace_*.csv")) == [
+        "trace_00000.csv",
+        "trace_00001.csv",
+    ]
+    trace = read_trace(out)
+    assert read_csv(out / "trials.csv") == rows
+    by_trial: dict[int, list[dict]] = {}
+    for r in trace:
+        by_trial.setdefault(r["trial_id"], []).append(r)
+    assert sorted(by_trial) == [r["trial_id"] for r in rows]  # no padding world
+    execute = load_config("paper.toml").planner.execute
+    for record in rows:
+        cycles = by_trial[record["trial_id"]]
+        assert [c["cycle"] for c in cycles] == list(range(len(cycles)))
+        assert [c["done"] for c in cycles] == [False] * (len(cycles) - 1) + [True]
+        assert cycles[0]["actions"] == 0
+        steps = np.diff([c["actions"] for c in cycles])
+        assert np.all((steps >= 1) & (steps <= execute)), steps
+        assert np.all(np.diff([c["path_length_m"] for c in cycles]) >= 0)
+        last = cycles[-1]
+        for field in ("actions", "stalls", "unreachable", "targets_found"):
+            assert last[field] == record[field], field
+        for field, column in (("x", "final_x"), ("y", "final_y"), ("phi", "final_phi")):
+            assert last[field] == pytest.approx(record[column], abs=1e-4)
+        assert last["path_length_m"] == pytest.approx(record["path_length_m"], abs=1e-4)
+        assert last["sim_time_s"] == pytest.approx(record["sim_time_s"], abs=1e-3)
+        assert all(0.0 <= c["belief_near"] <= 1.0 + 1e-6 for c in cycles)
+    assert config.trials.max_actions >= max(r["actions"] for r in rows)
+
+
+def test_a_trace_is_the_same_alone_as_among_other_trials(traced_run, runner):
+    config, out, rows = traced_run
+    trial = experiments.trial_grid(config)[1]
+    alone: list[dict] = []
+    record = runner.run_trials([trial], trace=alone)[0]
+    assert record == next(r for r in rows if r["trial_id"] == trial.trial_id)
+    assert alone == [r for r in read_trace(out) if r["trial_id"] == trial.trial_id]
+
+
+def test_read_trace_names_a_run_without_one(tmp_path):
+    with pytest.raises(FileNotFoundError, match="without trials.trace = true"):
+        read_trace(tmp_path)
