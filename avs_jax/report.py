@@ -55,6 +55,7 @@ from avs_jax.statistics import (
     sign_flip_p,
     wilcoxon_signed_rank,
 )
+from avs_jax.trace import NEAR_EMPTY, STOOD_M, decision_summary, read_trace, trace_files
 from avs_jax.world.families import target_names
 
 BASELINE = "NOSAL"
@@ -343,7 +344,7 @@ def build_report(run: Run, n_boot: int = 2000, seed: int = 0, n_perm: int = 10_0
     notes = []
     if not has_base:
         notes.append(f"{BASELINE} is not in this run: improvements and paired tests are omitted.")
-    return {
+    report = {
         "run": str(run.path),
         "sources": [str(p) for p in run.sources],
         "trials": len(run.rows),
@@ -356,6 +357,11 @@ def build_report(run: Run, n_boot: int = 2000, seed: int = 0, n_perm: int = 10_0
         "scopes": report_scopes,
         "notes": notes,
     }
+    if trace_files(run.path):  # a traced run (trials.trace = true)
+        ids = {r["trial_id"]: r["method"] for r in run.rows}
+        summary = decision_summary(read_trace(run.path), ids)
+        report["decisions"] = {m: summary[m] for m in methods if m in summary}
+    return report
 
 
 # ----------------------------------------------------------------------------- writing
@@ -485,7 +491,32 @@ def to_markdown(report: dict) -> str:
         else:
             title = f"Target: {scope['scope']}"
         lines += ["", f"## {title}", "", *_scope_markdown(scope)]
+    if report.get("decisions"):
+        lines += ["", *_decisions_markdown(report["decisions"])]
     return "\n".join(lines) + "\n"
+
+
+def _decisions_markdown(decisions: dict) -> list[str]:
+    near, stood = f"{100 * NEAR_EMPTY:g} %", f"{STOOD_M:g} m"
+    lines = [
+        "## Decisions (from the run's traces)",
+        "",
+        "Each decision is one plan; *in reach* is the belief mass within d_max of the robot "
+        "when it was planned; *stood* means its executed actions moved the robot less than "
+        f"{stood}.",
+        "",
+        f"| Method | trials traced | decisions | in reach: median | in reach < {near} "
+        f"(% of decisions) | stood (%) | stood with < {near} in reach (%) "
+        "| decisions with a stall |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for m, d in decisions.items():
+        lines.append(
+            f"| {m} | {d['trials']} | {d['decisions']} | {_num(d['near_median'], 4)} "
+            f"| {_num(d['near_empty_pct'], 1)} | {_num(d['stood_pct'], 1)} "
+            f"| {_num(d['stood_near_empty_pct'], 1)} | {d['stalled_decisions']} |"
+        )
+    return lines
 
 
 CSV_COLUMNS = (

@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from avs_jax import belief as bel
+from avs_jax.config import ConfigError
 from avs_jax.search_state import SearchState
 
 TRACE_FIELDS = (
@@ -128,7 +129,7 @@ def read_trace(run: str | Path) -> list[dict]:
     Raises:
       FileNotFoundError naming the folder if it holds no trace (a run without
       ``trials.trace = true``).
-      ValueError naming the file and line of a row that does not parse.
+      ConfigError naming the file and line of a row that does not parse.
     """
     files = trace_files(run)
     if not files:
@@ -143,7 +144,10 @@ def read_trace(run: str | Path) -> list[dict]:
                 try:
                     rows.append({k: _typed(k, v) for k, v in row.items()})
                 except (KeyError, TypeError, ValueError):
-                    raise ValueError(f"{path}, line {reader.line_num}: bad row {row}") from None
+                    raise ConfigError(
+                        f"{path}, line {reader.line_num}: not a trace row "
+                        f"(columns {', '.join(TRACE_FIELDS)}): {row}"
+                    ) from None
     return sorted(rows, key=lambda r: (r["trial_id"], r["cycle"]))
 
 
@@ -153,3 +157,56 @@ def _typed(column: str, text: str) -> int | float | bool:
     if column in _BOOLS:
         return {"True": True, "False": False}[text]
     return float(text)
+
+
+NEAR_EMPTY = 0.01
+"""belief_near below this (1 % of the belief within d_max) counts as nothing left in reach."""
+STOOD_M = 0.5
+"""A decision cycle that moved the robot's centre less than this counts as standing."""
+
+
+def decision_summary(trace: list[dict], methods: dict[int, str]) -> dict[str, dict]:
+    """Per method, how its decisions were placed: for each decision (a traced cycle c > 0,
+    planned from the state of cycle c - 1), the belief within d_max when it was planned and
+    how far its cycle moved the robot.
+
+    Args:
+      trace: rows of :func:`read_trace`.
+      methods: trial id -> method, for the trials to count (others are ignored).
+
+    Returns:
+      {method: {"trials", "decisions", "near_median", "near_empty_pct", "stood_pct",
+      "stood_near_empty_pct", "stalled_decisions"}}; percentages of decisions, NaN where a
+      method has none. ``stood_near_empty_pct``: decisions taken with < 1 % of the belief in
+      reach that then moved the robot < 0.5 m (the robot staying where nothing is left).
+    """
+    by_trial: dict[int, list[dict]] = {}
+    for r in trace:
+        if r["trial_id"] in methods:
+            by_trial.setdefault(r["trial_id"], []).append(r)
+    per_method: dict[str, dict[str, list]] = {}
+    for tid, rows in by_trial.items():
+        acc = per_method.setdefault(
+            methods[tid], {"trials": [], "near": [], "moved": [], "stalled": []}
+        )
+        acc["trials"].append(tid)
+        rows = sorted(rows, key=lambda r: r["cycle"])
+        for before, after in zip(rows, rows[1:]):
+            acc["near"].append(before["belief_near"])
+            acc["moved"].append(np.hypot(after["x"] - before["x"], after["y"] - before["y"]))
+            acc["stalled"].append(after["stalls"] > before["stalls"])
+    out = {}
+    for m, acc in per_method.items():
+        near, moved = np.asarray(acc["near"]), np.asarray(acc["moved"])
+        n = len(near)
+        pct = (lambda mask: 100.0 * float(np.mean(mask))) if n else (lambda mask: float("nan"))
+        out[m] = {
+            "trials": len(acc["trials"]),
+            "decisions": n,
+            "near_median": float(np.median(near)) if n else float("nan"),
+            "near_empty_pct": pct(near < NEAR_EMPTY),
+            "stood_pct": pct(moved < STOOD_M),
+            "stood_near_empty_pct": pct((near < NEAR_EMPTY) & (moved < STOOD_M)),
+            "stalled_decisions": int(np.sum(acc["stalled"])),
+        }
+    return out

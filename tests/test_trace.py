@@ -9,7 +9,9 @@ import pytest
 from avs_jax import experiments
 from avs_jax.config import load_config
 from avs_jax.experiments import read_csv, run_experiment
-from avs_jax.trace import TRACE_FIELDS, TraceRecorder, read_trace
+from avs_jax.report import build_report, load_run, to_markdown
+from avs_jax.report import main as report_main
+from avs_jax.trace import TRACE_FIELDS, TraceRecorder, decision_summary, read_trace
 
 from .conftest import TINY
 
@@ -138,3 +140,71 @@ def test_a_trace_is_the_same_alone_as_among_other_trials(traced_run, runner):
 def test_read_trace_names_a_run_without_one(tmp_path):
     with pytest.raises(FileNotFoundError, match="without trials.trace = true"):
         read_trace(tmp_path)
+
+
+def trace_row(trial_id, cycle, x, near, stalls=0):
+    return {
+        "trial_id": trial_id,
+        "cycle": cycle,
+        "x": x,
+        "y": 0.0,
+        "belief_near": near,
+        "stalls": stalls,
+    }
+
+
+def test_decision_summary_counts_decisions_by_their_planning_state():
+    """Trial 1 plans once with half the belief in reach and drives 1 m, then with 0.5 % in
+    reach and moves 0.1 m, stalling; trial 2 (TD) plans once and drives 3 m; trial 3 is not
+    in the run."""
+    trace = [
+        trace_row(1, 0, 0.0, 0.5),
+        trace_row(1, 1, 1.0, 0.005),
+        trace_row(1, 2, 1.1, 0.002, stalls=1),
+        trace_row(2, 0, 0.0, 0.004),
+        trace_row(2, 1, 3.0, 0.1),
+        trace_row(3, 0, 0.0, 0.0),
+        trace_row(3, 1, 0.0, 0.0),
+    ]
+    summary = decision_summary(trace, {1: "NOSAL", 2: "TD"})
+    assert summary["NOSAL"] == {
+        "trials": 1,
+        "decisions": 2,
+        "near_median": pytest.approx(0.2525),
+        "near_empty_pct": 50.0,
+        "stood_pct": 50.0,
+        "stood_near_empty_pct": 50.0,
+        "stalled_decisions": 1,
+    }
+    assert summary["TD"]["decisions"] == 1 and summary["TD"]["near_empty_pct"] == 100.0
+    assert summary["TD"]["stood_pct"] == 0.0 and summary["TD"]["stood_near_empty_pct"] == 0.0
+    assert set(summary) == {"NOSAL", "TD"}
+
+
+def test_report_of_a_traced_run_has_its_decisions(traced_run):
+    config, out, rows = traced_run
+    report = build_report(load_run(out), n_boot=50, n_perm=50)
+    trace = read_trace(out)
+    for method in ("NOSAL", "PRIOR"):
+        ids = {r["trial_id"] for r in rows if r["method"] == method}
+        cycles = sum(1 for r in trace if r["trial_id"] in ids)
+        assert report["decisions"][method]["decisions"] == cycles - len(ids)
+        assert report["decisions"][method]["trials"] == len(ids)
+    text = to_markdown(report)
+    decisions = text.split("## Decisions (from the run's traces)")[1]
+    for method in ("NOSAL", "PRIOR"):
+        d = report["decisions"][method]
+        assert f"\n| {method} | 2 | {d['decisions']} | {d['near_median']:.4f} | " in decisions
+
+
+def test_report_names_a_torn_trace_file(traced_run, tmp_path, capsys):
+    import shutil
+
+    _, out, _ = traced_run
+    copy = tmp_path / "run"
+    shutil.copytree(out, copy)
+    with open(copy / "chunks" / "trace_00001.csv", "a") as f:
+        f.write("5,3,not-a-number\n")
+    assert report_main([str(copy), "--no-figures"]) == 2
+    err = capsys.readouterr().err
+    assert "trace_00001.csv, line" in err and "not a trace row" in err
