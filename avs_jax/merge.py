@@ -8,8 +8,9 @@ checks that the runs' configs agree in everything but ``trials.methods``, that n
 in two runs, and writes ``OUT/config.toml`` (the common config with the runs' methods in the
 order given) and ``OUT/trials.csv`` (every row, its ``trial_id`` renumbered to the merged
 trial grid). ``avs-jax report OUT`` then pairs every method with NOSAL, and
-``avs-jax replay OUT --trial K`` re-runs a merged trial with the key it ran with. The merged
-folder holds no ``chunks/``: it is for reports and replays, not for ``--resume``.
+``avs-jax replay OUT --trial K`` re-runs a merged trial with the key it ran with. Where every
+run was traced (``trials.trace``), their traces, renumbered alike, go to ``OUT/trace.csv``.
+The merged folder holds no ``chunks/``: it is for reports and replays, not for ``--resume``.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from pathlib import Path
 from avs_jax.config import Config, ConfigError, dump_toml, to_dict
 from avs_jax.experiments import CSV_FIELDS, check_out, rows_to_csv, trial_grid, write_atomic
 from avs_jax.report import load_run
+from avs_jax.trace import TRACE_FIELDS, read_trace, trace_files
 
 
 def _without_methods(config: Config) -> Config:
@@ -85,18 +87,30 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
         first.config, trials=dataclasses.replace(first.config.trials, methods=methods)
     )
     ids = {(t.method, t.layout, t.target, t.start, t.seed): t.trial_id for t in trial_grid(merged)}
-    rows = []
+    rows, renumber = [], {}
     for run in runs:
         for row in run.rows:
             key = (row["method"], row["layout"], row["target"], row["start"], row["seed"])
             rows.append({**row, "trial_id": ids[key]})
+            renumber[(run.path, row["trial_id"])] = ids[key]
     rows.sort(key=lambda r: r["trial_id"])
+    trace = None
+    if all(trace_files(run.path) for run in runs):
+        trace = [
+            {**r, "trial_id": renumber[(run.path, r["trial_id"])]}
+            for run in runs
+            for r in read_trace(run.path)
+            if (run.path, r["trial_id"]) in renumber
+        ]
+        trace.sort(key=lambda r: (r["trial_id"], r["cycle"]))
     note = "".join(
         f"# merged: {', '.join(run.config.trials.methods)} from {run.path}\n" for run in runs
     )
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "config.toml", dump_toml(merged) + "\n" + note)
     write_atomic(out / "trials.csv", rows_to_csv(rows, columns))
+    if trace is not None:
+        write_atomic(out / "trace.csv", rows_to_csv(trace, TRACE_FIELDS))
     return rows
 
 

@@ -7,7 +7,8 @@ at the cycle in which it ended, so its last row holds the totals of its ``trials
 Stall and unreachable counts are cumulative: a stall in cycle c happened during that cycle's
 actions, and the robot stands near where it stalled at the cycle's pose.
 
-:func:`read_trace` gathers the rows of a run folder (its shard folders included).
+:func:`read_trace` gathers the rows of a run folder (its shard folders included; a merged
+run's ``trace.csv``, see :mod:`avs_jax.merge`).
 """
 
 from __future__ import annotations
@@ -116,10 +117,14 @@ class TraceRecorder:
 
 
 def trace_files(run: str | Path) -> list[Path]:
-    """The trace files of a run folder and of its shard folders, in path order."""
+    """The trace files of a run folder (``trace.csv`` of a merged run, ``chunks/trace_*.csv``)
+    and of its shard folders, in path order."""
     root = Path(run)
-    return sorted(root.glob("chunks/trace_*.csv")) + sorted(
-        root.glob("shard-*-of-*/chunks/trace_*.csv")
+    merged = [root / "trace.csv"] if (root / "trace.csv").is_file() else []
+    return (
+        merged
+        + sorted(root.glob("chunks/trace_*.csv"))
+        + sorted(root.glob("shard-*-of-*/chunks/trace_*.csv"))
     )
 
 

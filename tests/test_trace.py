@@ -208,3 +208,38 @@ def test_report_names_a_torn_trace_file(traced_run, tmp_path, capsys):
     assert report_main([str(copy), "--no-figures"]) == 2
     err = capsys.readouterr().err
     assert "trace_00001.csv, line" in err and "not a trace row" in err
+
+
+def test_merged_runs_keep_their_traces_renumbered(traced_run, tmp_path):
+    """The traced two-method run split into a NOSAL run and a PRIOR run (each with its own
+    trial ids and trace), merged again: the merged trace is the original one."""
+    import dataclasses
+
+    from avs_jax.config import dump_toml
+    from avs_jax.experiments import rows_to_csv, trial_grid
+    from avs_jax.merge import merge_runs
+
+    config, out, rows = traced_run
+    trace = read_trace(out)
+    parts = []
+    for method in ("NOSAL", "PRIOR"):
+        part = dataclasses.replace(
+            config, trials=dataclasses.replace(config.trials, methods=(method,))
+        )
+        ids = {(t.layout, t.target, t.start, t.seed): t.trial_id for t in trial_grid(part)}
+        new_id = {
+            r["trial_id"]: ids[(r["layout"], r["target"], r["start"], r["seed"])]
+            for r in rows
+            if r["method"] == method
+        }
+        folder = tmp_path / method
+        (folder / "chunks").mkdir(parents=True)
+        (folder / "config.toml").write_text(dump_toml(part))
+        mine = [{**r, "trial_id": new_id[r["trial_id"]]} for r in rows if r["trial_id"] in new_id]
+        (folder / "trials.csv").write_text(rows_to_csv(mine))
+        own = [{**r, "trial_id": new_id[r["trial_id"]]} for r in trace if r["trial_id"] in new_id]
+        (folder / "chunks" / "trace_00000.csv").write_text(rows_to_csv(own, TRACE_FIELDS))
+        parts.append(folder)
+    merge_runs(tmp_path / "merged", parts)
+    assert read_trace(tmp_path / "merged") == trace
+    assert (tmp_path / "merged" / "trace.csv").is_file()
