@@ -249,6 +249,8 @@ def _run(args: argparse.Namespace) -> int:
         f"\n{len(rows)} trials in {folder / 'trials.csv'} "
         f"({time.perf_counter() - started:.1f} s wall)"
     )
+    if config.trials.trace:
+        print(f"per-cycle traces in {folder / 'chunks'}/trace_*.csv (avs_jax.trace.read_trace)")
     return 0
 
 
