@@ -79,19 +79,23 @@ class TraceRecorder:
         """Book ``state`` (batched) as the end of decision cycle ``cycle``."""
         n = len(self.trial_ids)
         p = state.progress
-        pose = np.asarray(state.data.qpos[:n, :3], np.float64)
-        b = np.asarray(state.belief.belief[:n], np.float64)
+
+        def host(x, dtype=None) -> np.ndarray:  # the real worlds, copied off the device whole
+            return np.asarray(x, dtype)[:n]
+
+        pose = host(state.data.qpos, np.float64)[:, :3]
+        b = host(state.belief.belief, np.float64)
         near = np.hypot(*(self.centres[None] - pose[:, None, :2]).transpose(2, 0, 1))
         belief_near = np.sum(np.where(near <= self.d_max, b, 0.0), axis=1)
         entropy = -np.sum(np.where(b > 0, b * np.log(np.where(b > 0, b, 1.0)), 0.0), axis=1)
-        found = np.sum(np.asarray(p.found[:n]) & self.target_active, axis=1)
-        done = np.asarray(p.done[:n])
+        found = np.sum(host(p.found) & self.target_active, axis=1)
+        done = host(p.done)
         columns = {
-            "actions": np.asarray(p.actions[:n]),
-            "sim_time_s": np.asarray(p.sim_time_s[:n], np.float64),
-            "path_length_m": np.asarray(p.path_length_m[:n], np.float64),
-            "stalls": np.asarray(p.stalls[:n]),
-            "unreachable": np.asarray(p.unreachable[:n]),
+            "actions": host(p.actions),
+            "sim_time_s": host(p.sim_time_s, np.float64),
+            "path_length_m": host(p.path_length_m, np.float64),
+            "stalls": host(p.stalls),
+            "unreachable": host(p.unreachable),
         }
         phi = (pose[:, 2] + np.pi) % (2 * np.pi) - np.pi
         for i in np.flatnonzero(~self._ended):
