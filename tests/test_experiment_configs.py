@@ -48,6 +48,9 @@ def test_experiment_configs_are_the_papers():
     varied = load_config("exp1_office_layouts.toml")
     assert (varied.trials.layouts, varied.trials.seeds) == (30, 4)
     assert expected_trials(varied) == 1080 * 6 and varied.scene == one.scene
+    varied_cpu = load_config("exp1_office_layouts_cpu.toml")  # one start and seed per layout
+    assert varied_cpu.scene == one.scene and varied_cpu.trials.layouts == 30
+    assert expected_trials(varied_cpu) == 90 * 6 and varied_cpu.camera.width == 64
     two = load_config("exp2_disaster.toml")
     assert two.scene.family == "disaster" and two.trials.starts == 7
     assert two.trials.methods == ("NOSAL", "BU", "TD", "BU+TD", "BU+BU*TD")
