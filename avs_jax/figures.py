@@ -4,7 +4,9 @@
   number of actions and the mean search time per target and method, with the report's 95 %
   bootstrap intervals as error bars (plus an "all targets" group when there are several);
 - ``actions_distribution.png``: the distribution of actions per method, a box plot with every
-  trial drawn over it as a jittered point.
+  trial drawn over it as a jittered point;
+- ``belief_in_reach.png`` (traced runs only): the belief mass within d_max of the robot over
+  the decisions, median and quartiles per method over the trials still searching.
 
 matplotlib is imported only when a figure is drawn; it draws through the Agg canvas directly,
 so no global pyplot state is touched.
@@ -110,13 +112,41 @@ def actions_distribution(rows: list[dict], methods: list[str], path: Path, seed:
     return path
 
 
-def write_figures(report: dict, rows: list[dict], out_dir: str | Path, seed: int = 0) -> list[Path]:
+def belief_in_reach(curves: dict[str, np.ndarray], path: Path) -> Path:
+    """The belief in reach over the decisions per method (``curves`` from
+    :func:`avs_jax.trace.reach_curves`: rows of cycle, median, quartiles, count), the
+    quartiles shaded, on a log axis; written to ``path`` (PNG)."""
+    fig = _figure(5.6, 3.6)
+    ax = fig.add_subplot()
+    for m, c in curves.items():
+        floor = 1e-6  # an empty reach drawn at the axis' floor
+        (line,) = ax.plot(c[:, 0], np.maximum(c[:, 1], floor), label=f"{m} (median)")
+        lo, hi = np.maximum(c[:, 2], floor), np.maximum(c[:, 3], floor)
+        ax.fill_between(c[:, 0], lo, hi, color=line.get_color(), alpha=0.2, linewidth=0)
+    ax.set_yscale("log")
+    ax.set_xlabel("decision (cycle)")
+    ax.set_ylabel("belief within d_max of the robot")
+    ax.set_title("belief in reach, trials still searching (quartiles shaded)", fontsize="medium")
+    ax.legend(fontsize="small")
+    fig.savefig(path)
+    return path
+
+
+def write_figures(
+    report: dict,
+    rows: list[dict],
+    out_dir: str | Path,
+    seed: int = 0,
+    curves: dict[str, np.ndarray] | None = None,
+) -> list[Path]:
     """Write the summary figures of ``report`` (from :func:`avs_jax.report.build_report`)
-    and its trial ``rows`` into ``out_dir``; returns the paths written."""
+    and its trial ``rows`` into ``out_dir``, and with ``curves`` (a traced run's
+    :func:`avs_jax.trace.reach_curves`) the belief in reach; returns the paths written."""
     require_matplotlib()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    return [
+    extra = [belief_in_reach(curves, out_dir / "belief_in_reach.png")] if curves else []
+    return extra + [
         bar_chart(report, "actions", out_dir / "actions_by_target.png"),
         bar_chart(report, "time", out_dir / "time_by_target.png"),
         actions_distribution(

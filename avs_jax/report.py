@@ -55,7 +55,14 @@ from avs_jax.statistics import (
     sign_flip_p,
     wilcoxon_signed_rank,
 )
-from avs_jax.trace import NEAR_EMPTY, STOOD_M, decision_summary, read_trace, trace_files
+from avs_jax.trace import (
+    NEAR_EMPTY,
+    STOOD_M,
+    decision_summary,
+    reach_curves,
+    read_trace,
+    trace_files,
+)
 from avs_jax.world.families import target_names
 
 BASELINE = "NOSAL"
@@ -652,7 +659,12 @@ def main(argv: list[str]) -> int:
             except MatplotlibMissingError:
                 print(FIGURES_SKIPPED, file=sys.stderr)
             else:
-                figures = write_figures(report, run.rows, run.path / "figures", args.seed)
+                curves = None
+                if "decisions" in report:
+                    methods = {r["trial_id"]: r["method"] for r in run.rows}
+                    curves = reach_curves(read_trace(run.path), methods)
+                out = run.path / "figures"
+                figures = write_figures(report, run.rows, out, args.seed, curves)
     except (ConfigError, OSError) as e:
         print(error_line("report", e), file=sys.stderr)
         return 2

@@ -219,3 +219,23 @@ def decision_summary(trace: list[dict], methods: dict[int, str]) -> dict[str, di
             "stalled_decisions": int(np.sum(acc["stalled"])),
         }
     return out
+
+
+def reach_curves(trace: list[dict], methods: dict[int, str]) -> dict[str, np.ndarray]:
+    """Per method, the belief in reach over the decisions: a (C, 5) float64 array of rows
+    (cycle, median, 25th and 75th percentile of ``belief_near`` over the trials still
+    searching at that cycle, their count), for the trials in ``methods`` (trial id -> method).
+    """
+    values: dict[str, dict[int, list[float]]] = {}
+    for r in trace:
+        if r["trial_id"] in methods:
+            per = values.setdefault(methods[r["trial_id"]], {})
+            per.setdefault(r["cycle"], []).append(r["belief_near"])
+    out = {}
+    for m, per in values.items():
+        rows = []
+        for c in sorted(per):
+            v = np.asarray(per[c], np.float64)
+            rows.append([c, np.median(v), *np.percentile(v, [25, 75]), v.size])
+        out[m] = np.asarray(rows, np.float64)
+    return out

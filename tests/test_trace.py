@@ -11,7 +11,13 @@ from avs_jax.config import load_config
 from avs_jax.experiments import read_csv, run_experiment
 from avs_jax.report import build_report, load_run, to_markdown
 from avs_jax.report import main as report_main
-from avs_jax.trace import TRACE_FIELDS, TraceRecorder, decision_summary, read_trace
+from avs_jax.trace import (
+    TRACE_FIELDS,
+    TraceRecorder,
+    decision_summary,
+    reach_curves,
+    read_trace,
+)
 
 from .conftest import TINY
 
@@ -243,3 +249,24 @@ def test_merged_runs_keep_their_traces_renumbered(traced_run, tmp_path):
     merge_runs(tmp_path / "merged", parts)
     assert read_trace(tmp_path / "merged") == trace
     assert (tmp_path / "merged" / "trace.csv").is_file()
+
+
+def test_reach_curves_take_median_and_quartiles_of_the_trials_still_searching():
+    trace = [trace_row(1, 0, 0.0, 0.1), trace_row(2, 0, 0.0, 0.3), trace_row(4, 0, 0.0, 0.2)]
+    trace += [trace_row(1, 1, 0.0, 0.05), trace_row(3, 0, 0.0, 0.9)]
+    curves = reach_curves(trace, {1: "NOSAL", 2: "NOSAL", 4: "NOSAL", 3: "TD"})
+    np.testing.assert_allclose(
+        curves["NOSAL"], [[0, 0.2, 0.15, 0.25, 3], [1, 0.05, 0.05, 0.05, 1]], rtol=1e-12
+    )
+    np.testing.assert_allclose(curves["TD"], [[0, 0.9, 0.9, 0.9, 1]])
+
+
+def test_report_of_a_traced_run_draws_the_belief_in_reach(traced_run, tmp_path):
+    import shutil
+
+    pytest.importorskip("matplotlib")
+    _, out, _ = traced_run
+    copy = tmp_path / "run"
+    shutil.copytree(out, copy)
+    assert report_main([str(copy), "--bootstrap", "20", "--permutations", "20"]) == 0
+    assert (copy / "figures" / "belief_in_reach.png").stat().st_size > 1000
