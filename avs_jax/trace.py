@@ -38,10 +38,15 @@ TRACE_FIELDS = (
     "done",
     "belief_near",
     "belief_entropy",
+    "belief_peak",
+    "peak_x",
+    "peak_y",
 )
 """The trace's columns. x, y (m), phi (rad, in [-π, π)): the robot's pose; belief_near: the
 belief mass of the cells whose centres lie within d_max of the robot (what one view could
-still drain); belief_entropy: -Σ b ln b of the belief grid (nats)."""
+still drain); belief_entropy: -Σ b ln b of the belief grid (nats); belief_peak: the largest
+cell's mass, peak_x, peak_y (m) its centre (where the belief points). Traces written before
+the last three columns existed read back without them."""
 
 _INTS = {"trial_id", "cycle", "actions", "stalls", "unreachable", "targets_found"}
 _BOOLS = {"done"}
@@ -88,6 +93,7 @@ class TraceRecorder:
         near = np.hypot(*(self.centres[None] - pose[:, None, :2]).transpose(2, 0, 1))
         belief_near = np.sum(np.where(near <= self.d_max, b, 0.0), axis=1)
         entropy = -np.sum(np.where(b > 0, b * np.log(np.where(b > 0, b, 1.0)), 0.0), axis=1)
+        peak = np.argmax(b, axis=1)
         found = np.sum(host(p.found) & self.target_active, axis=1)
         done = host(p.done)
         columns = {
@@ -115,6 +121,9 @@ class TraceRecorder:
                     "done": bool(done[i]),
                     "belief_near": float(f"{belief_near[i]:.6g}"),
                     "belief_entropy": round(float(entropy[i]), 5),
+                    "belief_peak": float(f"{b[i, peak[i]]:.6g}"),
+                    "peak_x": round(float(self.centres[peak[i], 0]), 4),
+                    "peak_y": round(float(self.centres[peak[i], 1]), 4),
                 }
             )
         self._ended |= done

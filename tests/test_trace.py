@@ -74,6 +74,11 @@ def test_recorder_books_near_mass_and_entropy_and_stops_at_the_end():
     assert first["belief_entropy"] == pytest.approx(entropy, abs=1e-5)
     assert first["phi"] == pytest.approx(-np.pi, abs=1e-4)  # 3π wrapped into [-π, π)
     assert first["targets_found"] == 0  # its second target is padding, not a find
+    assert (first["belief_peak"], first["peak_x"], first["peak_y"]) == (
+        pytest.approx(0.3),
+        0.5,
+        1.5,
+    )  # cell 4 = (0, 1): row-major, x first
     # World 1 at (2, 2): the centres (1.5, 1.5), (2.5, 1.5), (1.5, 2.5), (2.5, 2.5) are
     # 0.71 m away, the next ones 1.58 m: four cells of 1/16.
     assert recorder.rows[1]["belief_near"] == pytest.approx(0.25, rel=1e-6)
