@@ -109,8 +109,10 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "config.toml", dump_toml(merged) + "\n" + note)
     write_atomic(out / "trials.csv", rows_to_csv(rows, columns))
-    if trace is not None:
-        write_atomic(out / "trace.csv", rows_to_csv(trace, TRACE_FIELDS))
+    if trace is not None:  # the columns every run's trace has (older traces have fewer)
+        fields = [f for f in TRACE_FIELDS if all(f in r for r in trace)]
+        common = ({f: r[f] for f in fields} for r in trace)
+        write_atomic(out / "trace.csv", rows_to_csv(common, fields))
     return rows
 
 

@@ -221,9 +221,13 @@ def test_report_names_a_torn_trace_file(traced_run, tmp_path, capsys):
     assert "trace_00001.csv, line" in err and "not a trace row" in err
 
 
+PEAK = ("belief_peak", "peak_x", "peak_y")
+
+
 def test_merged_runs_keep_their_traces_renumbered(traced_run, tmp_path):
     """The traced two-method run split into a NOSAL run and a PRIOR run (each with its own
-    trial ids and trace), merged again: the merged trace is the original one."""
+    trial ids and trace), merged again: the merged trace is the original one, in the columns
+    both parts have (the NOSAL part is written as a trace made before the peak columns)."""
     import dataclasses
 
     from avs_jax.config import dump_toml
@@ -249,10 +253,14 @@ def test_merged_runs_keep_their_traces_renumbered(traced_run, tmp_path):
         mine = [{**r, "trial_id": new_id[r["trial_id"]]} for r in rows if r["trial_id"] in new_id]
         (folder / "trials.csv").write_text(rows_to_csv(mine))
         own = [{**r, "trial_id": new_id[r["trial_id"]]} for r in trace if r["trial_id"] in new_id]
-        (folder / "chunks" / "trace_00000.csv").write_text(rows_to_csv(own, TRACE_FIELDS))
+        fields = TRACE_FIELDS if method == "PRIOR" else TRACE_FIELDS[: -len(PEAK)]
+        own = [{f: r[f] for f in fields} for r in own]
+        (folder / "chunks" / "trace_00000.csv").write_text(rows_to_csv(own, fields))
         parts.append(folder)
     merge_runs(tmp_path / "merged", parts)
-    assert read_trace(tmp_path / "merged") == trace
+    assert read_trace(tmp_path / "merged") == [
+        {k: v for k, v in r.items() if k not in PEAK} for r in trace
+    ]
     assert (tmp_path / "merged" / "trace.csv").is_file()
 
 
