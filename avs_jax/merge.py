@@ -24,7 +24,7 @@ from pathlib import Path
 from avs_jax.config import Config, ConfigError, dump_toml, to_dict
 from avs_jax.experiments import CSV_FIELDS, check_out, rows_to_csv, trial_grid, write_atomic
 from avs_jax.report import load_run
-from avs_jax.trace import TRACE_FIELDS, read_trace, trace_files
+from avs_jax.trace import TRACE_FIELDS
 
 
 def _without_methods(config: Config) -> Config:
@@ -95,11 +95,11 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
             renumber[(run.path, row["trial_id"])] = ids[key]
     rows.sort(key=lambda r: r["trial_id"])
     trace = None
-    if all(trace_files(run.path) for run in runs):
+    if all(run.trace is not None for run in runs):
         trace = [
             {**r, "trial_id": renumber[(run.path, r["trial_id"])]}
             for run in runs
-            for r in read_trace(run.path)
+            for r in run.trace
             if (run.path, r["trial_id"]) in renumber
         ]
         trace.sort(key=lambda r: (r["trial_id"], r["cycle"]))

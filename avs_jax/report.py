@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import functools
 import io
 import json
 import math
@@ -106,13 +107,24 @@ class ReportError(ConfigError):
 
 @dataclass(frozen=True)
 class Run:
-    """A run folder's resolved config and its finished trial rows (``read_csv`` dicts)."""
+    """A run folder's resolved config and its finished trial rows (``read_csv`` dicts), and
+    for a traced run (``trials.trace``) its trace rows (:func:`avs_jax.trace.read_trace`)."""
 
     path: Path
     config: Config
     config_text: str
     rows: list[dict]
     sources: tuple[Path, ...]
+
+    @functools.cached_property
+    def trace(self) -> list[dict] | None:
+        """The trace rows, read once on first use; None for an untraced run."""
+        return read_trace(self.path) if trace_files(self.path) else None
+
+    @property
+    def methods_by_trial(self) -> dict[int, str]:
+        """trial id -> method of every finished trial."""
+        return {r["trial_id"]: r["method"] for r in self.rows}
 
 
 SHARD_NAME = re.compile(r"shard-\d+-of-\d+")
@@ -364,9 +376,8 @@ def build_report(run: Run, n_boot: int = 2000, seed: int = 0, n_perm: int = 10_0
         "scopes": report_scopes,
         "notes": notes,
     }
-    if trace_files(run.path):  # a traced run (trials.trace = true)
-        ids = {r["trial_id"]: r["method"] for r in run.rows}
-        summary = decision_summary(read_trace(run.path), ids)
+    if run.trace is not None:  # a traced run (trials.trace = true)
+        summary = decision_summary(run.trace, run.methods_by_trial)
         report["decisions"] = {m: summary[m] for m in methods if m in summary}
     return report
 
@@ -660,9 +671,8 @@ def main(argv: list[str]) -> int:
                 print(FIGURES_SKIPPED, file=sys.stderr)
             else:
                 curves = None
-                if "decisions" in report:
-                    methods = {r["trial_id"]: r["method"] for r in run.rows}
-                    curves = reach_curves(read_trace(run.path), methods)
+                if run.trace is not None:
+                    curves = reach_curves(run.trace, run.methods_by_trial)
                 out = run.path / "figures"
                 figures = write_figures(report, run.rows, out, args.seed, curves)
     except (ConfigError, OSError) as e:

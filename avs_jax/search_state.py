@@ -172,6 +172,11 @@ RECORD_FIELDS = (
 )
 
 
+def wrapped_heading(phi: np.ndarray) -> np.ndarray:
+    """Headings (rad, any shape) wrapped into [-π, π), as the records give them."""
+    return (phi + np.pi) % (2 * np.pi) - np.pi
+
+
 def records(state: SearchState, info: WorldInfo) -> dict[str, np.ndarray]:
     """Per-trial metrics of a batched final state as numpy arrays (one entry per world)."""
     p = state.progress
@@ -191,7 +196,7 @@ def records(state: SearchState, info: WorldInfo) -> dict[str, np.ndarray]:
         "found_at": np.array([";".join(str(int(a)) for a in row) for row in found_at]),
         "final_x": pose[:, 0].astype(np.float64),
         "final_y": pose[:, 1].astype(np.float64),
-        "final_phi": ((pose[:, 2] + np.pi) % (2 * np.pi) - np.pi).astype(np.float64),
+        "final_phi": wrapped_heading(pose[:, 2]).astype(np.float64),
         "unreachable": np.asarray(p.unreachable).astype(np.int64),
         "planned_path_m": np.asarray(p.planned_path_m, np.float64),
         "rooms_entered": np.sum(np.asarray(p.rooms_entered), axis=1).astype(np.int64),

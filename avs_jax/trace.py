@@ -21,7 +21,7 @@ import numpy as np
 
 from avs_jax import belief as bel
 from avs_jax.config import ConfigError
-from avs_jax.search_state import SearchState
+from avs_jax.search_state import SearchState, wrapped_heading
 
 TRACE_FIELDS = (
     "trial_id",
@@ -103,7 +103,7 @@ class TraceRecorder:
             "stalls": host(p.stalls),
             "unreachable": host(p.unreachable),
         }
-        phi = (pose[:, 2] + np.pi) % (2 * np.pi) - np.pi
+        phi = wrapped_heading(pose[:, 2])
         for i in np.flatnonzero(~self._ended):
             self.rows.append(
                 {
