@@ -231,6 +231,7 @@ class TrialsConfig:
     """The trial grid: layouts x targets x starts x methods x seeds."""
 
     layouts: int = _f(3, ge=1)
+    first_layout: int = _f(0, ge=0)  # layouts first_layout .. first_layout + layouts - 1
     targets: int = _f(1, ge=1)
     starts: int = _f(3, ge=1)
     methods: tuple[str, ...] = _f(("NOSAL", "PRIOR"), min_len=1, each=METHODS)

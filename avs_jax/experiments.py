@@ -78,7 +78,7 @@ def trial_grid(config: Config) -> list[Trial]:
     trials = []
     for method in t.methods:
         for seed in range(t.seeds):
-            for layout in range(t.layouts):
+            for layout in range(t.first_layout, t.first_layout + t.layouts):
                 for target in range(t.targets):
                     for start in range(t.starts):
                         trials.append(Trial(len(trials), method, layout, target, start, seed))

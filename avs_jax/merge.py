@@ -1,16 +1,23 @@
-"""``avs-jax merge``: one run folder from runs of one config made method by method.
+"""``avs-jax merge``: one run folder from runs of one config made method by method, or layout
+range by layout range.
 
 On a CPU a user often runs each method on its own (``--set 'trials.methods=["TD"]'``), and
-the report then has no method to pair with NOSAL. Trials of different methods on the same
-(layout, target, start, seed) share their PRNG key (:func:`avs_jax.experiments.trial_key`
-leaves the method out), so such runs pair up exactly as the methods of one run do. The merge
-checks that the runs' configs agree in everything but ``trials.methods``, that no method is
-in two runs, and writes ``OUT/config.toml`` (the common config with the runs' methods in the
-order given) and ``OUT/trials.csv`` (every row, its ``trial_id`` renumbered to the merged
-trial grid). ``avs-jax report OUT`` then pairs every method with NOSAL, and
+the report then has no method to pair with NOSAL; or runs a grid of offices in parts
+(``--set trials.first_layout=12 --set trials.layouts=18``). Trials of different methods on the
+same (layout, target, start, seed) share their PRNG key (:func:`avs_jax.experiments.trial_key`
+leaves the method out, and a layout is keyed by its index, not by its place in the range), so
+such runs pair up exactly as the methods of one run do and give the rows one run over all
+layouts would. The merge checks that the runs' configs agree in everything but
+``trials.methods``, ``trials.first_layout`` and ``trials.layouts``, that the runs' layout
+ranges join without a gap, and that no (method, layout) is in two runs. It writes
+``OUT/config.toml`` (the common config with the runs' methods in the order given and the
+joined layout range) and ``OUT/trials.csv`` (every row, its ``trial_id`` renumbered to the
+merged trial grid). ``avs-jax report OUT`` then pairs every method with NOSAL, and
 ``avs-jax replay OUT --trial K`` re-runs a merged trial with the key it ran with. Where every
 run was traced (``trials.trace``), their traces, renumbered alike, go to ``OUT/trace.csv``.
-The merged folder holds no ``chunks/``: it is for reports and replays, not for ``--resume``.
+A method that some runs lack over part of the joined range is reported with those trials
+missing, as a run stopped early is. The merged folder holds no ``chunks/``: it is for reports
+and replays, not for ``--resume``.
 """
 
 from __future__ import annotations
@@ -26,14 +33,25 @@ from avs_jax.experiments import CSV_FIELDS, check_out, rows_to_csv, trial_grid, 
 from avs_jax.report import load_run
 from avs_jax.trace import TRACE_FIELDS
 
+MERGEABLE = ("methods", "first_layout", "layouts")
+"""The ``trials`` values in which runs to merge may differ."""
 
-def _without_methods(config: Config) -> Config:
-    return dataclasses.replace(config, trials=dataclasses.replace(config.trials, methods=()))
+
+def _without_mergeable(config: Config) -> Config:
+    trials = dataclasses.replace(config.trials, methods=(), first_layout=0, layouts=1)
+    return dataclasses.replace(config, trials=trials)
+
+
+def layout_range(config: Config) -> range:
+    """The layout indices of a config's trial grid."""
+    t = config.trials
+    return range(t.first_layout, t.first_layout + t.layouts)
 
 
 def config_differences(a: Config, b: Config) -> list[str]:
-    """``section.key`` of every value in which two configs differ, ``trials.methods`` aside."""
-    da, db = to_dict(_without_methods(a)), to_dict(_without_methods(b))
+    """``section.key`` of every value in which two configs differ, the :data:`MERGEABLE`
+    ``trials`` values aside."""
+    da, db = to_dict(_without_mergeable(a)), to_dict(_without_mergeable(b))
     return [
         f"{section}.{key}"
         for section in da
@@ -48,8 +66,9 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
     Raises:
       ConfigError, before anything is written: fewer than two runs; a folder that is not a
         finished run (:func:`avs_jax.report.load_run`); configs that differ in any value but
-        ``trials.methods`` (naming the values); a method in two runs; an ``out`` that holds
-        a run or is one of the inputs.
+        those of :data:`MERGEABLE` (naming the values); a method and layout in two runs;
+        layout ranges with a gap between them; an ``out`` that holds a run or is one of the
+        inputs.
     """
     if len(run_dirs) < 2:
         raise ConfigError(f"merge needs at least two run folders, got {len(run_dirs)}")
@@ -62,30 +81,45 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
         raise ConfigError(f"--out {out} is one of the runs to merge; use another --out")
     first = runs[0]
     columns = [k for k in CSV_FIELDS if k in first.rows[0]]
-    owner: dict[str, Path] = {}
+    owner: dict[tuple[str, int], Path] = {}
+    methods: dict[str, None] = {}
     for run in runs:
         differ = config_differences(first.config, run.config)
         if differ:
+            allowed = ", ".join(f"trials.{k}" for k in MERGEABLE)
             raise ConfigError(
                 f"{run.path} was made with another config than {first.path}: "
-                f"{', '.join(differ)} differ (only trials.methods may)"
+                f"{', '.join(differ)} differ (only {allowed} may)"
             )
         for method in run.config.trials.methods:
-            if method in owner:
-                raise ConfigError(
-                    f"method {method} is in both {owner[method]} and {run.path}; "
-                    "each method may come from one run"
-                )
-            owner[method] = run.path
+            methods[method] = None
+            for layout in layout_range(run.config):
+                if (method, layout) in owner:
+                    raise ConfigError(
+                        f"method {method} on layout {layout} is in both "
+                        f"{owner[method, layout]} and {run.path}; each method and layout "
+                        "may come from one run"
+                    )
+                owner[method, layout] = run.path
         if [k for k in CSV_FIELDS if k in run.rows[0]] != columns:
             raise ConfigError(
                 f"{run.path}/trials.csv has other columns than {first.path}/trials.csv "
                 "(made by another version); runs to merge must have the same"
             )
-    methods = tuple(owner)
-    merged = dataclasses.replace(
-        first.config, trials=dataclasses.replace(first.config.trials, methods=methods)
+    layouts = sorted({layout for _, layout in owner})
+    gap = next((a for a, b in zip(layouts, layouts[1:]) if b != a + 1), None)
+    if gap is not None:
+        raise ConfigError(
+            f"the runs' layouts leave a gap after layout {gap} (they hold layouts "
+            f"{', '.join(map(str, layouts))}); the merged layouts must be consecutive"
+        )
+    trials = dataclasses.replace(
+        first.config.trials,
+        methods=tuple(methods),
+        first_layout=layouts[0],
+        layouts=len(layouts),
     )
+    merged = dataclasses.replace(first.config, trials=trials)
     ids = {(t.method, t.layout, t.target, t.start, t.seed): t.trial_id for t in trial_grid(merged)}
     rows, renumber = [], {}
     for run in runs:
@@ -104,7 +138,9 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
         ]
         trace.sort(key=lambda r: (r["trial_id"], r["cycle"]))
     note = "".join(
-        f"# merged: {', '.join(run.config.trials.methods)} from {run.path}\n" for run in runs
+        f"# merged: {', '.join(run.config.trials.methods)}, layouts "
+        f"{layout_range(run.config)[0]}-{layout_range(run.config)[-1]} from {run.path}\n"
+        for run in runs
     )
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "config.toml", dump_toml(merged) + "\n" + note)
@@ -119,8 +155,9 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="avs-jax merge",
-        description="Join runs of one config, made method by method, into one run folder "
-        "(config.toml, trials.csv) that avs-jax report pairs method by method.",
+        description="Join runs of one config, made method by method or layout range by "
+        "layout range, into one run folder (config.toml, trials.csv) that avs-jax report "
+        "pairs method by method.",
     )
     p.add_argument("run_dirs", nargs="+", help="run folders (config.toml and trials.csv)")
     p.add_argument("--out", required=True, help="folder to write the merged run into")

@@ -1,5 +1,5 @@
-"""avs-jax merge: runs made method by method give the run made with all methods at once,
-row for row and report for report; and the refusals."""
+"""avs-jax merge: runs made method by method, or layout range by layout range, give the run
+made with all of them at once, row for row and report for report; and the refusals."""
 
 from __future__ import annotations
 
@@ -15,19 +15,29 @@ from avs_jax.experiments import read_csv, trial_grid
 from .test_cli_errors import fails
 from .test_report import SYNTHETIC, synthetic_rows, write_run
 
-GRID = [o for o in SYNTHETIC if not o.startswith("trials.methods")]
+
+def part_run(folder: Path, rows: list[dict], *overrides: str) -> Path:
+    """The rows of the grid that ``overrides`` (on the synthetic grid) give, as a run of
+    their own (trial ids of its own grid)."""
+    config = load_config("paper.toml", [*SYNTHETIC, *overrides])
+    ids = {(t.method, t.layout, t.target, t.start, t.seed): t.trial_id for t in trial_grid(config)}
+    key = ("method", "layout", "target", "start", "seed")
+    mine = [{**r, "trial_id": ids[k]} for r in rows if (k := tuple(r[c] for c in key)) in ids]
+    return write_run(folder, config, sorted(mine, key=lambda r: r["trial_id"]))
 
 
 def one_method_run(folder: Path, method: str, rows: list[dict], *extra: str) -> Path:
-    """The rows of ``method`` as a run of that method alone (trial ids of its own grid)."""
-    config = load_config("paper.toml", [*GRID, f"trials.methods=['{method}']", *extra])
-    ids = {(t.layout, t.target, t.start, t.seed): t.trial_id for t in trial_grid(config)}
-    mine = [
-        {**r, "trial_id": ids[(r["layout"], r["target"], r["start"], r["seed"])]}
-        for r in rows
-        if r["method"] == method
-    ]
-    return write_run(folder, config, sorted(mine, key=lambda r: r["trial_id"]))
+    """The rows of ``method`` as a run of that method alone."""
+    return part_run(folder, rows, f"trials.methods=['{method}']", *extra)
+
+
+def same_report(a: Path, b: Path) -> bool:
+    """Whether two run folders give the same report, the folders' own names aside."""
+    reports = [report.build_report(report.load_run(d), n_boot=200, n_perm=200) for d in (a, b)]
+    reports = [json.loads(report.to_json(r)) for r in reports]
+    for r in reports:
+        r.pop("run"), r.pop("sources")
+    return reports[0] == reports[1]
 
 
 @pytest.fixture
@@ -50,12 +60,41 @@ def test_merged_runs_are_the_run_with_every_method(runs, capsys):
     got = read_csv(merged / "trials.csv")
     assert got == read_csv(whole / "trials.csv")
     assert [r["trial_id"] for r in got] == [t.trial_id for t in trial_grid(config)]
-    a = report.build_report(report.load_run(merged), n_boot=200, n_perm=200)
-    b = report.build_report(report.load_run(whole), n_boot=200, n_perm=200)
-    a, b = (json.loads(report.to_json(r)) for r in (a, b))
-    for key in ("run", "sources"):  # the folders' own names
-        a.pop(key), b.pop(key)
-    assert a == b
+    assert same_report(merged, whole)
+
+
+def test_runs_of_layout_ranges_merge_into_the_run_over_all_layouts(runs, capsys):
+    config, rows, whole, _ = runs
+    first = part_run(Path("first"), rows, "trials.layouts=1")
+    nosal = part_run(
+        Path("nosal"),
+        rows,
+        *("trials.first_layout=1", "trials.layouts=1"),
+        "trials.methods=['NOSAL']",
+    )
+    rest = part_run(
+        Path("rest"),
+        rows,
+        *("trials.first_layout=1", "trials.layouts=1"),
+        "trials.methods=['PRIOR', 'TD']",
+    )
+    assert {r["layout"] for r in read_csv(nosal / "trials.csv")} == {1}
+    assert cli.main(["merge", str(first), str(nosal), str(rest), "--out", "merged"]) == 0
+    assert "72 trials of NOSAL, PRIOR, TD" in capsys.readouterr().out
+    merged = Path("merged")
+    assert load_config(merged / "config.toml") == config
+    assert read_csv(merged / "trials.csv") == read_csv(whole / "trials.csv")
+    assert same_report(merged, whole)
+
+
+def test_a_method_missing_on_some_layouts_is_reported_as_missing_trials(runs):
+    config, rows, _, _ = runs
+    both = part_run(Path("both"), rows, "trials.methods=['NOSAL']")
+    td = part_run(Path("td"), rows, "trials.methods=['TD']", "trials.layouts=1")
+    assert cli.main(["merge", str(both), str(td), "--out", "merged"]) == 0
+    got = report.build_report(report.load_run("merged"), n_boot=50, n_perm=50)
+    assert got["trials"] == 24 + 12 and got["expected_trials"] == 48
+    assert load_config(Path("merged/config.toml")).trials.layouts == 2
 
 
 def test_merge_keeps_the_order_the_runs_are_given_in(runs):
@@ -70,9 +109,20 @@ def test_runs_that_cannot_be_merged_are_refused(runs, capsys, tmp_path):
     assert msg == "merge needs at least two run folders, got 1"
     longer = one_method_run(tmp_path / "longer", "TD", rows, "trials.max_actions=301")
     msg = fails(capsys, ["merge", str(nosal), str(longer), "--out", "merged"])
-    assert "trials.max_actions differ (only trials.methods may)" in msg
+    only = "(only trials.methods, trials.first_layout, trials.layouts may)"
+    assert f"trials.max_actions differ {only}" in msg
     msg = fails(capsys, ["merge", str(nosal), str(td), str(td), "--out", "merged"])
-    assert msg.startswith("method TD is in both")
+    assert msg.startswith("method TD on layout 0 is in both")
+    layout1 = part_run(tmp_path / "layout1", rows, "trials.first_layout=1", "trials.layouts=1")
+    msg = fails(capsys, ["merge", str(nosal), str(layout1), "--out", "merged"])
+    assert msg.startswith("method NOSAL on layout 1 is in both")
+    far = load_config("paper.toml", [*SYNTHETIC, "trials.first_layout=3", "trials.layouts=1"])
+    far_run = write_run(tmp_path / "far", far, synthetic_rows(far))
+    msg = fails(capsys, ["merge", str(nosal), str(far_run), "--out", "merged"])
+    assert msg == (
+        "the runs' layouts leave a gap after layout 1 (they hold layouts 0, 1, 3); "
+        "the merged layouts must be consecutive"
+    )
     msg = fails(capsys, ["merge", str(nosal), str(prior), "--out", str(nosal)])
     assert "already holds a run" in msg
     msg = fails(capsys, ["merge", str(nosal), str(tmp_path / "none"), "--out", "merged"])

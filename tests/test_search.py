@@ -1,6 +1,8 @@
 """The search loop: behaviour over many trials, batch == single, determinism, no retrace,
 and the environment API."""
 
+import dataclasses
+
 import jax
 import jax.numpy as jnp
 import mujoco
@@ -72,6 +74,23 @@ def test_batch_equals_single_runs_and_same_seed_same_records(runner, tiny_config
     for b, s in zip(batched, singles):
         assert b == s
         assert b == by_id[b["trial_id"]]  # same seed, other chunk position: same record
+
+
+def test_a_grid_of_later_layouts_gives_those_layouts_records(runner, tiny_config, all_rows):
+    """``trials.first_layout``: a run over layouts 3-4 alone gives the records the run over
+    layouts 0-4 gave them (a layout is keyed by its index), so such runs can be merged."""
+    later = dataclasses.replace(tiny_config.trials, first_layout=3, layouts=2)
+    grid = trial_grid(dataclasses.replace(tiny_config, trials=later))
+    assert {t.layout for t in grid} == {3, 4} and len(grid) == len(trial_grid(tiny_config)) * 2 // 5
+    picked = [t for t in grid if t.method == "NOSAL" and t.seed == 1][2:6]  # layouts 3 and 4
+    assert {t.layout for t in picked} == {3, 4}
+
+    def key(r):
+        return r["method"], r["layout"], r["target"], r["start"], r["seed"]
+
+    whole = {key(r): r for r in all_rows}
+    for r in runner.run_trials(picked):
+        assert {**r, "trial_id": whole[key(r)]["trial_id"]} == whole[key(r)]
 
 
 def test_one_world_compiled_alone_starts_exactly_like_in_a_batch(runner, tiny_config):
