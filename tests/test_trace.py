@@ -1,6 +1,8 @@
 """Per-decision traces (``trials.trace``): the recorder against a hand-made state, and a
 traced run whose rows end in its trials.csv records."""
 
+import importlib.util
+from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -18,6 +20,7 @@ from avs_jax.trace import (
     reach_curves,
     read_trace,
 )
+from avs_jax.world.families import family_of
 
 from .conftest import TINY
 
@@ -283,3 +286,29 @@ def test_report_of_a_traced_run_draws_the_belief_in_reach(traced_run, tmp_path):
     shutil.copytree(out, copy)
     assert report_main([str(copy), "--bootstrap", "20", "--permutations", "20"]) == 0
     assert (copy / "figures" / "belief_in_reach.png").stat().st_size > 1000
+
+
+def _belief_peaks():
+    """``bench/belief_peaks.py`` as a module (bench/ is not a package)."""
+    path = Path(__file__).resolve().parents[1] / "bench" / "belief_peaks.py"
+    spec = importlib.util.spec_from_file_location("belief_peaks", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_belief_peaks_lists_the_visible_geoms_of_a_cell_and_the_targets_colour():
+    peaks = _belief_peaks()
+    config = load_config("exp1_office_cpu.toml")
+    lay = family_of(config).world(config, 0, 0, 0)
+    red = peaks.target_colour(lay, 0)  # target 0 is the red biscuit box
+    assert red[0] > 0.8 and red[1] < 0.2 and red[2] < 0.2
+    seat = next(i for i, lab in enumerate(lay.label) if lab == "chair/seat" and lay.active[i])
+    cell = peaks.geoms_in_cell(lay, lay.geom_pos[seat, :2].astype(np.float64), 1.0)
+    assert seat in cell
+    for i in cell:
+        assert np.all(np.abs(lay.geom_pos[i, :2] - lay.geom_pos[seat, :2]) <= 0.5)
+        assert lay.active[i] and lay.geom_rgba[i, 3] > 0 and lay.geom_target[i] < 0
+    around_target = peaks.geoms_in_cell(lay, lay.target_pos[0, :2].astype(np.float64), 1.0)
+    assert not np.any(lay.geom_target[around_target] >= 0)
+    assert np.any(lay.geom_target == 0)
