@@ -9,7 +9,9 @@ part, RGB in [0, 1]; 0 is the same colour). Per trial it prints the robot's and 
 distance to the peak cell, and the geom of the closest colour there; then, per method, how
 often each kind of object (the label before its first ``/``) was that closest geom where the
 belief ended piled on the peak cell (:data:`PILED`), and how many such peaks lay on the
-target's own cell.
+target's own cell; and over the whole traces, how many decision cycles had the belief piled,
+on how many distinct cells, and how many of those cycles on a cell holding a geom of the
+target's colour.
 
 Usage: ``python bench/belief_peaks.py RUN_DIR [--method TD] [--json out.json]``.
 """
@@ -65,21 +67,39 @@ def kind(label: str) -> str:
     return label.split("/")[0]
 
 
-def peak_of_trial(config: Config, family: Family, row: dict, last: dict) -> dict:
-    """One unfound trial's final peak cell and what lies in it (``last``: its last trace
-    row)."""
+def colour_distances(layout: Layout, colour: np.ndarray, centre: np.ndarray, cell_m: float):
+    """(indices, RGB distances) of the visible geoms in the cell around ``centre``, closest
+    colour first."""
+    found = geoms_in_cell(layout, centre, cell_m)
+    dist = np.linalg.norm(layout.geom_rgba[found, :3] - colour, axis=1)
+    order = np.argsort(dist)
+    return found[order], dist[order]
+
+
+def peak_of_trial(config: Config, family: Family, row: dict, trace: list[dict]) -> dict:
+    """One unfound trial's final peak cell and what lies in it, and over its whole trace
+    (rows in cycle order) how many cycles the belief was piled and how many of those on a
+    cell with a geom of the target's colour."""
     lay = family.world(config, row["layout"], row["target"], row["start"])
     target = int(np.argmax(lay.target_active))
-    centre = np.array([last["peak_x"], last["peak_y"]], np.float64)
     cell = config.grid.cell_m
     colour = target_colour(lay, target)
-    found = geoms_in_cell(lay, centre, cell)
-    dist = np.linalg.norm(lay.geom_rgba[found, :3] - colour, axis=1) if found.size else []
-    order = np.argsort(dist) if found.size else []
-    nearest = [(str(lay.label[found[i]]), float(dist[i])) for i in order[:3]]
+    last = trace[-1]
+    centre = np.array([last["peak_x"], last["peak_y"]], np.float64)
+    found, dist = colour_distances(lay, colour, centre, cell)
+    nearest = [(str(lay.label[i]), float(d)) for i, d in zip(found[:3], dist[:3])]
     target_xy = lay.target_pos[target, :2].astype(np.float64)
+    piled = Counter((r["peak_x"], r["peak_y"]) for r in trace if r["belief_peak"] >= PILED)
+    on_colour = 0
+    for c, n in piled.items():
+        d = colour_distances(lay, colour, np.array(c, np.float64), cell)[1]
+        on_colour += n * bool(d.size and d[0] < CLOSE)
     return {
         "cells_with_colour": cells_with_colour(lay, colour, cell, config.grid.size_m),
+        "cycles": len(trace),
+        "piled_cycles": sum(piled.values()),
+        "piled_cells": len(piled),
+        "piled_cycles_on_colour": on_colour,
         "trial_id": row["trial_id"],
         "method": row["method"],
         "layout": row["layout"],
@@ -108,15 +128,14 @@ def main() -> None:
             f"{args.run}'s traces have no {', '.join(missing)} (made by an earlier version); "
             "run it again to trace the belief's peak"
         )
-    last: dict[int, dict] = {}
-    for r in run.trace:
-        if r["trial_id"] not in last or r["cycle"] > last[r["trial_id"]]["cycle"]:
-            last[r["trial_id"]] = r
+    traces: dict[int, list[dict]] = {}
+    for r in sorted(run.trace, key=lambda r: (r["trial_id"], r["cycle"])):
+        traces.setdefault(r["trial_id"], []).append(r)
     family = family_of(run.config)
     unfound = [
         r for r in run.rows if not r["found"] and (not args.method or r["method"] in args.method)
     ]
-    entries = [peak_of_trial(run.config, family, r, last[r["trial_id"]]) for r in unfound]
+    entries = [peak_of_trial(run.config, family, r, traces[r["trial_id"]]) for r in unfound]
     print(f"{len(entries)} unfound trials in {args.run}")
     print("trial method layout target | peak mass  robot-peak  target-peak | closest colours")
     for e in entries:
@@ -141,6 +160,14 @@ def main() -> None:
             f"{sum(e['on_target_cell'] for e in piled)}, a geom within RGB distance {CLOSE} of the "
             f"target's colour in the peak cell in {close} (by chance: such cells are "
             f"{np.mean(cells) if cells else float('nan'):.1f} of the {total} per world)"
+        )
+        cycles = sum(e["piled_cycles"] for e in mine)
+        print(
+            f"  over the whole traces: the belief piled in {cycles} of "
+            f"{sum(e['cycles'] for e in mine)} decision cycles, on a median "
+            f"{np.median([e['piled_cells'] for e in piled]) if piled else 0:.0f} distinct cells "
+            f"per piled trial; {sum(e['piled_cycles_on_colour'] for e in mine)} of those "
+            f"cycles on a cell with a geom of the target's colour"
         )
         if piled:
             print(
