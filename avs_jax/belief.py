@@ -127,15 +127,27 @@ def inhibit(
 
 
 def fuse_stimulus(
-    belief: jax.Array, stimulus: jax.Array, inhibition: jax.Array, epsilon: jax.Array
+    belief: jax.Array,
+    stimulus: jax.Array,
+    inhibition: jax.Array,
+    epsilon: jax.Array,
+    norm: str = "after_inhibition",
 ) -> tuple[jax.Array, jax.Array]:
-    """b ← η((1 − ε) b + ε η(P(τ|f) · I)); the belief is unchanged when P(τ|f) · I is empty.
+    """b ← η((1 − ε) b + ε b_stim); the belief is unchanged when P(τ|f) · I is empty.
 
+    ``norm`` (static): ``"after_inhibition"``, b_stim = η(P(τ|f) · I) (the paper's belief
+    section), so the inhibition only ranks the stimulus's cells against each other and a lone
+    stimulus cell gets the whole ε share however inhibited; ``"before_inhibition"``, b_stim =
+    η(P(τ|f)) · I (its overview equation, ε P(τ|f) I + (1 − ε) b), so an inhibited stimulus
+    also weighs less against the belief.
+
+    Args:
+      belief, stimulus, inhibition: (G,) float32; epsilon: () float32.
     Returns ((G,) float32 belief, () bool ok).
     """
     weighted = stimulus * inhibition
-    mass = jnp.sum(weighted)
-    has = mass > 0
+    has = jnp.sum(weighted) > 0
+    mass = jnp.sum(weighted if norm == "after_inhibition" else stimulus)
     b_stim = weighted / jnp.where(has, mass, 1.0)
     fused, ok = normalise((1.0 - epsilon) * belief + epsilon * b_stim)
     return jnp.where(has, fused, belief), ok | ~has

@@ -122,6 +122,11 @@ class BeliefConfig:
     epsilon: float = _f(0.3, traced="epsilon", ge=0.0, le=1.0)
     prior_sigma_m: float = _f(3.5, traced="prior_sigma", gt=0.0)
     occlusion_aware: bool = _f(False, static="occlusion_aware")
+    stimulus_norm: str = _f(
+        "after_inhibition",
+        static="stimulus_norm",
+        choices=("after_inhibition", "before_inhibition"),
+    )  # b_stim = η(P(τ|f)·I), or η(P(τ|f))·I (avs_jax.belief.fuse_stimulus)
     found_clear_radius_m: float = _f(1.0, traced="found_clear_radius", ge=0.0)
 
 

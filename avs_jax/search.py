@@ -210,7 +210,9 @@ class Search:
             inhibited = bel.inhibit(
                 inhibition, stimulus, pose, self.centres, params.d_max, params.d_min
             )
-            fused, ok_stim = bel.fuse_stimulus(b, stimulus, inhibited, params.epsilon)
+            fused, ok_stim = bel.fuse_stimulus(
+                b, stimulus, inhibited, params.epsilon, s.stimulus_norm
+            )
             b = jnp.where(all_found, b, fused)
             inhibition = jnp.where(all_found, inhibition, inhibited)
         hidden = None

@@ -49,7 +49,7 @@ def test_floor_hits_misses_and_outside_points_are_dropped():
     assert stim.sum() == 1.0 and stim[7 * N + 7] == 1.0
 
 
-def reference_inhibit_and_fuse(b, stim, inh, pose, eps, d_max=3.0, d_min=0.4):
+def reference_inhibit_and_fuse(b, stim, inh, pose, eps, d_max=3.0, d_min=0.4, norm="after"):
     c = np.asarray(CENTRES, np.float64)
     d = np.hypot(c[:, 0] - pose[0], c[:, 1] - pose[1])
     factor = np.clip(0.5 * d / (d_max - d_min), 0, 1)
@@ -57,11 +57,13 @@ def reference_inhibit_and_fuse(b, stim, inh, pose, eps, d_max=3.0, d_min=0.4):
     w = stim * inh
     if w.sum() == 0:
         return b, inh
-    fused = (1 - eps) * b + eps * w / w.sum()
+    b_stim = w / w.sum() if norm == "after" else stim / stim.sum() * inh
+    fused = (1 - eps) * b + eps * b_stim
     return fused / fused.sum(), inh
 
 
-def test_inhibition_and_fusion_match_numpy():
+@pytest.mark.parametrize("norm", ["after_inhibition", "before_inhibition"])
+def test_inhibition_and_fusion_match_numpy(norm):
     rng = np.random.default_rng(0)
     b = rng.random(N * N)
     b /= b.sum()
@@ -78,8 +80,9 @@ def test_inhibition_and_fusion_match_numpy():
             jnp.float32(3.0),
             jnp.float32(0.4),
         )
-        b32, ok = bel.fuse_stimulus(b32, jnp.asarray(stim, jnp.float32), inh32, jnp.float32(0.3))
-        b, inh = reference_inhibit_and_fuse(b, stim, inh, pose, 0.3)
+        stim32 = jnp.asarray(stim, jnp.float32)
+        b32, ok = bel.fuse_stimulus(b32, stim32, inh32, jnp.float32(0.3), norm)
+        b, inh = reference_inhibit_and_fuse(b, stim, inh, pose, 0.3, norm=norm.split("_")[0])
         assert bool(ok)
         np.testing.assert_allclose(np.asarray(inh32), inh, rtol=1e-5, atol=1e-7)
         np.testing.assert_allclose(np.asarray(b32), b, rtol=1e-4, atol=1e-8)
@@ -99,6 +102,32 @@ def test_a_fully_inhibited_cell_gets_no_stimulus_mass():
     only_inhibited = jnp.zeros(N * N).at[cell].set(1.0)
     b2, ok = bel.fuse_stimulus(b0, only_inhibited, inh, jnp.float32(0.3))
     assert bool(ok) and np.array_equal(np.asarray(b2), np.asarray(b0))
+
+
+def test_only_inhibition_before_normalising_lets_a_lone_stimulus_fade():
+    """A lone stimulus cell seen again and again from close by: normalised after the
+    inhibition it keeps the whole ε share each time; normalised before, its lift falls with
+    its inhibition, by the factor ½ d / (d_max − d_min) (about 0.41 here) per view."""
+    cell = 5 * N + 7
+    stim = jnp.zeros(N * N).at[cell].set(0.2)
+    pose = jnp.array([5.5, 6.2, 0.0])
+    d = float(jnp.hypot(CENTRES[cell, 0] - pose[0], CENTRES[cell, 1] - pose[1]))
+    lifts = {}
+    for norm in ("after_inhibition", "before_inhibition"):
+        inh, lift = jnp.ones(N * N), []
+        for _ in range(3):
+            inh = bel.inhibit(inh, stim, pose, CENTRES, jnp.float32(3.0), jnp.float32(0.4))
+            b, ok = bel.fuse_stimulus(bel.uniform_prior(N), stim, inh, jnp.float32(0.3), norm)
+            assert bool(ok)
+            lift.append(float(b[cell]))
+        lifts[norm] = lift
+    factor = 0.5 * d / 2.6
+    uniform = 1.0 / (N * N)
+    for got in lifts["after_inhibition"]:
+        assert abs(got - (0.7 * uniform + 0.3)) < 1e-6
+    for k, got in enumerate(lifts["before_inhibition"]):
+        w = 0.3 * factor ** (k + 1)
+        assert abs(got - (0.7 * uniform + w) / (0.7 + w)) < 1e-6
 
 
 def test_modes_combine_as_documented():
