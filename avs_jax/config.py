@@ -394,6 +394,12 @@ def _check_trials(t: Any) -> None:
         )
     if t.seed > MAX_SEED:
         raise ConfigError(f"trials.seed = {t.seed} is not allowed: must be <= {MAX_SEED} (32 bits)")
+    last = t.first_layout + t.layouts - 1
+    if last > MAX_SEED:
+        raise ConfigError(
+            f"trials.first_layout = {t.first_layout} with trials.layouts = {t.layouts} is not "
+            f"allowed: the last layout, {last}, must be <= {MAX_SEED} (32 bits)"
+        )
 
 
 def sweep_axes(vary: tuple[str, ...]) -> list[tuple[str, str, list]]:

@@ -170,6 +170,14 @@ def test_seeds_beyond_32_bits(workdir, capsys):
         capsys, run_args("scene.seed=4294967296")
     )
     load_config("smoke.toml", [f"trials.seed={MAX_SEED}"])  # the largest is fine
+    msg = fails(capsys, run_args(f"trials.first_layout={MAX_SEED}", "trials.layouts=2"))
+    assert msg == (
+        f"trials.first_layout = {MAX_SEED} with trials.layouts = 2 is not allowed: the last "
+        f"layout, {MAX_SEED + 1}, must be <= {MAX_SEED} (32 bits)"
+    )
+    assert "trials.first_layout = -1 is not allowed" in fails(
+        capsys, run_args("trials.first_layout=-1")
+    )
 
 
 def test_a_corrupt_basis_file(workdir, capsys):
