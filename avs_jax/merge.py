@@ -8,7 +8,9 @@ same (layout, target, start, seed) share their PRNG key (:func:`avs_jax.experime
 leaves the method out, and a layout is keyed by its index, not by its place in the range), so
 such runs pair up exactly as the methods of one run do and give the rows one run over all
 layouts would. The merge checks that the runs' configs agree in everything but
-``trials.methods``, ``trials.first_layout`` and ``trials.layouts``, that the runs' layout
+``trials.methods``, ``trials.first_layout`` and ``trials.layouts`` (and ``trials.chunk_size``
+and ``trials.trace``, which change no record; the merged config keeps the first run's), that
+the runs' layout
 ranges join without a gap, and that no (method, layout) is in two runs. It writes
 ``OUT/config.toml`` (the common config with the runs' methods in the order given and the
 joined layout range) and ``OUT/trials.csv`` (every row, its ``trial_id`` renumbered to the
@@ -33,12 +35,15 @@ from avs_jax.experiments import CSV_FIELDS, check_out, rows_to_csv, trial_grid, 
 from avs_jax.report import load_run
 from avs_jax.trace import TRACE_FIELDS
 
-MERGEABLE = ("methods", "first_layout", "layouts")
-"""The ``trials`` values in which runs to merge may differ."""
+MERGEABLE = ("methods", "first_layout", "layouts", "chunk_size", "trace")
+"""The ``trials`` values in which runs to merge may differ: which trials they ran, and how
+they batched and traced them, which leaves each trial's record as it is."""
 
 
 def _without_mergeable(config: Config) -> Config:
-    trials = dataclasses.replace(config.trials, methods=(), first_layout=0, layouts=1)
+    trials = dataclasses.replace(
+        config.trials, methods=(), first_layout=0, layouts=1, chunk_size=1, trace=False
+    )
     return dataclasses.replace(config, trials=trials)
 
 

@@ -77,6 +77,7 @@ def test_runs_of_layout_ranges_merge_into_the_run_over_all_layouts(runs, capsys)
         rows,
         *("trials.first_layout=1", "trials.layouts=1"),
         "trials.methods=['PRIOR', 'TD']",
+        "trials.chunk_size=7",  # batching changes no record; the merge keeps the first's
     )
     assert {r["layout"] for r in read_csv(nosal / "trials.csv")} == {1}
     assert cli.main(["merge", str(first), str(nosal), str(rest), "--out", "merged"]) == 0
@@ -109,7 +110,10 @@ def test_runs_that_cannot_be_merged_are_refused(runs, capsys, tmp_path):
     assert msg == "merge needs at least two run folders, got 1"
     longer = one_method_run(tmp_path / "longer", "TD", rows, "trials.max_actions=301")
     msg = fails(capsys, ["merge", str(nosal), str(longer), "--out", "merged"])
-    only = "(only trials.methods, trials.first_layout, trials.layouts may)"
+    only = (
+        "(only trials.methods, trials.first_layout, trials.layouts, trials.chunk_size, "
+        "trials.trace may)"
+    )
     assert f"trials.max_actions differ {only}" in msg
     msg = fails(capsys, ["merge", str(nosal), str(td), str(td), "--out", "merged"])
     assert msg.startswith("method TD on layout 0 is in both")
