@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Experiment 1 at full size (paper camera and planner, 300 actions) on one GPU, as P processes
+# running side by side, each a shard of the run (`--process-index K --process-count P`): at a
+# chunk of 27 worlds a search step is bound by the latency of its dependent loops, so
+# processes side by side share the card better than one. Resumable: the run folder is $RUN
+# (default runs/gpu/exp1_seeds2); every call packs it, with every finished chunk, into
+# $OUT/exp1_shards.tar.gz. Unpack that into runs/gpu/ and carry runs/gpu to go on elsewhere.
+#   P=4 BUDGET_S=500 bash bench/gpu_exp1_shards.sh   (then: avs-jax report $RUN)
+set -uo pipefail
+OUT=${OUT:-runs/gpu/out}
+RUN=${RUN:-runs/gpu/exp1_seeds2}
+P=${P:-4}
+SEEDS=${SEEDS:-2}
+METHODS=${METHODS:-'["NOSAL","TD","BU+TD","BU","BU+BU*TD","PRIOR"]'}
+mkdir -p "$RUN" "$OUT"
+nvidia-smi --query-gpu=name --format=csv,noheader | tee "$OUT/card.txt"
+# Each process takes a share of the card's memory and of the host's cores for AIM.
+XLA_PYTHON_CLIENT_MEM_FRACTION=$(python3 -c "print(round(0.9 / $P, 3))")
+export XLA_PYTHON_CLIENT_MEM_FRACTION PYTHONUNBUFFERED=1
+export AVS_JAX_COMPILE_CACHE=${AVS_JAX_COMPILE_CACHE:-$PWD/runs/gpu/cache}
+workers=$(( $(nproc) / P )); [ "$workers" -ge 1 ] || workers=1
+started=$(date +%s)
+for k in $(seq 0 $((P - 1))); do
+  resume=; [ -f "$RUN/shard-$k-of-$P/config.toml" ] && resume=--resume
+  timeout "${BUDGET_S:-500}" python -m avs_jax run configs/exp1_office.toml \
+    --set trials.seeds="$SEEDS" --set "trials.methods=$METHODS" \
+    --set attention.workers="$workers" --out "$RUN" --process-index "$k" \
+    --process-count "$P" $resume --quiet > "$OUT/shard$k.log" 2>&1 &
+done
+wait
+echo "shards stopped after $(( $(date +%s) - started )) s" | tee -a "$OUT/shards.txt"
+for k in $(seq 0 $((P - 1))); do
+  echo "shard $k: $(ls "$RUN/shard-$k-of-$P/chunks" 2>/dev/null | grep -c '^chunk_') chunks" \
+    | tee -a "$OUT/shards.txt"
+done
+tar czf "$OUT/exp1_shards.tar.gz" -C "$(dirname "$RUN")" "$(basename "$RUN")"
