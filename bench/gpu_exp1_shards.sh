@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Experiment 1 at full size (paper camera and planner, 300 actions) on one GPU, as P processes
-# running side by side, each a shard of the run (`--process-index K --process-count P`): at a
-# chunk of 27 worlds a search step is bound by the latency of its dependent loops, so
-# processes side by side share the card better than one. Resumable: the run folder is $RUN
+# running side by side, each a shard of the run (`--process-index K --process-count P`), so
+# that the card works on several chunks of 27 worlds at once (one process against four was
+# not measured). Resumable: the run folder is $RUN
 # (default runs/gpu/exp1_seeds2); every call packs it, with every finished chunk, into
 # $OUT/exp1_shards.tar.gz. Unpack that into runs/gpu/ and carry runs/gpu to go on elsewhere.
 #   P=4 BUDGET_S=500 bash bench/gpu_exp1_shards.sh   (then: avs-jax report $RUN)
