@@ -6,25 +6,35 @@
 # (default runs/gpu/exp1_seeds2); every call packs it, with every finished chunk, into
 # $OUT/exp1_shards.tar.gz. Unpack that into runs/gpu/ and carry runs/gpu to go on elsewhere.
 #   P=4 BUDGET_S=500 bash bench/gpu_exp1_shards.sh   (then: avs-jax report $RUN)
+# P processes, SEEDS seeds, WORKERS AIM host threads per process (4: a 16-core host, P = 4).
 set -uo pipefail
 OUT=${OUT:-runs/gpu/out}
 RUN=${RUN:-runs/gpu/exp1_seeds2}
 P=${P:-4}
 SEEDS=${SEEDS:-2}
 METHODS=${METHODS:-'["NOSAL","TD","BU+TD","BU","BU+BU*TD","PRIOR"]'}
+# attention.workers is part of the run's config, so it is fixed here rather than derived from
+# this host's cores: a run resumed on a host with another core count keeps the same config.
+WORKERS=${WORKERS:-4}
+for name in P SEEDS WORKERS; do
+  value=${!name}
+  if [[ ! "$value" =~ ^[0-9]+$ ]] || (( 10#$value < 1 )); then
+    echo "gpu_exp1_shards.sh: $name = '$value': must be an integer >= 1" >&2
+    exit 2
+  fi
+done
 mkdir -p "$RUN" "$OUT"
 nvidia-smi --query-gpu=name --format=csv,noheader | tee "$OUT/card.txt"
-# Each process takes a share of the card's memory and of the host's cores for AIM.
+# Each process takes a share of the card's memory.
 XLA_PYTHON_CLIENT_MEM_FRACTION=$(python3 -c "print(round(0.9 / $P, 3))")
 export XLA_PYTHON_CLIENT_MEM_FRACTION PYTHONUNBUFFERED=1
 export AVS_JAX_COMPILE_CACHE=${AVS_JAX_COMPILE_CACHE:-$PWD/runs/gpu/cache}
-workers=$(( $(nproc) / P )); [ "$workers" -ge 1 ] || workers=1
 started=$(date +%s)
 for k in $(seq 0 $((P - 1))); do
   resume=; [ -f "$RUN/shard-$k-of-$P/config.toml" ] && resume=--resume
   timeout "${BUDGET_S:-500}" python -m avs_jax run configs/exp1_office.toml \
     --set trials.seeds="$SEEDS" --set "trials.methods=$METHODS" \
-    --set attention.workers="$workers" --out "$RUN" --process-index "$k" \
+    --set attention.workers="$WORKERS" --out "$RUN" --process-index "$k" \
     --process-count "$P" $resume --quiet > "$OUT/shard$k.log" 2>&1 &
 done
 wait
