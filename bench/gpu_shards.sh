@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Any experiment config on one GPU as P processes side by side, each a shard of one run
+# (`--process-index K --process-count P`), so that the card works on several chunks at once
+# and one process's host work (AIM) overlaps another's GPU work. Resumable: the run folder is
+# $RUN; a shard folder that already holds a config is resumed (`--resume`). Every call packs
+# $RUN, with every finished chunk, into $OUT/<basename of RUN>.tar.gz. Unpack that into the
+# folder above $RUN and carry it to go on elsewhere. Arguments after the script go to
+# `avs-jax run` (the same ones on every call, or --resume refuses the changed config):
+#   CONFIG=configs/exp2_disaster.toml RUN=runs/gpu/exp2_seeds20 P=2 BUDGET_S=540 \
+#     bash bench/gpu_shards.sh --set trials.seeds=20 --set trials.chunk_size=70
+# then: avs-jax report $RUN. WORKERS is attention.workers (AIM host threads per process),
+# part of the run's config and so fixed here (default 4), not derived from this host's cores:
+# a run resumed on a host with another core count keeps the same config.
+set -uo pipefail
+CONFIG=${CONFIG:?"gpu_shards.sh: set CONFIG to an experiment config, e.g. configs/exp2_disaster.toml"}
+RUN=${RUN:?"gpu_shards.sh: set RUN to the run folder, e.g. runs/gpu/exp2_seeds20"}
+OUT=${OUT:-runs/gpu/out}
+P=${P:-4}
+WORKERS=${WORKERS:-4}
+BUDGET_S=${BUDGET_S:-500}
+for name in P WORKERS BUDGET_S; do
+  value=${!name}
+  if [[ ! "$value" =~ ^[0-9]+$ ]] || (( 10#$value < 1 )); then
+    echo "gpu_shards.sh: $name = '$value': must be an integer >= 1" >&2
+    exit 2
+  fi
+done
+if [ ! -f "$CONFIG" ]; then
+  echo "gpu_shards.sh: CONFIG = '$CONFIG': no such file" >&2
+  exit 2
+fi
+mkdir -p "$RUN" "$OUT"
+nvidia-smi --query-gpu=name --format=csv,noheader | tee "$OUT/card.txt"
+# Each process takes a share of the card's memory.
+XLA_PYTHON_CLIENT_MEM_FRACTION=$(python3 -c "print(round(0.9 / $P, 3))")
+export XLA_PYTHON_CLIENT_MEM_FRACTION PYTHONUNBUFFERED=1
+export AVS_JAX_COMPILE_CACHE=${AVS_JAX_COMPILE_CACHE:-$(dirname "$RUN")/cache}
+started=$(date +%s)
+for k in $(seq 0 $((P - 1))); do
+  resume=; [ -f "$RUN/shard-$k-of-$P/config.toml" ] && resume=--resume
+  timeout "$BUDGET_S" python -m avs_jax run "$CONFIG" "$@" \
+    --set attention.workers="$WORKERS" --out "$RUN" --process-index "$k" \
+    --process-count "$P" $resume --quiet > "$OUT/shard$k.log" 2>&1 &
+done
+wait
+echo "shards stopped after $(( $(date +%s) - started )) s" | tee -a "$OUT/shards.txt"
+for k in $(seq 0 $((P - 1))); do
+  echo "shard $k: $(ls "$RUN/shard-$k-of-$P/chunks" 2>/dev/null | grep -c '^chunk_') chunks" \
+    | tee -a "$OUT/shards.txt"
+done
+tar czf "$OUT/$(basename "$RUN").tar.gz" -C "$(dirname "$RUN")" "$(basename "$RUN")"
