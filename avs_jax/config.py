@@ -241,6 +241,7 @@ class TrialsConfig:
     starts: int = _f(3, ge=1)
     methods: tuple[str, ...] = _f(("NOSAL", "PRIOR"), min_len=1, each=METHODS)
     seeds: int = _f(1, ge=1)
+    first_seed: int = _f(0, ge=0)  # seeds first_seed .. first_seed + seeds - 1
     seed: int = _f(0, ge=0)
     max_actions: int = _f(100, static="max_actions", ge=1)
     chunk_size: int = _f(32, ge=1)
@@ -399,6 +400,12 @@ def _check_trials(t: Any) -> None:
         raise ConfigError(
             f"trials.first_layout = {t.first_layout} with trials.layouts = {t.layouts} is not "
             f"allowed: the last layout, {last}, must be <= {MAX_SEED} (32 bits)"
+        )
+    last = t.first_seed + t.seeds - 1
+    if last > MAX_SEED:
+        raise ConfigError(
+            f"trials.first_seed = {t.first_seed} with trials.seeds = {t.seeds} is not "
+            f"allowed: the last seed, {last}, must be <= {MAX_SEED} (32 bits)"
         )
 
 

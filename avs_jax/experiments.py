@@ -77,7 +77,7 @@ def trial_grid(config: Config) -> list[Trial]:
         )
     trials = []
     for method in t.methods:
-        for seed in range(t.seeds):
+        for seed in range(t.first_seed, t.first_seed + t.seeds):
             for layout in range(t.first_layout, t.first_layout + t.layouts):
                 for target in range(t.targets):
                     for start in range(t.starts):

@@ -1,25 +1,26 @@
-"""``avs-jax merge``: one run folder from runs of one config made method by method, or layout
-range by layout range.
+"""``avs-jax merge``: one run folder from runs of one config made method by method, layout
+range by layout range, or seed range by seed range.
 
 On a CPU a user often runs each method on its own (``--set 'trials.methods=["TD"]'``), and
 the report then has no method to pair with NOSAL; or runs a grid of offices in parts
-(``--set trials.first_layout=12 --set trials.layouts=18``). Trials of different methods on the
+(``--set trials.first_layout=12 --set trials.layouts=18``); or adds seeds to a finished run
+(``--set trials.first_seed=2 --set trials.seeds=4``). Trials of different methods on the
 same (layout, target, start, seed) share their PRNG key (:func:`avs_jax.experiments.trial_key`
-leaves the method out, and a layout is keyed by its index, not by its place in the range), so
-such runs pair up exactly as the methods of one run do and give the rows one run over all
-layouts would. The merge checks that the runs' configs agree in everything but
-``trials.methods``, ``trials.first_layout`` and ``trials.layouts`` (and ``trials.chunk_size``
-and ``trials.trace``, which change no record; the merged config keeps the first run's), that
-the runs' layout
-ranges join without a gap, and that no (method, layout) is in two runs. It writes
-``OUT/config.toml`` (the common config with the runs' methods in the order given and the
-joined layout range) and ``OUT/trials.csv`` (every row, its ``trial_id`` renumbered to the
-merged trial grid). ``avs-jax report OUT`` then pairs every method with NOSAL, and
-``avs-jax replay OUT --trial K`` re-runs a merged trial with the key it ran with. Where every
-run was traced (``trials.trace``), their traces, renumbered alike, go to ``OUT/trace.csv``.
-A method that some runs lack over part of the joined range is reported with those trials
-missing, as a run stopped early is. The merged folder holds no ``chunks/``: it is for reports
-and replays, not for ``--resume``.
+leaves the method out, and a layout and a seed are keyed by their index, not by their place
+in the range), so such runs pair up exactly as the methods of one run do and give the rows
+one run over all layouts and seeds would. The merge checks that the runs' configs agree in
+everything but ``trials.methods``, ``trials.first_layout``, ``trials.layouts``,
+``trials.first_seed`` and ``trials.seeds`` (and ``trials.chunk_size`` and ``trials.trace``,
+which change no record; the merged config keeps the first run's), that the runs' layout
+ranges and seed ranges each join without a gap, and that no (method, layout, seed) is in two
+runs. It writes ``OUT/config.toml`` (the common config with the runs' methods in the order
+given and the joined layout and seed ranges) and ``OUT/trials.csv`` (every row, its
+``trial_id`` renumbered to the merged trial grid). ``avs-jax report OUT`` then pairs every
+method with NOSAL, and ``avs-jax replay OUT --trial K`` re-runs a merged trial with the key it
+ran with. Where every run was traced (``trials.trace``), their traces, renumbered alike, go to
+``OUT/trace.csv``. A method that some runs lack over part of the joined grid is reported with
+those trials missing, as a run stopped early is. The merged folder holds no ``chunks/``: it
+is for reports and replays, not for ``--resume``.
 """
 
 from __future__ import annotations
@@ -35,14 +36,21 @@ from avs_jax.experiments import CSV_FIELDS, check_out, rows_to_csv, trial_grid, 
 from avs_jax.report import load_run
 from avs_jax.trace import TRACE_FIELDS
 
-MERGEABLE = ("methods", "first_layout", "layouts", "chunk_size", "trace")
+MERGEABLE = ("methods", "first_layout", "layouts", "first_seed", "seeds", "chunk_size", "trace")
 """The ``trials`` values in which runs to merge may differ: which trials they ran, and how
 they batched and traced them, which leaves each trial's record as it is."""
 
 
 def _without_mergeable(config: Config) -> Config:
     trials = dataclasses.replace(
-        config.trials, methods=(), first_layout=0, layouts=1, chunk_size=1, trace=False
+        config.trials,
+        methods=(),
+        first_layout=0,
+        layouts=1,
+        first_seed=0,
+        seeds=1,
+        chunk_size=1,
+        trace=False,
     )
     return dataclasses.replace(config, trials=trials)
 
@@ -51,6 +59,17 @@ def layout_range(config: Config) -> range:
     """The layout indices of a config's trial grid."""
     t = config.trials
     return range(t.first_layout, t.first_layout + t.layouts)
+
+
+def seed_range(config: Config) -> range:
+    """The seed indices of a config's trial grid."""
+    t = config.trials
+    return range(t.first_seed, t.first_seed + t.seeds)
+
+
+def _gap(values: list[int]) -> int | None:
+    """The first value of sorted ``values`` not followed by its successor; None without one."""
+    return next((a for a, b in zip(values, values[1:]) if b != a + 1), None)
 
 
 def config_differences(a: Config, b: Config) -> list[str]:
@@ -65,15 +84,22 @@ def config_differences(a: Config, b: Config) -> list[str]:
     ]
 
 
+def _seeds_note(config: Config) -> str:
+    """``, seeds A-B`` for a run whose seeds are not the default 0 .. seeds - 1, else ``""``
+    (so the notes of runs that only split methods or layouts read as before)."""
+    seeds = seed_range(config)
+    return "" if seeds.start == 0 else f", seeds {seeds[0]}-{seeds[-1]}"
+
+
 def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
     """Write the merged run of ``run_dirs`` into ``out`` (see the module); returns its rows.
 
     Raises:
       ConfigError, before anything is written: fewer than two runs; a folder that is not a
         finished run (:func:`avs_jax.report.load_run`); configs that differ in any value but
-        those of :data:`MERGEABLE` (naming the values); a method and layout in two runs;
-        layout ranges with a gap between them; an ``out`` that holds a run or is one of the
-        inputs.
+        those of :data:`MERGEABLE` (naming the values); a method, layout and seed in two
+        runs; layout or seed ranges with a gap between them; an ``out`` that holds a run or
+        is one of the inputs.
     """
     if len(run_dirs) < 2:
         raise ConfigError(f"merge needs at least two run folders, got {len(run_dirs)}")
@@ -86,7 +112,7 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
         raise ConfigError(f"--out {out} is one of the runs to merge; use another --out")
     first = runs[0]
     columns = [k for k in CSV_FIELDS if k in first.rows[0]]
-    owner: dict[tuple[str, int], Path] = {}
+    owner: dict[tuple[str, int, int], Path] = {}
     methods: dict[str, None] = {}
     for run in runs:
         differ = config_differences(first.config, run.config)
@@ -99,30 +125,35 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
         for method in run.config.trials.methods:
             methods[method] = None
             for layout in layout_range(run.config):
-                if (method, layout) in owner:
-                    raise ConfigError(
-                        f"method {method} on layout {layout} is in both "
-                        f"{owner[method, layout]} and {run.path}; each method and layout "
-                        "may come from one run"
-                    )
-                owner[method, layout] = run.path
+                for seed in seed_range(run.config):
+                    if (method, layout, seed) in owner:
+                        raise ConfigError(
+                            f"method {method} on layout {layout}, seed {seed} is in both "
+                            f"{owner[method, layout, seed]} and {run.path}; each method, "
+                            "layout and seed may come from one run"
+                        )
+                    owner[method, layout, seed] = run.path
         if [k for k in CSV_FIELDS if k in run.rows[0]] != columns:
             raise ConfigError(
                 f"{run.path}/trials.csv has other columns than {first.path}/trials.csv "
                 "(made by another version); runs to merge must have the same"
             )
-    layouts = sorted({layout for _, layout in owner})
-    gap = next((a for a, b in zip(layouts, layouts[1:]) if b != a + 1), None)
-    if gap is not None:
-        raise ConfigError(
-            f"the runs' layouts leave a gap after layout {gap} (they hold layouts "
-            f"{', '.join(map(str, layouts))}); the merged layouts must be consecutive"
-        )
+    layouts = sorted({layout for _, layout, _ in owner})
+    seeds = sorted({seed for _, _, seed in owner})
+    for name, values in (("layout", layouts), ("seed", seeds)):
+        gap = _gap(values)
+        if gap is not None:
+            raise ConfigError(
+                f"the runs' {name}s leave a gap after {name} {gap} (they hold {name}s "
+                f"{', '.join(map(str, values))}); the merged {name}s must be consecutive"
+            )
     trials = dataclasses.replace(
         first.config.trials,
         methods=tuple(methods),
         first_layout=layouts[0],
         layouts=len(layouts),
+        first_seed=seeds[0],
+        seeds=len(seeds),
     )
     merged = dataclasses.replace(first.config, trials=trials)
     ids = {(t.method, t.layout, t.target, t.start, t.seed): t.trial_id for t in trial_grid(merged)}
@@ -144,7 +175,9 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
         trace.sort(key=lambda r: (r["trial_id"], r["cycle"]))
     note = "".join(
         f"# merged: {', '.join(run.config.trials.methods)}, layouts "
-        f"{layout_range(run.config)[0]}-{layout_range(run.config)[-1]} from {run.path}\n"
+        f"{layout_range(run.config)[0]}-{layout_range(run.config)[-1]}"
+        + _seeds_note(run.config)
+        + f" from {run.path}\n"
         for run in runs
     )
     out.mkdir(parents=True, exist_ok=True)
@@ -160,9 +193,9 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="avs-jax merge",
-        description="Join runs of one config, made method by method or layout range by "
-        "layout range, into one run folder (config.toml, trials.csv) that avs-jax report "
-        "pairs method by method.",
+        description="Join runs of one config, made method by method, layout range by "
+        "layout range or seed range by seed range, into one run folder (config.toml, "
+        "trials.csv) that avs-jax report pairs method by method.",
     )
     p.add_argument("run_dirs", nargs="+", help="run folders (config.toml and trials.csv)")
     p.add_argument("--out", required=True, help="folder to write the merged run into")

@@ -178,6 +178,14 @@ def test_seeds_beyond_32_bits(workdir, capsys):
     assert "trials.first_layout = -1 is not allowed" in fails(
         capsys, run_args("trials.first_layout=-1")
     )
+    msg = fails(capsys, run_args(f"trials.first_seed={MAX_SEED}", "trials.seeds=2"))
+    assert msg == (
+        f"trials.first_seed = {MAX_SEED} with trials.seeds = 2 is not allowed: the last "
+        f"seed, {MAX_SEED + 1}, must be <= {MAX_SEED} (32 bits)"
+    )
+    assert "trials.first_seed = -1 is not allowed" in fails(
+        capsys, run_args("trials.first_seed=-1")
+    )
 
 
 def test_a_corrupt_basis_file(workdir, capsys):

@@ -1,5 +1,6 @@
-"""avs-jax merge: runs made method by method, or layout range by layout range, give the run
-made with all of them at once, row for row and report for report; and the refusals."""
+"""avs-jax merge: runs made method by method, layout range by layout range, or seed range by
+seed range, give the run made with all of them at once, row for row and report for report;
+and the refusals."""
 
 from __future__ import annotations
 
@@ -88,6 +89,22 @@ def test_runs_of_layout_ranges_merge_into_the_run_over_all_layouts(runs, capsys)
     assert same_report(merged, whole)
 
 
+def test_runs_of_seed_ranges_merge_into_the_run_over_all_seeds(runs, capsys):
+    """A run extended by later seeds (``trials.first_seed``) merges into the run that had
+    them all, even where the parts also split methods."""
+    config, rows, whole, _ = runs
+    first = part_run(Path("first"), rows, "trials.seeds=1")
+    later = part_run(Path("later"), rows, "trials.first_seed=1", "trials.seeds=1")
+    assert {r["seed"] for r in read_csv(later / "trials.csv")} == {1}
+    assert cli.main(["merge", str(first), str(later), "--out", "merged"]) == 0
+    assert "72 trials of NOSAL, PRIOR, TD" in capsys.readouterr().out
+    merged = Path("merged")
+    assert load_config(merged / "config.toml") == config
+    assert read_csv(merged / "trials.csv") == read_csv(whole / "trials.csv")
+    assert same_report(merged, whole)
+    assert "seeds 1-1 from later" in (merged / "config.toml").read_text()
+
+
 def test_a_method_missing_on_some_layouts_is_reported_as_missing_trials(runs):
     config, rows, _, _ = runs
     both = part_run(Path("both"), rows, "trials.methods=['NOSAL']")
@@ -111,15 +128,26 @@ def test_runs_that_cannot_be_merged_are_refused(runs, capsys, tmp_path):
     longer = one_method_run(tmp_path / "longer", "TD", rows, "trials.max_actions=301")
     msg = fails(capsys, ["merge", str(nosal), str(longer), "--out", "merged"])
     only = (
-        "(only trials.methods, trials.first_layout, trials.layouts, trials.chunk_size, "
-        "trials.trace may)"
+        "(only trials.methods, trials.first_layout, trials.layouts, trials.first_seed, "
+        "trials.seeds, trials.chunk_size, trials.trace may)"
     )
     assert f"trials.max_actions differ {only}" in msg
     msg = fails(capsys, ["merge", str(nosal), str(td), str(td), "--out", "merged"])
-    assert msg.startswith("method TD on layout 0 is in both")
+    assert msg.startswith("method TD on layout 0, seed 0 is in both")
     layout1 = part_run(tmp_path / "layout1", rows, "trials.first_layout=1", "trials.layouts=1")
     msg = fails(capsys, ["merge", str(nosal), str(layout1), "--out", "merged"])
-    assert msg.startswith("method NOSAL on layout 1 is in both")
+    assert msg.startswith("method NOSAL on layout 1, seed 0 is in both")
+    seed1 = part_run(tmp_path / "seed1", rows, "trials.first_seed=1", "trials.seeds=1")
+    msg = fails(capsys, ["merge", str(nosal), str(seed1), "--out", "merged"])
+    assert msg.startswith("method NOSAL on layout 0, seed 1 is in both")
+    first = part_run(tmp_path / "seed0", rows, "trials.seeds=1")
+    far_seeds = load_config("paper.toml", [*SYNTHETIC, "trials.first_seed=3", "trials.seeds=1"])
+    far_seeds_run = write_run(tmp_path / "far_seeds", far_seeds, synthetic_rows(far_seeds))
+    msg = fails(capsys, ["merge", str(first), str(far_seeds_run), "--out", "merged"])
+    assert msg == (
+        "the runs' seeds leave a gap after seed 0 (they hold seeds 0, 3); "
+        "the merged seeds must be consecutive"
+    )
     far = load_config("paper.toml", [*SYNTHETIC, "trials.first_layout=3", "trials.layouts=1"])
     far_run = write_run(tmp_path / "far", far, synthetic_rows(far))
     msg = fails(capsys, ["merge", str(nosal), str(far_run), "--out", "merged"])

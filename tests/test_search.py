@@ -93,6 +93,22 @@ def test_a_grid_of_later_layouts_gives_those_layouts_records(runner, tiny_config
         assert {**r, "trial_id": whole[key(r)]["trial_id"]} == whole[key(r)]
 
 
+def test_a_grid_of_later_seeds_gives_those_seeds_records(runner, tiny_config, all_rows):
+    """``trials.first_seed``: a run over seed 2 alone gives the records the run over seeds
+    0-2 gave it (a seed is keyed by its index), so a finished run can be extended by seeds."""
+    later = dataclasses.replace(tiny_config.trials, first_seed=2, seeds=1)
+    grid = trial_grid(dataclasses.replace(tiny_config, trials=later))
+    assert {t.seed for t in grid} == {2} and len(grid) == len(trial_grid(tiny_config)) // 3
+    picked = [t for t in grid if t.method == "PRIOR"][5:9]
+
+    def key(r):
+        return r["method"], r["layout"], r["target"], r["start"], r["seed"]
+
+    whole = {key(r): r for r in all_rows}
+    for r in runner.run_trials(picked):
+        assert {**r, "trial_id": whole[key(r)]["trial_id"]} == whole[key(r)]
+
+
 def test_one_world_compiled_alone_starts_exactly_like_in_a_batch(runner, tiny_config):
     """A batch of one (its own compile) gives the same first observation, and the same belief
     and hit points up to float32 rounding at each array's scale (XLA may fuse differently for
