@@ -12,6 +12,7 @@ if [[ ! "$SEEDS" =~ ^[0-9]+$ ]] || (( 10#$SEEDS < 1 )); then
   exit 2
 fi
 METHODS=${METHODS:-'["NOSAL","TD","BU+TD","BU","BU+BU*TD","PRIOR"]'}
-CONFIG=configs/exp1_office.toml RUN=${RUN:-runs/gpu/exp1_seeds2} \
+# P = 4 processes, as the committed run (results/exp1_gpu_seeds2) was made and resumed.
+CONFIG=configs/exp1_office.toml RUN=${RUN:-runs/gpu/exp1_seeds2} P=${P:-4} \
   AVS_JAX_COMPILE_CACHE=${AVS_JAX_COMPILE_CACHE:-$PWD/runs/gpu/cache} \
   exec bash "$(dirname "$0")/gpu_shards.sh" --set trials.seeds="$SEEDS" --set "trials.methods=$METHODS"

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Any experiment config on one GPU as P processes side by side, each a shard of one run
-# (`--process-index K --process-count P`), so that the card works on several chunks at once
-# and one process's host work (AIM) overlaps another's GPU work. Resumable: the run folder is
+# (`--process-index K --process-count P`), so that one process's host work (AIM) may overlap
+# another's GPU work. P defaults to 1: on an H200, four processes of experiment 2 (chunks of
+# 35 worlds) finished no chunk in 541 s, while one process alone ran its NOSAL chunk in 128 s,
+# compile included (bench/README.md); prefer one process with large chunks
+# (trials.chunk_size). Resumable: the run folder is
 # $RUN; a shard folder that already holds a config is resumed (`--resume`). Every call packs
 # $RUN, with every finished chunk, into $OUT/<basename of RUN>.tar.gz. Unpack that into the
 # folder above $RUN and carry it to go on elsewhere. Arguments after the script go to
 # `avs-jax run` (the same ones on every call, or --resume refuses the changed config):
-#   CONFIG=configs/exp2_disaster.toml RUN=runs/gpu/exp2_seeds20 P=2 BUDGET_S=540 \
+#   CONFIG=configs/exp2_disaster.toml RUN=runs/gpu/exp2_seeds20 BUDGET_S=540 \
 #     bash bench/gpu_shards.sh --set trials.seeds=20 --set trials.chunk_size=70
 # then: avs-jax report $RUN. WORKERS is attention.workers (AIM host threads per process),
 # part of the run's config and so fixed here (default 4), not derived from this host's cores:
@@ -15,7 +18,7 @@ set -uo pipefail
 CONFIG=${CONFIG:?"gpu_shards.sh: set CONFIG to an experiment config, e.g. configs/exp2_disaster.toml"}
 RUN=${RUN:?"gpu_shards.sh: set RUN to the run folder, e.g. runs/gpu/exp2_seeds20"}
 OUT=${OUT:-runs/gpu/out}
-P=${P:-4}
+P=${P:-1}
 WORKERS=${WORKERS:-4}
 BUDGET_S=${BUDGET_S:-500}
 for name in P WORKERS BUDGET_S; do
