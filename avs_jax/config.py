@@ -395,18 +395,16 @@ def _check_trials(t: Any) -> None:
         )
     if t.seed > MAX_SEED:
         raise ConfigError(f"trials.seed = {t.seed} is not allowed: must be <= {MAX_SEED} (32 bits)")
-    last = t.first_layout + t.layouts - 1
-    if last > MAX_SEED:
-        raise ConfigError(
-            f"trials.first_layout = {t.first_layout} with trials.layouts = {t.layouts} is not "
-            f"allowed: the last layout, {last}, must be <= {MAX_SEED} (32 bits)"
-        )
-    last = t.first_seed + t.seeds - 1
-    if last > MAX_SEED:
-        raise ConfigError(
-            f"trials.first_seed = {t.first_seed} with trials.seeds = {t.seeds} is not "
-            f"allowed: the last seed, {last}, must be <= {MAX_SEED} (32 bits)"
-        )
+    for name, first, count in (
+        ("layout", t.first_layout, t.layouts),
+        ("seed", t.first_seed, t.seeds),
+    ):
+        last = first + count - 1
+        if last > MAX_SEED:
+            raise ConfigError(
+                f"trials.first_{name} = {first} with trials.{name}s = {count} is not "
+                f"allowed: the last {name}, {last}, must be <= {MAX_SEED} (32 bits)"
+            )
 
 
 def sweep_axes(vary: tuple[str, ...]) -> list[tuple[str, str, list]]:

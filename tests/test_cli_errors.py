@@ -170,22 +170,15 @@ def test_seeds_beyond_32_bits(workdir, capsys):
         capsys, run_args("scene.seed=4294967296")
     )
     load_config("smoke.toml", [f"trials.seed={MAX_SEED}"])  # the largest is fine
-    msg = fails(capsys, run_args(f"trials.first_layout={MAX_SEED}", "trials.layouts=2"))
-    assert msg == (
-        f"trials.first_layout = {MAX_SEED} with trials.layouts = 2 is not allowed: the last "
-        f"layout, {MAX_SEED + 1}, must be <= {MAX_SEED} (32 bits)"
-    )
-    assert "trials.first_layout = -1 is not allowed" in fails(
-        capsys, run_args("trials.first_layout=-1")
-    )
-    msg = fails(capsys, run_args(f"trials.first_seed={MAX_SEED}", "trials.seeds=2"))
-    assert msg == (
-        f"trials.first_seed = {MAX_SEED} with trials.seeds = 2 is not allowed: the last "
-        f"seed, {MAX_SEED + 1}, must be <= {MAX_SEED} (32 bits)"
-    )
-    assert "trials.first_seed = -1 is not allowed" in fails(
-        capsys, run_args("trials.first_seed=-1")
-    )
+    for name in ("layout", "seed"):
+        msg = fails(capsys, run_args(f"trials.first_{name}={MAX_SEED}", f"trials.{name}s=2"))
+        assert msg == (
+            f"trials.first_{name} = {MAX_SEED} with trials.{name}s = 2 is not allowed: the "
+            f"last {name}, {MAX_SEED + 1}, must be <= {MAX_SEED} (32 bits)"
+        )
+        assert f"trials.first_{name} = -1 is not allowed" in fails(
+            capsys, run_args(f"trials.first_{name}=-1")
+        )
 
 
 def test_a_corrupt_basis_file(workdir, capsys):

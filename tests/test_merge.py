@@ -140,21 +140,15 @@ def test_runs_that_cannot_be_merged_are_refused(runs, capsys, tmp_path):
     seed1 = part_run(tmp_path / "seed1", rows, "trials.first_seed=1", "trials.seeds=1")
     msg = fails(capsys, ["merge", str(nosal), str(seed1), "--out", "merged"])
     assert msg.startswith("method NOSAL on layout 0, seed 1 is in both")
-    first = part_run(tmp_path / "seed0", rows, "trials.seeds=1")
-    far_seeds = load_config("paper.toml", [*SYNTHETIC, "trials.first_seed=3", "trials.seeds=1"])
-    far_seeds_run = write_run(tmp_path / "far_seeds", far_seeds, synthetic_rows(far_seeds))
-    msg = fails(capsys, ["merge", str(first), str(far_seeds_run), "--out", "merged"])
-    assert msg == (
-        "the runs' seeds leave a gap after seed 0 (they hold seeds 0, 3); "
-        "the merged seeds must be consecutive"
-    )
-    far = load_config("paper.toml", [*SYNTHETIC, "trials.first_layout=3", "trials.layouts=1"])
-    far_run = write_run(tmp_path / "far", far, synthetic_rows(far))
-    msg = fails(capsys, ["merge", str(nosal), str(far_run), "--out", "merged"])
-    assert msg == (
-        "the runs' layouts leave a gap after layout 1 (they hold layouts 0, 1, 3); "
-        "the merged layouts must be consecutive"
-    )
+    seed0 = part_run(tmp_path / "seed0", rows, "trials.seeds=1")
+    for name, near, gap, held in (("layout", nosal, 1, "0, 1, 3"), ("seed", seed0, 0, "0, 3")):
+        far = load_config("paper.toml", [*SYNTHETIC, f"trials.first_{name}=3", f"trials.{name}s=1"])
+        far_run = write_run(tmp_path / f"far_{name}", far, synthetic_rows(far))
+        msg = fails(capsys, ["merge", str(near), str(far_run), "--out", "merged"])
+        assert msg == (
+            f"the runs' {name}s leave a gap after {name} {gap} (they hold {name}s "
+            f"{held}); the merged {name}s must be consecutive"
+        )
     msg = fails(capsys, ["merge", str(nosal), str(prior), "--out", str(nosal)])
     assert "already holds a run" in msg
     msg = fails(capsys, ["merge", str(nosal), str(tmp_path / "none"), "--out", "merged"])
