@@ -64,6 +64,18 @@ class Trial:
     seed: int
 
 
+def layout_range(config: Config) -> range:
+    """The layout indices of a config's trial grid: ``first_layout`` onwards."""
+    t = config.trials
+    return range(t.first_layout, t.first_layout + t.layouts)
+
+
+def seed_range(config: Config) -> range:
+    """The seed indices of a config's trial grid: ``first_seed`` onwards."""
+    t = config.trials
+    return range(t.first_seed, t.first_seed + t.seeds)
+
+
 def trial_grid(config: Config) -> list[Trial]:
     """All trials, ids numbered in order: method-major (so chunks hold one method), then
     seed, layout, target, start (so a chunk of ``layouts x targets x starts`` trials holds
@@ -77,8 +89,8 @@ def trial_grid(config: Config) -> list[Trial]:
         )
     trials = []
     for method in t.methods:
-        for seed in range(t.first_seed, t.first_seed + t.seeds):
-            for layout in range(t.first_layout, t.first_layout + t.layouts):
+        for seed in seed_range(config):
+            for layout in layout_range(config):
                 for target in range(t.targets):
                     for start in range(t.starts):
                         trials.append(Trial(len(trials), method, layout, target, start, seed))

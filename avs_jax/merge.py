@@ -32,7 +32,15 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from avs_jax.config import Config, ConfigError, dump_toml, to_dict
-from avs_jax.experiments import CSV_FIELDS, check_out, rows_to_csv, trial_grid, write_atomic
+from avs_jax.experiments import (
+    CSV_FIELDS,
+    check_out,
+    layout_range,
+    rows_to_csv,
+    seed_range,
+    trial_grid,
+    write_atomic,
+)
 from avs_jax.report import load_run
 from avs_jax.trace import TRACE_FIELDS
 
@@ -53,18 +61,6 @@ def _without_mergeable(config: Config) -> Config:
         trace=False,
     )
     return dataclasses.replace(config, trials=trials)
-
-
-def layout_range(config: Config) -> range:
-    """The layout indices of a config's trial grid."""
-    t = config.trials
-    return range(t.first_layout, t.first_layout + t.layouts)
-
-
-def seed_range(config: Config) -> range:
-    """The seed indices of a config's trial grid."""
-    t = config.trials
-    return range(t.first_seed, t.first_seed + t.seeds)
 
 
 def _gap(values: list[int]) -> int | None:

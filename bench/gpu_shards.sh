@@ -4,8 +4,8 @@
 # another's GPU work. P defaults to 1: on an H200, four processes of experiment 2 (chunks of
 # 35 worlds) finished no chunk in 541 s, while one process alone ran its NOSAL chunk in 128 s,
 # compile included (bench/README.md); prefer one process with large chunks
-# (trials.chunk_size). Resumable: the run folder is
-# $RUN; a shard folder that already holds a config is resumed (`--resume`). Every call packs
+# (trials.chunk_size). Resumable: the run folder is $RUN; a shard folder that already holds a
+# config is resumed (`--resume`). Every call packs
 # $RUN, with every finished chunk, into $OUT/<basename of RUN>.tar.gz. Unpack that into the
 # folder above $RUN and carry it to go on elsewhere. Arguments after the script go to
 # `avs-jax run` (the same ones on every call, or --resume refuses the changed config):

@@ -91,7 +91,7 @@ def test_runs_of_layout_ranges_merge_into_the_run_over_all_layouts(runs, capsys)
 
 def test_runs_of_seed_ranges_merge_into_the_run_over_all_seeds(runs, capsys):
     """A run extended by later seeds (``trials.first_seed``) merges into the run that had
-    them all, even where the parts also split methods."""
+    them all."""
     config, rows, whole, _ = runs
     first = part_run(Path("first"), rows, "trials.seeds=1")
     later = part_run(Path("later"), rows, "trials.first_seed=1", "trials.seeds=1")
