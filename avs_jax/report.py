@@ -246,7 +246,7 @@ def _mean_block(values: np.ndarray, rng: np.random.Generator, n_boot: int) -> di
     return out
 
 
-def _versus_baseline(
+def paired_comparison(
     rows: list[dict],
     base_rows: list[dict],
     labels: tuple[str, ...],
@@ -254,7 +254,10 @@ def _versus_baseline(
     seed: int,
     n_perm: int,
 ) -> dict:
-    """Improvements (with intervals) and the paired tests of one method against NOSAL."""
+    """One method's ``rows`` against another's ``base_rows`` (NOSAL in the report) on the
+    configurations both ran: the improvements in actions and time with their intervals, and the
+    paired test in actions (mean difference with its interval, Wilcoxon, sign flip). ``labels``
+    seed the bootstrap and the sign flips (:func:`avs_jax.statistics.rng_for`)."""
     fields = tuple(col for _, col in QUANTITIES)
     m, b = pair_up(rows, base_rows, fields)
     pairs = m.shape[0]
@@ -311,7 +314,7 @@ def method_block(
     out["vs_baseline"] = (
         None
         if base_rows is None or labels[-1] == BASELINE
-        else _versus_baseline(rows, base_rows, labels, n_boot, seed, n_perm)
+        else paired_comparison(rows, base_rows, labels, n_boot, seed, n_perm)
     )
     return out
 
@@ -342,13 +345,18 @@ def target_labels(config: Config) -> list[str]:
     return [n if names.count(n) == 1 else f"{n} (target {t})" for t, n in enumerate(names)]
 
 
+def scopes_of(config: Config) -> list[tuple[str, list[int]]]:
+    """(name, target indices) of each part of a report: all targets, then each target."""
+    scopes = [("all targets", list(range(config.trials.targets)))]
+    return scopes + [(label, [t]) for t, label in enumerate(target_labels(config))]
+
+
 def build_report(run: Run, n_boot: int = 2000, seed: int = 0, n_perm: int = 10_000) -> dict:
     """The whole report as a JSON-ready dict (NaN where a number is undefined)."""
     cfg = run.config.trials
     methods = list(cfg.methods) + sorted({r["method"] for r in run.rows} - set(cfg.methods))
     per_target = cfg.layouts * cfg.starts * cfg.seeds
-    scopes: list[tuple[str, list[int]]] = [("all targets", list(range(cfg.targets)))]
-    scopes += [(label, [t]) for t, label in enumerate(target_labels(run.config))]
+    scopes = scopes_of(run.config)
     has_base = any(r["method"] == BASELINE for r in run.rows)
     report_scopes = []
     for scope, targets in scopes:
@@ -385,34 +393,34 @@ def build_report(run: Run, n_boot: int = 2000, seed: int = 0, n_perm: int = 10_0
 # ----------------------------------------------------------------------------- writing
 
 
-def _num(x: float | None, digits: int) -> str:
+def fmt_num(x: float | None, digits: int) -> str:
     return "-" if x is None or not math.isfinite(x) else f"{x:.{digits}f}"
 
 
-def _p(x: float | None) -> str:
+def fmt_p(x: float | None) -> str:
     return "-" if x is None or not math.isfinite(x) else f"{x:.3g}"
 
 
-def _ci(ci: list[float], digits: int) -> str:
-    return f"[{_num(ci[0], digits)}, {_num(ci[1], digits)}]"
+def fmt_ci(ci: list[float], digits: int) -> str:
+    return f"[{fmt_num(ci[0], digits)}, {fmt_num(ci[1], digits)}]"
 
 
 def _cost(block: dict, digits: int) -> str:
     if block["n"] == 0:
         return "-"
     return (
-        f"{_num(block['mean'], digits)} ± {_num(block['std'], digits)} \\ "
-        f"{_num(block['median'], 1)} {_ci(block['ci'], digits)}"
+        f"{fmt_num(block['mean'], digits)} ± {fmt_num(block['std'], digits)} \\ "
+        f"{fmt_num(block['median'], 1)} {fmt_ci(block['ci'], digits)}"
     )
 
 
-def _improvements(vs: dict | None) -> str:
+def fmt_improvements(vs: dict | None) -> str:
     if vs is None or vs["actions"] is None:
         return "-"
     a, t = vs["actions"], vs["time"]
     return (
-        f"{_num(a['improvement_pct'], 2)} {_ci(a['ci'], 1)} \\ "
-        f"{_num(t['improvement_pct'], 2)} {_ci(t['ci'], 1)}"
+        f"{fmt_num(a['improvement_pct'], 2)} {fmt_ci(a['ci'], 1)} \\ "
+        f"{fmt_num(t['improvement_pct'], 2)} {fmt_ci(t['ci'], 1)}"
     )
 
 
@@ -426,7 +434,7 @@ def _scope_markdown(scope: dict) -> list[str]:
     for m, b in scope["methods"].items():
         lines.append(
             f"| {m} | {_cost(b['actions'], 2)} | {_cost(b['time'], 1)} "
-            f"| {_improvements(b['vs_baseline'])} |"
+            f"| {fmt_improvements(b['vs_baseline'])} |"
         )
     lines += [
         "",
@@ -435,8 +443,8 @@ def _scope_markdown(scope: dict) -> list[str]:
     ]
     for m, b in scope["methods"].items():
         lines.append(
-            f"| {m} | {b['trials']} | {b['missing']} | {_num(b['found_pct'], 1)} "
-            f"| {_num(b['targets_found_mean'], 2)} | {b['truncated']} | {b['errors']} |"
+            f"| {m} | {b['trials']} | {b['missing']} | {fmt_num(b['found_pct'], 1)} "
+            f"| {fmt_num(b['targets_found_mean'], 2)} | {b['truncated']} | {b['errors']} |"
         )
     driven = {m: b["navigation"] for m, b in scope["methods"].items() if b.get("navigation")}
     if driven:
@@ -449,8 +457,8 @@ def _scope_markdown(scope: dict) -> list[str]:
         for m, nav in driven.items():
             counts = ", ".join(f"{k}: {v}" for k, v in nav["rooms_entered_trials"].items())
             lines.append(
-                f"| {m} | {_num(nav['path_per_action_m'], 2)} | {_num(nav['stalls_pct'], 2)} "
-                f"| {_num(nav['unreachable_pct'], 2)} | {_num(nav['rooms_entered_mean'], 2)} "
+                f"| {m} | {fmt_num(nav['path_per_action_m'], 2)} | {fmt_num(nav['stalls_pct'], 2)} "
+                f"| {fmt_num(nav['unreachable_pct'], 2)} | {fmt_num(nav['rooms_entered_mean'], 2)} "
                 f"({counts}) |"
             )
     tested = {m: b["vs_baseline"] for m, b in scope["methods"].items() if b["vs_baseline"]}
@@ -464,17 +472,20 @@ def _scope_markdown(scope: dict) -> list[str]:
             "| --- | --- | --- | --- | --- |",
         ]
         for m, vs in tested.items():
-            t = vs["paired_test"]
-            if t is None:
-                lines.append(f"| {m} | 0 | - | - | - |")
-                continue
-            flip = _p(t["sign_flip_p"]) + (" (exact)" if t["sign_flip_exact"] else "")
-            wilcoxon = _p(t["wilcoxon"]["p"]) if t["wilcoxon"]["n"] else "- (all differences 0)"
-            lines.append(
-                f"| {m} | {vs['pairs']} | {_num(t['mean_difference'], 2)} {_ci(t['ci'], 2)} "
-                f"| {wilcoxon} | {flip} |"
-            )
+            lines.append(f"| {m} | {' | '.join(paired_test_cells(vs))} |")
     return lines
+
+
+def paired_test_cells(vs: dict) -> tuple[str, str, str, str]:
+    """The cells pairs, mean difference [CI], Wilcoxon p and sign-flip p of a
+    :func:`paired_comparison`."""
+    t = vs["paired_test"]
+    if t is None:
+        return "0", "-", "-", "-"
+    flip = fmt_p(t["sign_flip_p"]) + (" (exact)" if t["sign_flip_exact"] else "")
+    wilcoxon = fmt_p(t["wilcoxon"]["p"]) if t["wilcoxon"]["n"] else "- (all differences 0)"
+    difference = f"{fmt_num(t['mean_difference'], 2)} {fmt_ci(t['ci'], 2)}"
+    return str(vs["pairs"]), difference, wilcoxon, flip
 
 
 def to_markdown(report: dict) -> str:
@@ -530,9 +541,9 @@ def _decisions_markdown(decisions: dict) -> list[str]:
     ]
     for m, d in decisions.items():
         lines.append(
-            f"| {m} | {d['trials']} | {d['decisions']} | {_num(d['near_median'], 4)} "
-            f"| {_num(d['near_empty_pct'], 1)} | {_num(d['stood_pct'], 1)} "
-            f"| {_num(d['stood_near_empty_pct'], 1)} | {d['stalled_decisions']} |"
+            f"| {m} | {d['trials']} | {d['decisions']} | {fmt_num(d['near_median'], 4)} "
+            f"| {fmt_num(d['near_empty_pct'], 1)} | {fmt_num(d['stood_pct'], 1)} "
+            f"| {fmt_num(d['stood_near_empty_pct'], 1)} | {d['stalled_decisions']} |"
         )
     return lines
 

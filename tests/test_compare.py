@@ -1,0 +1,142 @@
+"""avs-jax compare: every pair of methods against a direct float64 computation, the pairs
+with NOSAL against the report's own numbers, and its refusals."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from avs_jax import compare, report
+from avs_jax.config import load_config
+
+from .test_report import SYNTHETIC, paired, synthetic_rows, write_run
+
+SCALE = {"PRIOR": (0.5, 0.5), "TD": (2.0, 3.0)}
+"""PRIOR's actions and time are half NOSAL's on every configuration; TD's are 2 and 3 times."""
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load_config("paper.toml", SYNTHETIC)
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory, config):
+    return write_run(tmp_path_factory.mktemp("compare"), config, synthetic_rows(config))
+
+
+def compare_json(folder, capsys, *extra: str) -> dict:
+    assert compare.main([str(folder), "--json", *extra]) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+def pairs_of(comparison: dict, scope: str) -> dict:
+    block = next(s for s in comparison["scopes"] if s["scope"] == scope)
+    return {(p["method"], p["against"]): p for p in block["pairs"]}
+
+
+def test_pairs_are_ordered_with_nosal_always_second():
+    assert compare.method_pairs(["NOSAL", "TD", "BU"]) == [
+        ("TD", "NOSAL"),
+        ("BU", "NOSAL"),
+        ("TD", "BU"),
+    ]
+    assert compare.method_pairs(["BU", "NOSAL"]) == [("BU", "NOSAL")]
+
+
+def test_pairs_with_nosal_are_the_reports_numbers(run_dir, capsys):
+    ours = compare_json(run_dir, capsys)
+    assert report.main([str(run_dir), "--no-figures"]) == 0
+    rep = json.loads((run_dir / "report.json").read_text())
+    for scope in rep["scopes"]:
+        mine = pairs_of(ours, scope["scope"])
+        for method in ("PRIOR", "TD"):
+            theirs = scope["methods"][method]["vs_baseline"]
+            pair = {k: v for k, v in mine[(method, "NOSAL")].items() if k in theirs}
+            assert pair == theirs
+
+
+def test_a_pair_of_two_methods_matches_a_direct_computation(run_dir, config, capsys):
+    stats = pytest.importorskip("scipy.stats")
+    rows = synthetic_rows(config)
+    ours = compare_json(run_dir, capsys, "--methods", "TD", "PRIOR")
+    assert list(ours["methods"]) == ["TD", "PRIOR"]
+    for scope, target in [
+        ("all targets", None),
+        *[(s["scope"], i) for i, s in enumerate(ours["scopes"][1:])],
+    ]:
+        pair = pairs_of(ours, scope)[("TD", "PRIOR")]
+        td, td_base = paired(rows, "actions", "TD", target)
+        prior, prior_base = paired(rows, "actions", "PRIOR", target)
+        assert np.array_equal(td_base, prior_base)  # the same configurations, in key order
+        d = td - prior
+        assert pair["pairs"] == d.size
+        assert pair["paired_test"]["mean_difference"] == pytest.approx(d.mean(), rel=1e-12)
+        lo, hi = pair["paired_test"]["ci"]
+        assert lo <= d.mean() <= hi
+        theirs = stats.wilcoxon(d, zero_method="wilcox", correction=False, method="approx")
+        assert pair["paired_test"]["wilcoxon"]["p"] == pytest.approx(theirs.pvalue, rel=1e-10)
+        improvement = 100.0 * (1.0 - td.mean() / prior.mean())
+        assert pair["actions"]["improvement_pct"] == pytest.approx(improvement, rel=1e-12)
+        td_t, _ = paired(rows, "sim_time_s", "TD", target)
+        prior_t, _ = paired(rows, "sim_time_s", "PRIOR", target)
+        improvement_t = 100.0 * (1.0 - td_t.mean() / prior_t.mean())
+        assert pair["time"]["improvement_pct"] == pytest.approx(improvement_t, rel=1e-9)
+
+
+@pytest.fixture(scope="module")
+def scaled_dir(tmp_path_factory, config):
+    rows = synthetic_rows(config, scale=SCALE)
+    return write_run(tmp_path_factory.mktemp("compare_scaled"), config, rows)
+
+
+def test_scaled_methods_give_their_exact_ratio(scaled_dir, capsys):
+    pair = pairs_of(compare_json(scaled_dir, capsys), "all targets")[("PRIOR", "TD")]
+    assert pair["actions"]["improvement_pct"] == pytest.approx(75.0, rel=1e-12)
+    assert pair["time"]["improvement_pct"] == pytest.approx(100 * (1 - 0.5 / 3.0), rel=1e-12)
+    assert pair["paired_test"]["mean_difference"] < 0
+    # Every resample keeps the ratio 0.5 / 2, so the interval is the point.
+    assert pair["actions"]["ci"] == pytest.approx([75.0, 75.0], rel=1e-12)
+
+
+def test_only_the_configurations_both_ran_are_paired(tmp_path, config, capsys):
+    rows = synthetic_rows(config)
+    td = [r for r in rows if r["method"] == "TD"]
+    dropped = {r["trial_id"] for r in td[:5]}
+    folder = write_run(tmp_path, config, [r for r in rows if r["trial_id"] not in dropped])
+    pair = pairs_of(compare_json(folder, capsys), "all targets")[("PRIOR", "TD")]
+    assert pair["pairs"] == len(td) - 5
+
+
+def test_markdown_has_one_table_per_scope(run_dir, capsys):
+    assert compare.main([str(run_dir)]) == 0
+    text = capsys.readouterr().out
+    assert text.startswith("# Paired comparisons: ")
+    assert text.count("| A | B | pairs |") == 1 + 2  # all targets and the two targets
+    assert "| PRIOR | NOSAL | 24 |" in text and "| PRIOR | TD | 12 |" in text  # all; one target
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--methods", "TD", "FOO"], "--methods: FOO not in"),
+        (["--methods", "TD", "TD"], "names a method twice"),
+        (["--methods", "TD"], "compare needs two methods with finished trials, found TD"),
+        (["--bootstrap", "0"], "--bootstrap and --permutations must be >= 1"),
+    ],
+)
+def test_refusals(run_dir, capsys, extra, message):
+    assert compare.main([str(run_dir), *extra]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err.startswith("avs-jax compare: error: ")
+    assert message in captured.err
+
+
+def test_a_run_of_one_method_is_refused(tmp_path, capsys):
+    config = load_config("paper.toml", [*SYNTHETIC[1:], "trials.methods=['TD']"])
+    folder = write_run(tmp_path, config, synthetic_rows(config))
+    assert compare.main([str(folder)]) == 2
+    assert "found TD" in capsys.readouterr().err
