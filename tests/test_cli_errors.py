@@ -193,12 +193,13 @@ def test_a_corrupt_basis_file(workdir, capsys):
     assert "key 'basis' holds Python objects" in msg and "allow_pickle" not in msg
 
 
-def test_report_errors_have_one_prefix(workdir, capsys):
-    assert fails(capsys, ["report", "nowhere"]) == "nowhere does not exist"
+@pytest.mark.parametrize("command", ["report", "compare"])
+def test_report_errors_have_one_prefix(workdir, capsys, command):
+    assert fails(capsys, [command, "nowhere"]) == "nowhere does not exist"
     (workdir / "empty").mkdir()
-    assert fails(capsys, ["report", "empty"]) == "empty holds no run (no config.toml)"
+    assert fails(capsys, [command, "empty"]) == "empty holds no run (no config.toml)"
     (workdir / "file").write_text("x")
-    assert fails(capsys, ["report", "file"]) == "file is not a folder"
+    assert fails(capsys, [command, "file"]) == "file is not a folder"
 
 
 def test_replay_errors_have_one_prefix(workdir, capsys):
@@ -354,10 +355,11 @@ def test_the_command_line_entry_point_is_quiet(tmp_path):
             timeout=300,
         )
 
-    helped = avs_jax("report", "--help")
-    assert helped.returncode == 0 and helped.stdout.startswith("usage: avs-jax report")
-    assert "Failed to import" not in helped.stdout + helped.stderr
-    assert ":data:" not in helped.stdout and "``" not in helped.stdout
+    for command in ("report", "compare"):
+        helped = avs_jax(command, "--help")
+        assert helped.returncode == 0 and helped.stdout.startswith(f"usage: avs-jax {command}")
+        assert "Failed to import" not in helped.stdout + helped.stderr
+        assert ":data:" not in helped.stdout and "``" not in helped.stdout
     top = avs_jax("--help")
     assert top.returncode == 0 and ":data:" not in top.stdout and "``" not in top.stdout
     bad = avs_jax("run", "smoke.toml", "--set", "trials.layouts=100000000", "--out", "x")
