@@ -4,8 +4,8 @@
 # another's GPU work. P defaults to 1: on an H200, four processes of experiment 2 (chunks of
 # 35 worlds) finished no chunk in 541 s, while one process alone ran its NOSAL chunk in 128 s,
 # compile included (bench/README.md); prefer one process with large chunks
-# (trials.chunk_size). Resumable: the run folder is $RUN; a shard folder that already holds a
-# config is resumed (`--resume`). Every call packs
+# (trials.chunk_size). Resumable: the run folder is $RUN; a shard folder (the run folder itself
+# for P = 1) that already holds a config is resumed (`--resume`). Every call packs
 # $RUN, with every finished chunk, into $OUT/<basename of RUN>.tar.gz. Unpack that into the
 # folder above $RUN and carry it to go on elsewhere. Arguments after the script go to
 # `avs-jax run` (the same ones on every call, or --resume refuses the changed config):
@@ -39,8 +39,10 @@ XLA_PYTHON_CLIENT_MEM_FRACTION=$(python3 -c "print(round(0.9 / $P, 3))")
 export XLA_PYTHON_CLIENT_MEM_FRACTION PYTHONUNBUFFERED=1
 export AVS_JAX_COMPILE_CACHE=${AVS_JAX_COMPILE_CACHE:-$(dirname "$RUN")/cache}
 started=$(date +%s)
+# A run of one process is written to $RUN itself, a shard K of P to $RUN/shard-K-of-P.
+shard_folder() { if (( P == 1 )); then echo "$RUN"; else echo "$RUN/shard-$1-of-$P"; fi; }
 for k in $(seq 0 $((P - 1))); do
-  resume=; [ -f "$RUN/shard-$k-of-$P/config.toml" ] && resume=--resume
+  resume=; [ -f "$(shard_folder "$k")/config.toml" ] && resume=--resume
   timeout "$BUDGET_S" python -m avs_jax run "$CONFIG" "$@" \
     --set attention.workers="$WORKERS" --out "$RUN" --process-index "$k" \
     --process-count "$P" $resume --quiet > "$OUT/shard$k.log" 2>&1 &
@@ -48,7 +50,7 @@ done
 wait
 echo "shards stopped after $(( $(date +%s) - started )) s" | tee -a "$OUT/shards.txt"
 for k in $(seq 0 $((P - 1))); do
-  echo "shard $k: $(ls "$RUN/shard-$k-of-$P/chunks" 2>/dev/null | grep -c '^chunk_') chunks" \
+  echo "shard $k: $(ls "$(shard_folder "$k")/chunks" 2>/dev/null | grep -c '^chunk_') chunks" \
     | tee -a "$OUT/shards.txt"
 done
 tar czf "$OUT/$(basename "$RUN").tar.gz" -C "$(dirname "$RUN")" "$(basename "$RUN")"

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# One experiment config on one GPU, one method after another, each its own run folder
+# (one process, bench/gpu_shards.sh with P = 1), within one call's time: DEADLINE_S seconds
+# from the start for all of them (default 560). Each method gets what is left, and no method
+# starts with less than MIN_S seconds (default 90) left. A method whose run was cut off at the
+# deadline resumes on the next call (gpu_shards.sh passes --resume to a folder that holds a
+# config); a finished one has no chunk left to run and only writes its trials.csv again. The run folders are $RUN_PREFIX<slug>, the method's name
+# with + as p and * as m (BU+BU*TD: BUpBUmTD), and each call packs every one it touched into
+# $OUT/<slug>/. Then `avs-jax merge` joins them (REPRODUCTION.md). Arguments after the script
+# go to `avs-jax run` for every method. Experiment 2's four attention methods, 5 seeds:
+#   CONFIG=configs/exp2_disaster.toml RUN_PREFIX=runs/gpu/exp2_s5_ \
+#     METHODS="TD BU+TD BU BU+BU*TD" bash bench/gpu_methods.sh \
+#     --set trials.seeds=5 --set trials.chunk_size=35
+set -uo pipefail
+CONFIG=${CONFIG:?"gpu_methods.sh: set CONFIG to an experiment config, e.g. configs/exp2_disaster.toml"}
+RUN_PREFIX=${RUN_PREFIX:?"gpu_methods.sh: set RUN_PREFIX, e.g. runs/gpu/exp2_s5_"}
+METHODS=${METHODS:?"gpu_methods.sh: set METHODS, e.g. \"TD BU+TD BU BU+BU*TD\""}
+OUT=${OUT:-runs/gpu/out}
+DEADLINE_S=${DEADLINE_S:-560}
+MIN_S=${MIN_S:-90}
+for name in DEADLINE_S MIN_S; do
+  value=${!name}
+  if [[ ! "$value" =~ ^[0-9]+$ ]] || (( 10#$value < 1 )); then
+    echo "gpu_methods.sh: $name = '$value': must be an integer >= 1" >&2
+    exit 2
+  fi
+done
+started=$(date +%s)
+for method in $METHODS; do
+  slug=$(printf '%s' "$method" | tr '+*' 'pm')
+  run="$RUN_PREFIX$slug"
+  left=$(( DEADLINE_S - ($(date +%s) - started) ))
+  if (( left < MIN_S )); then
+    echo "$method: not started, $left s left (MIN_S = $MIN_S)"
+    continue
+  fi
+  mkdir -p "$OUT/$slug"
+  CONFIG="$CONFIG" RUN="$run" OUT="$OUT/$slug" BUDGET_S="$left" P=1 \
+    bash "$(dirname "$0")/gpu_shards.sh" "$@" --set "trials.methods=[\"$method\"]"
+  echo "$method: stopped after $(( $(date +%s) - started )) s of the call"
+done
