@@ -4,9 +4,9 @@
 # from the start for all of them (default 560). Each method gets what is left, and no method
 # starts with less than MIN_S seconds (default 90) left. A method whose run was cut off at the
 # deadline resumes on the next call (gpu_shards.sh passes --resume to a folder that holds a
-# config); a finished one has no chunk left to run and only writes its trials.csv again. The run folders are $RUN_PREFIX<slug>, the method's name
-# with + as p and * as m (BU+BU*TD: BUpBUmTD), and each call packs every one it touched into
-# $OUT/<slug>/. Then `avs-jax merge` joins them (REPRODUCTION.md). Arguments after the script
+# config); a finished one has no chunk left to run and only writes its trials.csv again. The
+# run folders are $RUN_PREFIX<slug>, the method's name with + as p and * as m (BU+BU*TD:
+# BUpBUmTD), and each call packs every one it touched into $OUT/<slug>/. Then `avs-jax merge` joins them (REPRODUCTION.md). Arguments after the script
 # go to `avs-jax run` for every method. Experiment 2's four attention methods, 5 seeds:
 #   CONFIG=configs/exp2_disaster.toml RUN_PREFIX=runs/gpu/exp2_s5_ \
 #     METHODS="TD BU+TD BU BU+BU*TD" bash bench/gpu_methods.sh \
@@ -34,7 +34,6 @@ for method in $METHODS; do
     echo "$method: not started, $left s left (MIN_S = $MIN_S)"
     continue
   fi
-  mkdir -p "$OUT/$slug"
   CONFIG="$CONFIG" RUN="$run" OUT="$OUT/$slug" BUDGET_S="$left" P=1 \
     bash "$(dirname "$0")/gpu_shards.sh" "$@" --set "trials.methods=[\"$method\"]"
   echo "$method: stopped after $(( $(date +%s) - started )) s of the call"
