@@ -53,9 +53,10 @@ def method_pairs(methods: list[str]) -> list[tuple[str, str]]:
 
 
 def chosen_methods(run: Run, asked: list[str] | None) -> list[str]:
-    """The methods to pair: ``asked`` (checked against the run's), else the run's in config
-    order. Raises ReportError for an unknown or repeated method, or fewer than two."""
-    present = [m for m in run.config.trials.methods if any(r["method"] == m for r in run.rows)]
+    """The methods to pair: ``asked`` (checked against the run's), else those of the run's
+    methods (:attr:`Run.methods`, the report's order) that have finished trials. Raises
+    ReportError for an unknown or repeated method, or fewer than two."""
+    present = [m for m in run.methods if any(r["method"] == m for r in run.rows)]
     if asked is None:
         methods = present
     else:

@@ -35,7 +35,6 @@ import functools
 import io
 import json
 import math
-import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -45,6 +44,7 @@ import numpy as np
 from avs_jax.config import Config, ConfigError, load_config
 from avs_jax.experiments import ID_FIELDS, expected_trials, read_rows, trial_grid
 from avs_jax.figures import MatplotlibMissingError, require_matplotlib, write_figures
+from avs_jax.sharding import shard_dirs
 from avs_jax.statistics import (
     LEVEL,
     bootstrap_means,
@@ -122,17 +122,15 @@ class Run:
         return read_trace(self.path) if trace_files(self.path) else None
 
     @property
+    def methods(self) -> list[str]:
+        """The config's methods in config order, then any other method the rows hold, sorted."""
+        listed = list(self.config.trials.methods)
+        return listed + sorted({r["method"] for r in self.rows} - set(listed))
+
+    @property
     def methods_by_trial(self) -> dict[int, str]:
         """trial id -> method of every finished trial."""
         return {r["trial_id"]: r["method"] for r in self.rows}
-
-
-SHARD_NAME = re.compile(r"shard-\d+-of-\d+")
-"""Name of a multi-process run's shard folder inside the run folder."""
-
-
-def _shard_dirs(run_dir: Path) -> list[Path]:
-    return sorted(p for p in run_dir.iterdir() if SHARD_NAME.fullmatch(p.name) and p.is_dir())
 
 
 Entry = tuple[Path, int, dict]
@@ -202,7 +200,7 @@ def load_run(run_dir: str | Path) -> Run:
         raise ReportError(f"{run_dir} does not exist")
     if not run_dir.is_dir():
         raise ReportError(f"{run_dir} is not a folder")
-    shards = _shard_dirs(run_dir)
+    shards = list(shard_dirs(run_dir).values())  # by process index
     if (run_dir / "trials.csv").is_file() or not shards:
         folder, files = run_dir, [run_dir / "trials.csv"]
         if not (folder / "config.toml").is_file():
@@ -354,7 +352,7 @@ def scopes_of(config: Config) -> list[tuple[str, list[int]]]:
 def build_report(run: Run, n_boot: int = 2000, seed: int = 0, n_perm: int = 10_000) -> dict:
     """The whole report as a JSON-ready dict (NaN where a number is undefined)."""
     cfg = run.config.trials
-    methods = list(cfg.methods) + sorted({r["method"] for r in run.rows} - set(cfg.methods))
+    methods = run.methods
     per_target = cfg.layouts * cfg.starts * cfg.seeds
     scopes = scopes_of(run.config)
     has_base = any(r["method"] == BASELINE for r in run.rows)
