@@ -261,7 +261,7 @@ def main(argv: list[str] | None = None) -> int:
     when interrupted."""
     argv = list(sys.argv[1:] if argv is None else argv)
     command = argv[0] if argv else ""
-    if command in COMPILING or command in ("report", "compare"):
+    if command in COMPILING or command in SUBCOMMANDS:
         import_mjx_quietly()
     if command in COMPILING:
         compile_cache.enable()

@@ -64,7 +64,10 @@ LOOK_DISTANCE_M = (1.2, 3.0)
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
+    p = argparse.ArgumentParser(
+        prog=PROG,
+        description="Look at a scene family's worlds and measure how hard their targets are.",
+    )
     sub = p.add_subparsers(dest="action", required=True)
     for name, text in (("show", "draw one world and its robot views"), ("stats", "statistics")):
         s = sub.add_parser(name, help=text)

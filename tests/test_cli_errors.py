@@ -355,7 +355,7 @@ def test_the_command_line_entry_point_is_quiet(tmp_path):
             timeout=300,
         )
 
-    for command in ("report", "compare"):
+    for command in sorted(cli.SUBCOMMANDS):
         helped = avs_jax(command, "--help")
         assert helped.returncode == 0 and helped.stdout.startswith(f"usage: avs-jax {command}")
         assert "Failed to import" not in helped.stdout + helped.stderr

@@ -21,9 +21,10 @@ Conventions (shared by every function here):
 - **Order and sign.** Components are sorted by decreasing variance they explain in the data
   (squared norm of their mixing column) and signed so that each source has a positive skew.
 
-The command line (``python -m avs_jax.attention.ica``) has ``train`` (renders, samples,
-trains, writes the basis with :func:`~avs_jax.attention.aim.save_basis` plus a sidecar
-``.json`` with how it was made) and ``show`` (draws the filters as a grid image).
+The command line (``avs-jax ica``, or ``python -m avs_jax.attention.ica``) has ``train``
+(renders, samples, trains, writes the basis with :func:`~avs_jax.attention.aim.save_basis`
+plus a sidecar ``.json`` with how it was made) and ``show`` (draws the filters as a grid
+image).
 
 The module is longer than the others (about 630 lines) on purpose: it is one offline
 pipeline (render, sample, FastICA, diagnostics, command line) bound by the conventions above,
@@ -541,7 +542,7 @@ def basis_grid_image(basis: np.ndarray, scale: int = 6, gap: int = 2) -> np.ndar
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="python -m avs_jax.attention.ica",
+        prog="avs-jax ica",
         description="Train the AIM filter basis by FastICA on rendered scenes, or draw one.",
     )
     sub = parser.add_subparsers(dest="command", required=True)
