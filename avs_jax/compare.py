@@ -101,7 +101,8 @@ def build_comparison(
 
 
 def to_markdown(comparison: dict) -> str:
-    """The comparison as markdown tables, one per scope."""
+    """The comparison as markdown tables, one per scope (all targets, then each target; a
+    run of one target has the first alone, titled with the target, as in the report)."""
     boot = comparison["bootstrap"]
     lines = [
         f"# Paired comparisons: {comparison['run']}",
@@ -111,8 +112,13 @@ def to_markdown(comparison: dict) -> str:
         f"mean B). Intervals: 95 % percentile bootstrap, {boot['resamples']} resamples, seed "
         f"{boot['seed']}, configurations resampled in pairs.",
     ]
-    for scope in comparison["scopes"]:
-        title = "All targets" if scope["scope"] == "all targets" else f"Target: {scope['scope']}"
+    scopes = comparison["scopes"]
+    if len(scopes) == 2:  # a single target: its breakdown would repeat the first table
+        scopes = [{**scopes[0], "title": f"All targets (one: {scopes[1]['scope']})"}]
+    for scope in scopes:
+        title = scope.get("title") or (
+            "All targets" if scope["scope"] == "all targets" else f"Target: {scope['scope']}"
+        )
         lines += [
             "",
             f"## {title}",

@@ -118,6 +118,16 @@ def test_markdown_has_one_table_per_scope(run_dir, capsys):
     assert "| PRIOR | NOSAL | 24 |" in text and "| PRIOR | TD | 12 |" in text  # all; one target
 
 
+def test_a_run_of_one_target_has_one_table_named_for_it(tmp_path, capsys):
+    config = load_config("paper.toml", [*SYNTHETIC[:2], "trials.targets=1", *SYNTHETIC[3:]])
+    folder = write_run(tmp_path, config, synthetic_rows(config))
+    assert compare.main([str(folder)]) == 0
+    text = capsys.readouterr().out
+    target = report.target_labels(config)[0]
+    assert text.count("| A | B | pairs |") == 1
+    assert f"## All targets (one: {target})" in text and "## Target:" not in text
+
+
 @pytest.mark.parametrize(
     ("extra", "message"),
     [
