@@ -32,6 +32,7 @@ from avs_jax.report import (
     paired_comparison,
     paired_test_cells,
     scopes_of,
+    titled_scopes,
     to_json,
 )
 
@@ -101,8 +102,8 @@ def build_comparison(
 
 
 def to_markdown(comparison: dict) -> str:
-    """The comparison as markdown tables, one per scope (all targets, then each target; a
-    run of one target has the first alone, titled with the target, as in the report)."""
+    """The comparison as markdown tables, one per scope, headed as the report's
+    (:func:`~avs_jax.report.titled_scopes`)."""
     boot = comparison["bootstrap"]
     lines = [
         f"# Paired comparisons: {comparison['run']}",
@@ -112,13 +113,7 @@ def to_markdown(comparison: dict) -> str:
         f"mean B). Intervals: 95 % percentile bootstrap, {boot['resamples']} resamples, seed "
         f"{boot['seed']}, configurations resampled in pairs.",
     ]
-    scopes = comparison["scopes"]
-    if len(scopes) == 2:  # a single target: its breakdown would repeat the first table
-        scopes = [{**scopes[0], "title": f"All targets (one: {scopes[1]['scope']})"}]
-    for scope in scopes:
-        title = scope.get("title") or (
-            "All targets" if scope["scope"] == "all targets" else f"Target: {scope['scope']}"
-        )
+    for title, scope in titled_scopes(comparison["scopes"]):
         lines += [
             "",
             f"## {title}",

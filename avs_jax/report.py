@@ -349,6 +349,15 @@ def scopes_of(config: Config) -> list[tuple[str, list[int]]]:
     return scopes + [(label, [t]) for t, label in enumerate(target_labels(config))]
 
 
+def titled_scopes(scopes: list[dict]) -> list[tuple[str, dict]]:
+    """(heading, scope) of each markdown table, from :func:`scopes_of`'s order: all targets,
+    then each target. A run of one target has the first alone, named for the target, since its
+    breakdown would repeat it."""
+    if len(scopes) == 2:
+        return [(f"All targets (one: {scopes[1]['scope']})", scopes[0])]
+    return [("All targets" if i == 0 else f"Target: {s['scope']}", s) for i, s in enumerate(scopes)]
+
+
 def build_report(run: Run, n_boot: int = 2000, seed: int = 0, n_perm: int = 10_000) -> dict:
     """The whole report as a JSON-ready dict (NaN where a number is undefined)."""
     cfg = run.config.trials
@@ -509,14 +518,7 @@ def to_markdown(report: dict) -> str:
         "the configurations both methods ran, resampled in pairs. std: population (ddof 0).",
     ]
     lines += ["", *(f"*{n}*" for n in report["notes"])] if report["notes"] else []
-    scopes = report["scopes"]
-    for i, scope in enumerate(scopes):
-        if i == 0:
-            title = "All targets" if len(scopes) > 2 else f"All targets (one: {scopes[1]['scope']})"
-        elif len(scopes) == 2:
-            break  # a single target: its breakdown is the table above
-        else:
-            title = f"Target: {scope['scope']}"
+    for title, scope in titled_scopes(report["scopes"]):
         lines += ["", f"## {title}", "", *_scope_markdown(scope)]
     if report.get("decisions"):
         lines += ["", *_decisions_markdown(report["decisions"])]
