@@ -6,8 +6,8 @@ robot and the belief's peak cell of every decision cycle in the layout's parts (
 rectangles the report counts as rooms entered). Per method it prints:
 
 - the parts entered per trial (from ``trials.csv``'s ``rooms_entered``, which counts the
-  whole driven trail) and the decision cycles spent in the start part before the first
-  cycle in another part (a search that never leaves counts all its cycles);
+  whole driven trail) and the actions taken before the first decision made in another part
+  (a search that never leaves counts all its actions);
 - in how many decision cycles the belief's peak lay in the robot's own part, in a part the
   robot had not yet been in at a decision, or in no part;
 - the targets not found: how many lie in a part the robot never stood in at a decision and
@@ -42,8 +42,9 @@ def part_of(points: np.ndarray, rooms: np.ndarray) -> np.ndarray:
 
 
 def trial_parts(rooms: np.ndarray, trace: list[dict], peaked: float = PEAKED) -> dict:
-    """Counts over one trial's trace rows (in cycle order): cycles before leaving the start
-    part, and where the peak lay relative to the robot at each decision."""
+    """Counts over one trial's trace rows (in cycle order): actions taken before the first
+    decision outside the start part (all of them for a search that never leaves), and where
+    the peak lay relative to the robot at each decision."""
     robot = part_of(np.array([[r["x"], r["y"]] for r in trace], np.float64), rooms)
     peak = part_of(np.array([[r["peak_x"], r["peak_y"]] for r in trace], np.float64), rooms)
     mass = np.array([r["belief_peak"] for r in trace], np.float64)
@@ -61,8 +62,8 @@ def trial_parts(rooms: np.ndarray, trace: list[dict], peaked: float = PEAKED) ->
             counts["own"] += 1
         elif int(peak_part) not in seen:
             counts["unentered"] += 1
-    start_cycles = int(left[0]) if left.size else len(trace)
-    return {"cycles": len(trace), "start_cycles": start_cycles} | counts
+    start_actions = int(trace[left[0]]["actions"]) if left.size else int(trace[-1]["actions"])
+    return {"cycles": len(trace), "start_actions": start_actions} | counts
 
 
 def missed_targets(layout, rooms: np.ndarray, found_at: str, trail_parts: set[int]) -> tuple:
@@ -92,7 +93,7 @@ def main() -> None:
     family = family_of(run.config)
     print(f"{args.run}: peaks count where the peak cell holds >= {PEAKED:.0%} of the belief")
     print(
-        "method | trials | parts entered: mean | start-part cycles: median | decisions "
+        "method | trials | parts entered: mean | actions in the start part: median | decisions "
         "| peaked | peak in own part | peak in a part not yet entered | peak in no part "
         "| missed targets: in parts never entered / in entered parts / unknown"
     )
@@ -120,7 +121,7 @@ def main() -> None:
         peaked = max(total["peaked"], 1)
         print(
             f"{method} | {len(rows)} | {np.mean([int(r['rooms_entered']) for r in rows]):.2f} "
-            f"| {np.median([e['start_cycles'] for e in entries]):.0f} | {total['cycles']} "
+            f"| {np.median([e['start_actions'] for e in entries]):.0f} | {total['cycles']} "
             f"| {total['peaked']} | {total['own'] / peaked:.1%} "
             f"| {total['unentered'] / peaked:.1%} | {total['none'] / peaked:.1%} "
             f"| {never} / {entered} / {unknown}"

@@ -5,6 +5,7 @@ import importlib.util
 from pathlib import Path
 from types import SimpleNamespace
 
+import jax.numpy as jnp
 import numpy as np
 import pytest
 
@@ -288,17 +289,17 @@ def test_report_of_a_traced_run_draws_the_belief_in_reach(traced_run, tmp_path):
     assert (copy / "figures" / "belief_in_reach.png").stat().st_size > 1000
 
 
-def _belief_peaks():
-    """``bench/belief_peaks.py`` as a module (bench/ is not a package)."""
-    path = Path(__file__).resolve().parents[1] / "bench" / "belief_peaks.py"
-    spec = importlib.util.spec_from_file_location("belief_peaks", path)
+def _bench(name: str):
+    """``bench/<name>.py`` as a module (bench/ is not a package)."""
+    path = Path(__file__).resolve().parents[1] / "bench" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
 
 
 def test_belief_peaks_lists_the_visible_geoms_of_a_cell_and_the_targets_colour():
-    peaks = _belief_peaks()
+    peaks = _bench("belief_peaks")
     config = load_config("exp1_office_cpu.toml")
     lay = family_of(config).world(config, 0, 0, 0)
     red = peaks.target_colour(lay, 0)  # target 0 is the red biscuit box
@@ -312,3 +313,63 @@ def test_belief_peaks_lists_the_visible_geoms_of_a_cell_and_the_targets_colour()
     around_target = peaks.geoms_in_cell(lay, lay.target_pos[0, :2].astype(np.float64), 1.0)
     assert not np.any(lay.geom_target[around_target] >= 0)
     assert np.any(lay.geom_target == 0)
+
+
+def test_parts_visited_places_points_as_the_search_counts_rooms():
+    from avs_jax.search import in_rooms
+
+    parts = _bench("parts_visited")
+    rooms = np.array([[0, 0, 10, 10], [10, 0, 20, 10], [0, 10, 20, 20]], np.float64)
+    points = np.array([[5, 5], [10, 5], [19.9, 9.99], [3, 10], [20, 5], [-1, 4]], np.float64)
+    np.testing.assert_array_equal(parts.part_of(points, rooms), [0, 1, 1, 2, -1, -1])
+    for p in points:
+        inside = np.asarray(in_rooms(jnp.asarray(p[None], jnp.float32), jnp.asarray(rooms)))
+        assert inside.any() == (parts.part_of(p[None], rooms)[0] >= 0)
+
+
+def test_parts_visited_counts_where_the_peak_lies_against_the_robot():
+    parts = _bench("parts_visited")
+    rooms = np.array([[0, 0, 10, 20], [10, 0, 20, 20]], np.float64)
+
+    def row(actions, x, peak_x, mass):
+        return {
+            "actions": actions,
+            "x": x,
+            "y": 5.0,
+            "peak_x": peak_x,
+            "peak_y": 5.0,
+            "belief_peak": mass,
+        }
+
+    trace = [
+        row(0, 2.0, 3.0, 0.002),  # flat: not counted
+        row(2, 3.0, 4.0, 0.2),  # own part
+        row(4, 4.0, 15.0, 0.2),  # a part not yet entered
+        row(6, 12.0, 15.0, 0.2),  # own part, now entered
+        row(8, 13.0, 5.0, 0.2),  # the start part, entered before
+    ]
+    counts = parts.trial_parts(rooms, trace)
+    assert counts == {
+        "cycles": 5,
+        "start_actions": 6,
+        "peaked": 4,
+        "own": 2,
+        "unentered": 1,
+        "none": 0,
+    }
+    assert parts.trial_parts(rooms, trace[:3])["start_actions"] == 4  # never left: all of them
+
+
+def test_parts_visited_splits_the_missed_humans_by_the_parts_entered():
+    parts = _bench("parts_visited")
+    config = load_config("exp2_disaster_cpu.toml")
+    lay = family_of(config).world(config, 0, 0, 0)
+    rooms = np.asarray(lay.rooms, np.float64).reshape(-1, 4)
+    active = np.flatnonzero(lay.target_active)
+    where = parts.part_of(lay.target_pos[active, :2].astype(np.float64), rooms)
+    assert len(active) == 4 and np.all(where >= 0)
+    missed = set(active[:2].tolist())
+    found_at = ";".join("-1" if i in missed else "30" for i in range(len(lay.target_active)))
+    never, entered = parts.missed_targets(lay, rooms, found_at, {int(where[0])})
+    assert never + entered == 2
+    assert entered == 1 + int(where[1] == where[0])
