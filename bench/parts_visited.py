@@ -10,6 +10,8 @@ rectangles the report counts as rooms entered). Per method it prints:
   (a search that never leaves counts all its actions);
 - in how many decision cycles the belief's peak lay in the robot's own part, in a part the
   robot had not yet been in at a decision, or in no part;
+- the targets in the start part: how many were found, the median action of their finds,
+  and how many were found before the robot first decided outside the start part;
 - the targets not found: how many lie in a part the robot never stood in at a decision and
   how many in a part it did; "unknown" where the trail entered a part between two decisions
   (``rooms_entered`` counts more parts than the decision poses show).
@@ -66,14 +68,25 @@ def trial_parts(rooms: np.ndarray, trace: list[dict], peaked: float = PEAKED) ->
     return {"cycles": len(trace), "start_actions": start_actions} | counts
 
 
+def _targets(layout, rooms: np.ndarray, found_at: str) -> tuple[np.ndarray, np.ndarray]:
+    """(part, found_at) of each active target: (A,) int each, found_at -1 where not found."""
+    active = np.flatnonzero(layout.target_active)
+    at = np.array([int(a) for a in found_at.split(";")], np.int64)[active]
+    return part_of(layout.target_pos[active, :2].astype(np.float64), rooms), at
+
+
 def missed_targets(layout, rooms: np.ndarray, found_at: str, trail_parts: set[int]) -> tuple:
     """(in a part never entered, in an entered part): the active targets not found."""
-    at = [int(a) for a in found_at.split(";")]
-    active = np.flatnonzero(layout.target_active)
-    missed = [t for t in active if at[t] < 0]
-    where = part_of(layout.target_pos[missed, :2].astype(np.float64), rooms) if missed else []
-    never = sum(1 for p in where if int(p) not in trail_parts)
-    return never, len(missed) - never
+    where, at = _targets(layout, rooms, found_at)
+    never = sum(1 for p in where[at < 0] if int(p) not in trail_parts)
+    return never, int(np.sum(at < 0)) - never
+
+
+def start_part_finds(layout, rooms: np.ndarray, found_at: str, start_part: int) -> np.ndarray:
+    """(S,) int the actions at which each active target of the start part was found (-1:
+    not found)."""
+    where, at = _targets(layout, rooms, found_at)
+    return at[where == start_part]
 
 
 def main() -> None:
@@ -95,7 +108,8 @@ def main() -> None:
     print(
         "method | trials | parts entered: mean | actions in the start part: median | decisions "
         "| peaked | peak in own part | peak in a part not yet entered | peak in no part "
-        "| missed targets: in parts never entered / in entered parts / unknown"
+        "| missed targets: in parts never entered / in entered parts / unknown "
+        "| start-part targets found (of) | their find: median actions | found before leaving"
     )
     for method in run.methods:
         if args.method and method not in args.method:
@@ -104,6 +118,7 @@ def main() -> None:
         if not rows:
             continue
         entries, never, entered, unknown = [], 0, 0, 0
+        start_finds, before_leaving = [], 0
         for row in rows:
             lay = family.world(run.config, row["layout"], row["target"], row["start"])
             rooms = np.asarray(lay.rooms, np.float64).reshape(-1, 4)
@@ -111,6 +126,11 @@ def main() -> None:
             entries.append(trial_parts(rooms, trace))
             poses = np.array([[r["x"], r["y"]] for r in trace], np.float64)
             visited = {int(p) for p in part_of(poses, rooms)}
+            finds = start_part_finds(
+                lay, rooms, str(row["found_at"]), int(part_of(poses[:1], rooms)[0])
+            )
+            start_finds.extend(finds.tolist())
+            before_leaving += int(np.sum((finds >= 0) & (finds <= entries[-1]["start_actions"])))
             n, e = missed_targets(lay, rooms, str(row["found_at"]), visited)
             if len(visited - {-1}) < int(row["rooms_entered"]):
                 unknown += n + e  # the trail entered a part between two decisions
@@ -124,7 +144,10 @@ def main() -> None:
             f"| {np.median([e['start_actions'] for e in entries]):.0f} | {total['cycles']} "
             f"| {total['peaked']} | {total['own'] / peaked:.1%} "
             f"| {total['unentered'] / peaked:.1%} | {total['none'] / peaked:.1%} "
-            f"| {never} / {entered} / {unknown}"
+            f"| {never} / {entered} / {unknown} "
+            f"| {sum(f >= 0 for f in start_finds)} ({len(start_finds)}) "
+            f"| {np.median([f for f in start_finds if f >= 0] or [np.nan]):.0f} "
+            f"| {before_leaving}"
         )
 
 

@@ -373,3 +373,6 @@ def test_parts_visited_splits_the_missed_humans_by_the_parts_entered():
     never, entered = parts.missed_targets(lay, rooms, found_at, {int(where[0])})
     assert never + entered == 2
     assert entered == 1 + int(where[1] == where[0])
+    finds = parts.start_part_finds(lay, rooms, found_at, int(where[2]))
+    expected = [-1 if i < 2 else 30 for i in range(4) if where[i] == where[2]]
+    np.testing.assert_array_equal(finds, expected)
