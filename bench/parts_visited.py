@@ -28,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
+from avs_jax.config import ConfigError
 from avs_jax.report import load_run
 from avs_jax.world.families import family_of
 
@@ -95,7 +96,10 @@ def main() -> None:
     ap.add_argument("--method", action="append", help="only these methods (repeatable)")
     args = ap.parse_args()
 
-    run = load_run(args.run)
+    try:
+        run = load_run(args.run)
+    except ConfigError as err:
+        raise SystemExit(f"parts_visited.py: {err}") from None
     if run.trace is None:
         raise SystemExit(f"{args.run} holds no traces (run it with --set trials.trace=true)")
     if "peak_x" not in run.trace[0]:
