@@ -140,8 +140,9 @@ def main() -> None:
                 unknown += n + e  # the trail entered a part between two decisions
             else:
                 never, entered = never + n, entered + e
-        total = {k: sum(e[k] for e in entries) for k in ("cycles", "peaked", "own")}
-        total |= {k: sum(e[k] for e in entries) for k in ("unentered", "none")}
+        total = {
+            k: sum(e[k] for e in entries) for k in ("cycles", "peaked", "own", "unentered", "none")
+        }
         peaked = max(total["peaked"], 1)
         print(
             f"{method} | {len(rows)} | {np.mean([int(r['rooms_entered']) for r in rows]):.2f} "
