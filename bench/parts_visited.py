@@ -46,8 +46,9 @@ def part_of(points: np.ndarray, rooms: np.ndarray) -> np.ndarray:
 
 def trial_parts(rooms: np.ndarray, trace: list[dict], peaked: float = PEAKED) -> dict:
     """Counts over one trial's trace rows (in cycle order): actions taken before the first
-    decision outside the start part (all of them for a search that never leaves), and where
-    the peak lay relative to the robot at each decision."""
+    decision outside the start part (all of them for a search that never leaves), the start
+    part and the set of parts decided in (-1: none), and where the peak lay relative to the
+    robot at each decision."""
     robot = part_of(np.array([[r["x"], r["y"]] for r in trace], np.float64), rooms)
     peak = part_of(np.array([[r["peak_x"], r["peak_y"]] for r in trace], np.float64), rooms)
     mass = np.array([r["belief_peak"] for r in trace], np.float64)
@@ -66,7 +67,12 @@ def trial_parts(rooms: np.ndarray, trace: list[dict], peaked: float = PEAKED) ->
         elif int(peak_part) not in seen:
             counts["unentered"] += 1
     start_actions = int(trace[left[0]]["actions"]) if left.size else int(trace[-1]["actions"])
-    return {"cycles": len(trace), "start_actions": start_actions} | counts
+    return {
+        "cycles": len(trace),
+        "start_actions": start_actions,
+        "start_part": int(robot[0]),
+        "visited": seen,
+    } | counts
 
 
 def _targets(layout, rooms: np.ndarray, found_at: str) -> tuple[np.ndarray, np.ndarray]:
@@ -126,15 +132,12 @@ def main() -> None:
         for row in rows:
             lay = family.world(run.config, row["layout"], row["target"], row["start"])
             rooms = np.asarray(lay.rooms, np.float64).reshape(-1, 4)
-            trace = traces[row["trial_id"]]
-            entries.append(trial_parts(rooms, trace))
-            poses = np.array([[r["x"], r["y"]] for r in trace], np.float64)
-            visited = {int(p) for p in part_of(poses, rooms)}
-            finds = start_part_finds(
-                lay, rooms, str(row["found_at"]), int(part_of(poses[:1], rooms)[0])
-            )
+            parts = trial_parts(rooms, traces[row["trial_id"]])
+            entries.append(parts)
+            visited = parts["visited"]
+            finds = start_part_finds(lay, rooms, str(row["found_at"]), parts["start_part"])
             start_finds.extend(finds.tolist())
-            before_leaving += int(np.sum((finds >= 0) & (finds <= entries[-1]["start_actions"])))
+            before_leaving += int(np.sum((finds >= 0) & (finds <= parts["start_actions"])))
             n, e = missed_targets(lay, rooms, str(row["found_at"]), visited)
             if len(visited - {-1}) < int(row["rooms_entered"]):
                 unknown += n + e  # the trail entered a part between two decisions

@@ -352,6 +352,8 @@ def test_parts_visited_counts_where_the_peak_lies_against_the_robot():
     assert counts == {
         "cycles": 5,
         "start_actions": 6,
+        "start_part": 0,
+        "visited": {0, 1},
         "peaked": 4,
         "own": 2,
         "unentered": 1,
