@@ -6,7 +6,12 @@
 # deadline resumes on the next call (gpu_shards.sh passes --resume to a folder that holds a
 # config); a finished one has no chunk left to run and only writes its trials.csv again. The
 # run folders are $RUN_PREFIX<slug>, the method's name with + as p and * as m (BU+BU*TD:
-# BUpBUmTD), and each call packs every one it touched into $OUT/<slug>/. Then `avs-jax merge` joins them (REPRODUCTION.md). Arguments after the script
+# BUpBUmTD). After each method the call packs every run folder it touched, with each
+# method's logs (<basename of RUN_PREFIX>logs/<slug>/: shard0.log, shards.txt, card.txt),
+# into one file,
+# $OUT/<basename of RUN_PREFIX>methods.tar.gz, so that what comes back from a call is one
+# file however many methods ran. Unpack it into the folder above RUN_PREFIX to go on or to
+# merge: `avs-jax merge` joins the run folders (REPRODUCTION.md). Arguments after the script
 # go to `avs-jax run` for every method. Experiment 2's four attention methods, 5 seeds:
 #   CONFIG=configs/exp2_disaster.toml RUN_PREFIX=runs/gpu/exp2_s5_ \
 #     METHODS="TD BU+TD BU BU+BU*TD" bash bench/gpu_methods.sh \
@@ -26,6 +31,11 @@ for name in DEADLINE_S MIN_S; do
   fi
 done
 started=$(date +%s)
+mkdir -p "$OUT" "$(dirname "$RUN_PREFIX")"
+logs=$(mktemp -d)
+logname="$(basename "$RUN_PREFIX")logs"
+packed="$OUT/$(basename "$RUN_PREFIX")methods.tar.gz"
+touched=()
 for method in $METHODS; do
   slug=$(printf '%s' "$method" | tr '+*' 'pm')
   run="$RUN_PREFIX$slug"
@@ -34,7 +44,12 @@ for method in $METHODS; do
     echo "$method: not started, $left s left (MIN_S = $MIN_S)"
     continue
   fi
-  CONFIG="$CONFIG" RUN="$run" OUT="$OUT/$slug" BUDGET_S="$left" P=1 \
+  CONFIG="$CONFIG" RUN="$run" OUT="$logs/$logname/$slug" BUDGET_S="$left" P=1 \
     bash "$(dirname "$0")/gpu_shards.sh" "$@" --set "trials.methods=[\"$method\"]"
   echo "$method: stopped after $(( $(date +%s) - started )) s of the call"
+  rm -f "$logs/$logname/$slug/"*.tar.gz
+  touched+=("$(basename "$run")")
+  tar czf "$packed" -C "$logs" "$logname" -C "$(dirname "$RUN_PREFIX")" "${touched[@]}"
 done
+rm -rf "$logs"
+if (( ${#touched[@]} )); then echo "packed ${touched[*]} into $packed"; fi
