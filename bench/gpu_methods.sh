@@ -8,9 +8,8 @@
 # run folders are $RUN_PREFIX<slug>, the method's name with + as p and * as m (BU+BU*TD:
 # BUpBUmTD). After each method the call packs every run folder it touched, with each
 # method's logs (<basename of RUN_PREFIX>logs/<slug>/: shard0.log, shards.txt, card.txt),
-# into one file,
-# $OUT/<basename of RUN_PREFIX>methods.tar.gz, so that what comes back from a call is one
-# file however many methods ran. Unpack it into the folder above RUN_PREFIX to go on or to
+# into one file, $OUT/<basename of RUN_PREFIX>methods.tar.gz, so that what comes back from
+# a call is one file however many methods ran. Unpack it into the folder above RUN_PREFIX to go on or to
 # merge: `avs-jax merge` joins the run folders (REPRODUCTION.md). Arguments after the script
 # go to `avs-jax run` for every method. Experiment 2's four attention methods, 5 seeds:
 #   CONFIG=configs/exp2_disaster.toml RUN_PREFIX=runs/gpu/exp2_s5_ \
@@ -44,10 +43,9 @@ for method in $METHODS; do
     echo "$method: not started, $left s left (MIN_S = $MIN_S)"
     continue
   fi
-  CONFIG="$CONFIG" RUN="$run" OUT="$logs/$logname/$slug" BUDGET_S="$left" P=1 \
+  CONFIG="$CONFIG" RUN="$run" OUT="$logs/$logname/$slug" BUDGET_S="$left" P=1 PACK=0 \
     bash "$(dirname "$0")/gpu_shards.sh" "$@" --set "trials.methods=[\"$method\"]"
   echo "$method: stopped after $(( $(date +%s) - started )) s of the call"
-  rm -f "$logs/$logname/$slug/"*.tar.gz
   touched+=("$(basename "$run")")
   tar czf "$packed" -C "$logs" "$logname" -C "$(dirname "$RUN_PREFIX")" "${touched[@]}"
 done

@@ -6,7 +6,8 @@
 # compile included (bench/README.md); prefer one process with large chunks
 # (trials.chunk_size). Resumable: the run folder is $RUN; a shard folder (the run folder itself
 # for P = 1) that already holds a config is resumed (`--resume`). Every call packs
-# $RUN, with every finished chunk, into $OUT/<basename of RUN>.tar.gz. Unpack that into the
+# $RUN, with every finished chunk, into $OUT/<basename of RUN>.tar.gz (PACK=0: no packing,
+# for a caller that packs). Unpack that into the
 # folder above $RUN and carry it to go on elsewhere. Arguments after the script go to
 # `avs-jax run` (the same ones on every call, or --resume refuses the changed config):
 #   CONFIG=configs/exp2_disaster.toml RUN=runs/gpu/exp2_seeds20 BUDGET_S=540 \
@@ -53,4 +54,6 @@ for k in $(seq 0 $((P - 1))); do
   echo "shard $k: $(ls "$(shard_folder "$k")/chunks" 2>/dev/null | grep -c '^chunk_') chunks" \
     | tee -a "$OUT/shards.txt"
 done
-tar czf "$OUT/$(basename "$RUN").tar.gz" -C "$(dirname "$RUN")" "$(basename "$RUN")"
+if [ "${PACK:-1}" != 0 ]; then
+  tar czf "$OUT/$(basename "$RUN").tar.gz" -C "$(dirname "$RUN")" "$(basename "$RUN")"
+fi

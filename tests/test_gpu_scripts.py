@@ -1,0 +1,127 @@
+"""bench/gpu_methods.sh and bench/gpu_shards.sh with stand-ins for `python` and `nvidia-smi`.
+
+The stand-in `python` writes the run folder that `avs-jax run --out DIR` would (a config, one
+chunk, trials.csv) and logs its arguments, so that the scripts' packing, resuming and input
+checks run in a second, without a GPU or a search.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import tarfile
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+BENCH = ROOT / "bench"
+
+FAKE_PYTHON = """#!/bin/bash
+echo "$*" >> "$FAKE_CALLS"
+while [ $# -gt 0 ]; do [ "$1" = --out ] && out=$2; shift; done
+mkdir -p "$out/chunks"
+echo cfg > "$out/config.toml"
+echo chunk > "$out/chunks/chunk_00000.csv"
+echo trials > "$out/trials.csv"
+"""
+
+
+@pytest.fixture
+def fake_env(tmp_path: Path) -> dict[str, str]:
+    """An environment whose PATH puts the stand-ins first; FAKE_CALLS collects the calls."""
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    for name, text in (("python", FAKE_PYTHON), ("nvidia-smi", "#!/bin/sh\necho 'Stand-in GPU'\n")):
+        path = bin_dir / name
+        path.write_text(text)
+        path.chmod(0o755)
+    env = dict(os.environ)
+    env["PATH"] = f"{bin_dir}{os.pathsep}{env['PATH']}"
+    env["FAKE_CALLS"] = str(tmp_path / "calls.txt")
+    return env
+
+
+def _methods(env: dict[str, str], tmp_path: Path, **extra: str) -> subprocess.CompletedProcess:
+    env = {
+        **env,
+        "CONFIG": str(ROOT / "configs" / "smoke.toml"),
+        "RUN_PREFIX": str(tmp_path / "runs" / "smoke_"),
+        "OUT": str(tmp_path / "out"),
+        "METHODS": "NOSAL BU+BU*TD",
+        "DEADLINE_S": "100",
+        "MIN_S": "10",
+        **extra,
+    }
+    return subprocess.run(
+        ["bash", str(BENCH / "gpu_methods.sh")],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+
+
+def test_gpu_methods_packs_one_file_with_every_run_and_log(fake_env, tmp_path):
+    result = _methods(fake_env, tmp_path)
+    assert result.returncode == 0, result.stderr
+    out = sorted(p.name for p in (tmp_path / "out").iterdir())
+    assert out == ["smoke_methods.tar.gz"]
+    with tarfile.open(tmp_path / "out" / "smoke_methods.tar.gz") as tar:
+        names = set(tar.getnames())
+    for slug in ("NOSAL", "BUpBUmTD"):
+        assert f"smoke_{slug}/config.toml" in names
+        assert f"smoke_{slug}/chunks/chunk_00000.csv" in names
+        assert f"smoke_{slug}/trials.csv" in names
+        assert f"smoke_logs/{slug}/shard0.log" in names
+        assert f"smoke_logs/{slug}/card.txt" in names
+    assert not any(name.endswith(".tar.gz") for name in names)
+    calls = Path(fake_env["FAKE_CALLS"]).read_text().splitlines()
+    assert len(calls) == 2
+    assert 'trials.methods=["NOSAL"]' in calls[0]
+    assert 'trials.methods=["BU+BU*TD"]' in calls[1]
+    assert not any("--resume" in call for call in calls)
+
+
+def test_gpu_methods_resumes_a_run_folder_that_holds_a_config(fake_env, tmp_path):
+    assert _methods(fake_env, tmp_path, METHODS="TD").returncode == 0
+    assert _methods(fake_env, tmp_path, METHODS="TD").returncode == 0
+    calls = Path(fake_env["FAKE_CALLS"]).read_text().splitlines()
+    assert ["--resume" in call for call in calls] == [False, True]
+
+
+def test_gpu_methods_skips_a_method_with_too_little_time_left(fake_env, tmp_path):
+    result = _methods(fake_env, tmp_path, METHODS="TD", DEADLINE_S="5", MIN_S="10")
+    assert result.returncode == 0
+    assert "TD: not started" in result.stdout
+    assert not (tmp_path / "out" / "smoke_methods.tar.gz").exists()
+
+
+@pytest.mark.parametrize("name, value", [("DEADLINE_S", "soon"), ("MIN_S", "0")])
+def test_gpu_methods_rejects_a_bad_number(fake_env, tmp_path, name, value):
+    result = _methods(fake_env, tmp_path, **{name: value})
+    assert result.returncode == 2
+    assert f"{name} = '{value}'" in result.stderr
+    assert not Path(fake_env["FAKE_CALLS"]).exists()
+
+
+def test_gpu_shards_packs_its_run_unless_told_not_to(fake_env, tmp_path):
+    base = {
+        **fake_env,
+        "CONFIG": str(ROOT / "configs" / "smoke.toml"),
+        "RUN": str(tmp_path / "runs" / "one"),
+        "BUDGET_S": "30",
+    }
+    for pack, out in (("1", "packed"), ("0", "unpacked")):
+        env = {**base, "PACK": pack, "OUT": str(tmp_path / out)}
+        result = subprocess.run(
+            ["bash", str(BENCH / "gpu_shards.sh")],
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=60,
+        )
+        assert result.returncode == 0, result.stderr
+    assert (tmp_path / "packed" / "one.tar.gz").exists()
+    assert not list((tmp_path / "unpacked").glob("*.tar.gz"))
+    assert (tmp_path / "unpacked" / "shard0.log").exists()
