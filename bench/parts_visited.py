@@ -30,6 +30,7 @@ import numpy as np
 
 from avs_jax.config import ConfigError
 from avs_jax.report import load_run
+from avs_jax.world.batch import rooms_of
 from avs_jax.world.families import family_of
 
 PEAKED = 0.01
@@ -131,7 +132,7 @@ def main() -> None:
         start_finds, before_leaving = [], 0
         for row in rows:
             lay = family.world(run.config, row["layout"], row["target"], row["start"])
-            rooms = np.asarray(lay.rooms, np.float64).reshape(-1, 4)
+            rooms = rooms_of(lay).astype(np.float64)
             parts = trial_parts(rooms, traces[row["trial_id"]])
             entries.append(parts)
             visited = parts["visited"]

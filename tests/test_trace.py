@@ -21,6 +21,7 @@ from avs_jax.trace import (
     reach_curves,
     read_trace,
 )
+from avs_jax.world.batch import rooms_of
 from avs_jax.world.families import family_of
 
 from .conftest import TINY
@@ -366,7 +367,7 @@ def test_parts_visited_splits_the_missed_humans_by_the_parts_entered():
     parts = _bench("parts_visited")
     config = load_config("exp2_disaster_cpu.toml")
     lay = family_of(config).world(config, 0, 0, 0)
-    rooms = np.asarray(lay.rooms, np.float64).reshape(-1, 4)
+    rooms = rooms_of(lay).astype(np.float64)
     active = np.flatnonzero(lay.target_active)
     where = parts.part_of(lay.target_pos[active, :2].astype(np.float64), rooms)
     assert len(active) == 4 and np.all(where >= 0)
