@@ -22,6 +22,7 @@ OUT=${OUT:-runs/gpu/out}
 P=${P:-1}
 WORKERS=${WORKERS:-4}
 BUDGET_S=${BUDGET_S:-500}
+PACK=${PACK:-1}
 for name in P WORKERS BUDGET_S; do
   value=${!name}
   if [[ ! "$value" =~ ^[0-9]+$ ]] || (( 10#$value < 1 )); then
@@ -29,6 +30,10 @@ for name in P WORKERS BUDGET_S; do
     exit 2
   fi
 done
+if [[ "$PACK" != 0 && "$PACK" != 1 ]]; then
+  echo "gpu_shards.sh: PACK = '$PACK': must be 0 (no packing) or 1 (pack, the default)" >&2
+  exit 2
+fi
 if [ ! -f "$CONFIG" ]; then
   echo "gpu_shards.sh: CONFIG = '$CONFIG': no such file" >&2
   exit 2
@@ -54,6 +59,6 @@ for k in $(seq 0 $((P - 1))); do
   echo "shard $k: $(ls "$(shard_folder "$k")/chunks" 2>/dev/null | grep -c '^chunk_') chunks" \
     | tee -a "$OUT/shards.txt"
 done
-if [ "${PACK:-1}" != 0 ]; then
+if (( PACK == 1 )); then
   tar czf "$OUT/$(basename "$RUN").tar.gz" -C "$(dirname "$RUN")" "$(basename "$RUN")"
 fi

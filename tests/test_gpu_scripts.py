@@ -105,23 +105,37 @@ def test_gpu_methods_rejects_a_bad_number(fake_env, tmp_path, name, value):
     assert not Path(fake_env["FAKE_CALLS"]).exists()
 
 
-def test_gpu_shards_packs_its_run_unless_told_not_to(fake_env, tmp_path):
-    base = {
-        **fake_env,
+def _shards(
+    env: dict[str, str], tmp_path: Path, pack: str, out: str
+) -> subprocess.CompletedProcess:
+    env = {
+        **env,
         "CONFIG": str(ROOT / "configs" / "smoke.toml"),
         "RUN": str(tmp_path / "runs" / "one"),
         "BUDGET_S": "30",
+        "PACK": pack,
+        "OUT": str(tmp_path / out),
     }
+    return subprocess.run(
+        ["bash", str(BENCH / "gpu_shards.sh")],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+
+
+def test_gpu_shards_packs_its_run_unless_told_not_to(fake_env, tmp_path):
     for pack, out in (("1", "packed"), ("0", "unpacked")):
-        env = {**base, "PACK": pack, "OUT": str(tmp_path / out)}
-        result = subprocess.run(
-            ["bash", str(BENCH / "gpu_shards.sh")],
-            env=env,
-            capture_output=True,
-            text=True,
-            timeout=60,
-        )
+        result = _shards(fake_env, tmp_path, pack, out)
         assert result.returncode == 0, result.stderr
     assert (tmp_path / "packed" / "one.tar.gz").exists()
     assert not list((tmp_path / "unpacked").glob("*.tar.gz"))
     assert (tmp_path / "unpacked" / "shard0.log").exists()
+
+
+def test_gpu_shards_rejects_a_pack_that_is_not_0_or_1(fake_env, tmp_path):
+    result = _shards(fake_env, tmp_path, "no", "out")
+    assert result.returncode == 2
+    assert "PACK = 'no': must be 0 (no packing) or 1" in result.stderr
+    assert not Path(fake_env["FAKE_CALLS"]).exists()
