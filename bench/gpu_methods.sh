@@ -31,10 +31,13 @@ for name in DEADLINE_S MIN_S; do
 done
 started=$(date +%s)
 mkdir -p "$OUT" "$(dirname "$RUN_PREFIX")"
+# absolute, as tar resolves a relative -C against the -C before it
+run_parent=$(cd "$(dirname "$RUN_PREFIX")" && pwd)
 logs=$(mktemp -d)
 logname="$(basename "$RUN_PREFIX")logs"
 packed="$OUT/$(basename "$RUN_PREFIX")methods.tar.gz"
 touched=()
+pack_failed=0
 for method in $METHODS; do
   slug=$(printf '%s' "$method" | tr '+*' 'pm')
   run="$RUN_PREFIX$slug"
@@ -47,7 +50,11 @@ for method in $METHODS; do
     bash "$(dirname "$0")/gpu_shards.sh" "$@" --set "trials.methods=[\"$method\"]"
   echo "$method: stopped after $(( $(date +%s) - started )) s of the call"
   touched+=("$(basename "$run")")
-  tar czf "$packed" -C "$logs" "$logname" -C "$(dirname "$RUN_PREFIX")" "${touched[@]}"
+  if ! tar czf "$packed" -C "$logs" "$logname" -C "$run_parent" "${touched[@]}"; then
+    echo "gpu_methods.sh: packing ${touched[*]} into $packed failed" >&2
+    pack_failed=1
+  fi
 done
 rm -rf "$logs"
+if (( pack_failed )); then exit 1; fi
 if (( ${#touched[@]} )); then echo "packed ${touched[*]} into $packed"; fi

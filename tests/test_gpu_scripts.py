@@ -42,7 +42,9 @@ def fake_env(tmp_path: Path) -> dict[str, str]:
     return env
 
 
-def _methods(env: dict[str, str], tmp_path: Path, **extra: str) -> subprocess.CompletedProcess:
+def _methods(
+    env: dict[str, str], tmp_path: Path, cwd: Path | None = None, **extra: str
+) -> subprocess.CompletedProcess:
     env = {
         **env,
         "CONFIG": str(ROOT / "configs" / "smoke.toml"),
@@ -56,6 +58,7 @@ def _methods(env: dict[str, str], tmp_path: Path, **extra: str) -> subprocess.Co
     return subprocess.run(
         ["bash", str(BENCH / "gpu_methods.sh")],
         env=env,
+        cwd=cwd,
         capture_output=True,
         text=True,
         timeout=60,
@@ -81,6 +84,24 @@ def test_gpu_methods_packs_one_file_with_every_run_and_log(fake_env, tmp_path):
     assert 'trials.methods=["NOSAL"]' in calls[0]
     assert 'trials.methods=["BU+BU*TD"]' in calls[1]
     assert not any("--resume" in call for call in calls)
+
+
+def test_gpu_methods_packs_run_folders_given_relative_to_the_working_folder(fake_env, tmp_path):
+    result = _methods(fake_env, tmp_path, cwd=tmp_path, RUN_PREFIX="runs/smoke_", OUT="out")
+    assert result.returncode == 0, result.stderr
+    with tarfile.open(tmp_path / "out" / "smoke_methods.tar.gz") as tar:
+        names = set(tar.getnames())
+    assert {"smoke_NOSAL/trials.csv", "smoke_BUpBUmTD/trials.csv"} <= names
+    assert "smoke_logs/NOSAL/shard0.log" in names
+
+
+def test_gpu_methods_fails_when_packing_fails(fake_env, tmp_path):
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "smoke_methods.tar.gz").mkdir()
+    result = _methods(fake_env, tmp_path, METHODS="TD")
+    assert result.returncode == 1
+    assert "packing smoke_TD into" in result.stderr
+    assert "packed" not in result.stdout
 
 
 def test_gpu_methods_resumes_a_run_folder_that_holds_a_config(fake_env, tmp_path):
