@@ -9,7 +9,7 @@
 # BUpBUmTD). After each method the call packs every run folder it touched, with each
 # method's logs (<basename of RUN_PREFIX>logs/<slug>/: shard0.log, shards.txt, card.txt),
 # into one file, $OUT/<basename of RUN_PREFIX>methods.tar.gz, so that what comes back from
-# a call is one file however many methods ran. Unpack it into the folder above RUN_PREFIX to go on or to
+# a call is one file however many methods ran (a packing that fails makes the call exit 1). Unpack it into the folder above RUN_PREFIX to go on or to
 # merge: `avs-jax merge` joins the run folders (REPRODUCTION.md). Arguments after the script
 # go to `avs-jax run` for every method. Experiment 2's four attention methods, 5 seeds:
 #   CONFIG=configs/exp2_disaster.toml RUN_PREFIX=runs/gpu/exp2_s5_ \
