@@ -42,6 +42,18 @@ def fake_env(tmp_path: Path) -> dict[str, str]:
     return env
 
 
+def _bash(script: str, env: dict[str, str], cwd: Path | None = None) -> subprocess.CompletedProcess:
+    """Runs bench/SCRIPT under ``env`` in ``cwd`` (this process's folder if None)."""
+    return subprocess.run(
+        ["bash", str(BENCH / script)],
+        env=env,
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+
+
 def _methods(
     env: dict[str, str], tmp_path: Path, cwd: Path | None = None, **extra: str
 ) -> subprocess.CompletedProcess:
@@ -55,14 +67,7 @@ def _methods(
         "MIN_S": "10",
         **extra,
     }
-    return subprocess.run(
-        ["bash", str(BENCH / "gpu_methods.sh")],
-        env=env,
-        cwd=cwd,
-        capture_output=True,
-        text=True,
-        timeout=60,
-    )
+    return _bash("gpu_methods.sh", env, cwd)
 
 
 def test_gpu_methods_packs_one_file_with_every_run_and_log(fake_env, tmp_path):
@@ -137,13 +142,7 @@ def _shards(
         "PACK": pack,
         "OUT": str(tmp_path / out),
     }
-    return subprocess.run(
-        ["bash", str(BENCH / "gpu_shards.sh")],
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=60,
-    )
+    return _bash("gpu_shards.sh", env)
 
 
 def test_gpu_shards_packs_its_run_unless_told_not_to(fake_env, tmp_path):
