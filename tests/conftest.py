@@ -3,8 +3,10 @@ compile once and every test module reuses them."""
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import tempfile
+from pathlib import Path
 
 import pytest
 
@@ -41,6 +43,15 @@ TINY = [
 
 AIM_CAMERA = ["camera.width=40", "camera.height=30"]
 """The smallest camera the 21 x 21 AIM basis fits, for tests of the saliency methods."""
+
+
+def bench_module(name: str):
+    """``bench/<name>.py`` as a module (bench/ is not a package)."""
+    path = Path(__file__).resolve().parents[1] / "bench" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def tiny_with(*extra: str):

@@ -1,8 +1,6 @@
 """Per-decision traces (``trials.trace``): the recorder against a hand-made state, and a
 traced run whose rows end in its trials.csv records."""
 
-import importlib.util
-from pathlib import Path
 from types import SimpleNamespace
 
 import jax.numpy as jnp
@@ -24,7 +22,7 @@ from avs_jax.trace import (
 from avs_jax.world.batch import rooms_of
 from avs_jax.world.families import family_of
 
-from .conftest import TINY
+from .conftest import TINY, bench_module
 
 
 def fake_state(pose, belief, found, done, actions):
@@ -290,17 +288,8 @@ def test_report_of_a_traced_run_draws_the_belief_in_reach(traced_run, tmp_path):
     assert (copy / "figures" / "belief_in_reach.png").stat().st_size > 1000
 
 
-def _bench(name: str):
-    """``bench/<name>.py`` as a module (bench/ is not a package)."""
-    path = Path(__file__).resolve().parents[1] / "bench" / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_belief_peaks_lists_the_visible_geoms_of_a_cell_and_the_targets_colour():
-    peaks = _bench("belief_peaks")
+    peaks = bench_module("belief_peaks")
     config = load_config("exp1_office_cpu.toml")
     lay = family_of(config).world(config, 0, 0, 0)
     red = peaks.target_colour(lay, 0)  # target 0 is the red biscuit box
@@ -319,7 +308,7 @@ def test_belief_peaks_lists_the_visible_geoms_of_a_cell_and_the_targets_colour()
 def test_parts_visited_places_points_as_the_search_counts_rooms():
     from avs_jax.search import in_rooms
 
-    parts = _bench("parts_visited")
+    parts = bench_module("parts_visited")
     rooms = np.array([[0, 0, 10, 10], [10, 0, 20, 10], [0, 10, 20, 20]], np.float64)
     points = np.array([[5, 5], [10, 5], [19.9, 9.99], [3, 10], [20, 5], [-1, 4]], np.float64)
     np.testing.assert_array_equal(parts.part_of(points, rooms), [0, 1, 1, 2, -1, -1])
@@ -329,7 +318,7 @@ def test_parts_visited_places_points_as_the_search_counts_rooms():
 
 
 def test_parts_visited_counts_where_the_peak_lies_against_the_robot():
-    parts = _bench("parts_visited")
+    parts = bench_module("parts_visited")
     rooms = np.array([[0, 0, 10, 20], [10, 0, 20, 20]], np.float64)
 
     def row(actions, x, peak_x, mass):
@@ -364,7 +353,7 @@ def test_parts_visited_counts_where_the_peak_lies_against_the_robot():
 
 
 def test_parts_visited_splits_the_missed_humans_by_the_parts_entered():
-    parts = _bench("parts_visited")
+    parts = bench_module("parts_visited")
     config = load_config("exp2_disaster_cpu.toml")
     lay = family_of(config).world(config, 0, 0, 0)
     rooms = rooms_of(lay).astype(np.float64)

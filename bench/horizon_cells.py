@@ -1,0 +1,146 @@
+"""The horizon study's cells: REPRODUCTION.md's tables per method and (N, E), and averaged.
+
+Reads every run folder under the given folders (a sweep's ``<variant>/`` folders, or run
+folders themselves), takes N and E from each run's config (``planner.horizon``,
+``planner.execute``) and prints two Markdown tables:
+
+- one row per method and (N, E): trials found, the actions of the finds, mean actions (a
+  truncated trial counts at its cap), path per action (total path over total actions), the
+  stalls summed over the trials, and how many trials entered 1, 2, 3, 4, ... parts;
+- per (N, E), all methods together: trials found, mean actions, mean simulated search time.
+
+A (method, N, E, trial) that two folders both hold is an error, as is a folder without runs.
+Nothing is simulated or compiled. Usage: ``python bench/horizon_cells.py FOLDER [FOLDER ...]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+from avs_jax.config import ConfigError
+from avs_jax.report import load_run
+
+Cell = tuple[int, int]
+"""(N planned, E executed)."""
+
+
+def run_folders(folder: Path) -> list[Path]:
+    """The run folders (those holding a ``config.toml`` and trials) at or under ``folder``."""
+    if (folder / "config.toml").exists():
+        return [folder]
+    return sorted(p.parent for p in folder.glob("*/config.toml"))
+
+
+def collect(folders: list[str | Path]) -> dict[tuple[str, Cell], list[dict]]:
+    """(method, (N, E)) -> the trial rows of every run under ``folders``.
+
+    Raises ConfigError for a folder without runs or a trial that two runs both hold."""
+    cells: dict[tuple[str, Cell], list[dict]] = defaultdict(list)
+    seen: dict[tuple, Path] = {}
+    for folder in folders:
+        runs = run_folders(Path(folder))
+        if not runs:
+            raise ConfigError(f"{folder}: no run folder (config.toml) in it or below it")
+        for path in runs:
+            run = load_run(path)
+            cell = (int(run.config.planner.horizon), int(run.config.planner.execute))
+            for r in run.rows:
+                key = (r["method"], cell, r["layout"], r["target"], r["start"], r["seed"])
+                if key in seen:
+                    raise ConfigError(
+                        f"{path}: trial {key[2:]} of {r['method']} at (N, E) = {cell} is "
+                        f"also in {seen[key]}; each trial may come from one run"
+                    )
+                seen[key] = path
+                cells[(r["method"], cell)].append(r)
+    return dict(cells)
+
+
+def cell_row(rows: list[dict], parts: int) -> dict:
+    """One method's cell: found, the finds' actions (sorted), mean actions, path per action,
+    stalls (sum) and the trials per number of parts entered (1..``parts``)."""
+    actions = np.array([r["actions"] for r in rows], np.float64)
+    path = np.array([r["path_length_m"] for r in rows], np.float64)
+    entered = np.array([r["rooms_entered"] for r in rows], np.int64)
+    return {
+        "trials": len(rows),
+        "found": sum(bool(r["found"]) for r in rows),
+        "found_at": sorted(int(r["actions"]) for r in rows if r["found"]),
+        "mean_actions": float(actions.mean()),
+        "path_per_action": float(path.sum() / actions.sum()),
+        "stalls": int(sum(r["stalls"] for r in rows)),
+        "entered": [int((entered == k).sum()) for k in range(1, parts + 1)],
+    }
+
+
+def averaged(cells: dict[tuple[str, Cell], list[dict]]) -> dict[Cell, dict]:
+    """(N, E) -> found, trials, mean actions and mean simulated time over all methods."""
+    pooled: dict[Cell, list[dict]] = defaultdict(list)
+    for (_, cell), rows in cells.items():
+        pooled[cell].extend(rows)
+    return {
+        cell: {
+            "trials": len(rows),
+            "found": sum(bool(r["found"]) for r in rows),
+            "mean_actions": float(np.mean([r["actions"] for r in rows])),
+            "mean_time_s": float(np.mean([r["sim_time_s"] for r in rows])),
+        }
+        for cell, rows in sorted(pooled.items())
+    }
+
+
+def to_markdown(cells: dict[tuple[str, Cell], list[dict]], method_order: list[str]) -> str:
+    """Both tables of the module docstring, methods in ``method_order``, cells by (N, E)."""
+    parts = max(max(int(r["rooms_entered"]) for r in rows) for rows in cells.values())
+    parts = max(parts, 1)
+    entered_head = " / ".join(str(k) for k in range(1, parts + 1))
+    lines = [
+        "| method | N planned | E executed | found | found at (actions) | mean actions | "
+        f"path per action | stalls | rooms entered (trials with {entered_head}) |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    order = {m: i for i, m in enumerate(method_order)}
+    for method, cell in sorted(cells, key=lambda k: (order.get(k[0], len(order)), k[0], k[1])):
+        c = cell_row(cells[(method, cell)], parts)
+        finds = ", ".join(str(a) for a in c["found_at"]) or "-"
+        lines.append(
+            f"| {method} | {cell[0]} | {cell[1]} | {c['found']} of {c['trials']} | {finds} | "
+            f"{c['mean_actions']:.1f} | {c['path_per_action']:.2f} m | {c['stalls']} | "
+            f"{' / '.join(str(n) for n in c['entered'])} |"
+        )
+    avg = averaged(cells)
+    head = ["N, E", *(f"{n}, {e}" for n, e in avg)]
+    lines += ["", "| " + " | ".join(head) + " |", "| " + " | ".join("---" for _ in head) + " |"]
+    rows = {
+        "found": [f"{a['found']} of {a['trials']}" for a in avg.values()],
+        "mean actions": [f"{a['mean_actions']:.1f}" for a in avg.values()],
+        "mean search time (s)": [f"{a['mean_time_s']:.1f}" for a in avg.values()],
+    }
+    lines += [f"| {name} | " + " | ".join(values) + " |" for name, values in rows.items()]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("folders", nargs="+", help="sweep folders or run folders")
+    args = parser.parse_args(argv)
+    try:
+        cells = collect(args.folders)
+    except ConfigError as e:
+        parser.exit(2, f"horizon_cells: {e}\n")
+    methods = []
+    for method, _ in cells:
+        if method not in methods:
+            methods.append(method)
+    paper_order = ["NOSAL", "TD", "BU", "BU+TD", "BU+BU*TD"]
+    methods.sort(key=lambda m: paper_order.index(m) if m in paper_order else len(paper_order))
+    print(to_markdown(cells, methods))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

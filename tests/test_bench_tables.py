@@ -1,0 +1,107 @@
+"""bench/find_times.py and bench/horizon_cells.py: against loops in plain Python, and on the
+committed runs whose tables REPRODUCTION.md quotes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from avs_jax.config import ConfigError
+
+from .conftest import bench_module
+
+RESULTS = Path(__file__).resolve().parent.parent / "results"
+
+find_times = bench_module("find_times")
+horizon_cells = bench_module("horizon_cells")
+
+
+def _needs(name: str) -> Path:
+    path = RESULTS / name
+    if not path.is_dir():
+        pytest.skip(f"results/{name} is absent (an installed copy of the tests)")
+    return path
+
+
+def test_find_times_agrees_with_a_loop_over_searches():
+    rng = np.random.default_rng(3)
+    found_at = rng.integers(0, 300, size=(40, 4))
+    found_at[rng.random((40, 4)) < 0.35] = -1
+    summary = find_times.find_times(found_at)
+    finds = [sorted(int(v) for v in row if v >= 0) for row in found_at]
+    for k in range(4):
+        kth = [f[k] for f in finds if len(f) > k]
+        expected = float(np.median(np.array(kth, np.float64))) if kth else None
+        assert summary["kth_median"][k] == expected
+    gaps = [f[1] - f[0] for f in finds if len(f) >= 2]
+    assert summary["first_to_second"] == float(np.median(np.array(gaps, np.float64)))
+    assert summary["missed"] == [sum(1 for row in found_at if row[h] < 0) for h in range(4)]
+    assert summary["searches"] == 40
+
+
+def test_find_times_of_searches_that_found_nothing():
+    summary = find_times.find_times(np.full((3, 2), -1))
+    assert summary["kth_median"] == [None, None]
+    assert summary["first_to_second"] is None
+    assert summary["missed"] == [3, 3]
+
+
+def test_found_at_rows_of_different_widths_are_refused():
+    with pytest.raises(ConfigError, match="found_at"):
+        find_times.found_at_matrix([{"found_at": "1;2"}, {"found_at": "3"}])
+
+
+def test_find_times_of_experiment_2_at_ten_seeds():
+    summaries = find_times.summarise_run(_needs("exp2_gpu_seeds10"))
+    nosal, bu = summaries["NOSAL"], summaries["BU"]
+    assert nosal["searches"] == 70
+    assert nosal["kth_median"] == [70.0, 110.0, 145.0, 189.0]
+    assert nosal["first_to_second"] == 38.5
+    assert nosal["missed"] == [2, 0, 10, 8]
+    assert bu["kth_median"] == [8.0, 94.5, 166.5, 229.0]
+    five = find_times.summarise_run(RESULTS / "exp2_gpu_seeds10", seeds=(0, 4))
+    assert five["TD"]["kth_median"] == [15.0, 48.5, 125.0, 200.5]
+    assert five["TD"]["missed"] == [5, 2, 1, 11]
+    with pytest.raises(ConfigError, match="no finished trial"):
+        find_times.summarise_run(RESULTS / "exp2_gpu_seeds10", seeds=(100, 200))
+
+
+def test_find_times_command_line(capsys):
+    run = _needs("exp2_gpu_seeds10")
+    assert find_times.main([str(run), "--seeds", "0", "4"]) == 0
+    out = capsys.readouterr().out
+    assert "| NOSAL | 35 | 71 | 116 | 160.5 | 195 | 43 | 1 / 0 / 4 / 4 |" in out
+    with pytest.raises(SystemExit) as exit_info:
+        find_times.main([str(run), "--seeds", "4", "0"])
+    assert exit_info.value.code == 2
+
+
+def test_horizon_cells_of_the_cpu_size_study():
+    folders = sorted(RESULTS.glob("exp0_horizon_cpu_*")) if RESULTS.is_dir() else []
+    if len(folders) < 14:
+        pytest.skip("the committed horizon study (results/exp0_horizon_cpu_*) is absent")
+    cells = horizon_cells.collect(folders)
+    assert len(cells) == 5 * 9
+    assert all(len(rows) == 9 for rows in cells.values())
+    nosal = horizon_cells.cell_row(cells[("NOSAL", (2, 1))], parts=4)
+    assert nosal["found"] == 1 and nosal["found_at"] == [61]
+    assert nosal["stalls"] == 1 and nosal["entered"] == [4, 2, 2, 1]
+    rows = cells[("NOSAL", (2, 1))]
+    path = sum(np.float64(r["path_length_m"]) for r in rows)
+    assert nosal["path_per_action"] == pytest.approx(path / sum(r["actions"] for r in rows))
+    avg = horizon_cells.averaged(cells)
+    assert [a["found"] for a in avg.values()] == [7, 6, 5, 6, 7, 7, 8, 6, 9]
+    assert list(avg) == [(2, 1), (2, 2), (3, 1), (3, 2), (3, 3), (4, 1), (4, 2), (4, 3), (4, 4)]
+    assert round(avg[(3, 2)]["mean_actions"], 1) == 138.4
+    assert round(avg[(4, 4)]["mean_actions"], 1) == 132.2
+    assert round(avg[(4, 1)]["mean_time_s"], 1) == 451.0
+
+
+def test_horizon_cells_refuses_a_trial_held_twice_and_an_empty_folder(tmp_path):
+    folder = _needs("exp0_horizon_cpu_td")
+    with pytest.raises(ConfigError, match="also in"):
+        horizon_cells.collect([folder, folder / "horizon=3_execute=2"])
+    with pytest.raises(ConfigError, match="no run folder"):
+        horizon_cells.collect([tmp_path])
