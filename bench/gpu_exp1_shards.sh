@@ -7,10 +7,9 @@
 #   P=4 BUDGET_S=500 bash bench/gpu_exp1_shards.sh   (then: avs-jax report $RUN)
 set -uo pipefail
 SEEDS=${SEEDS:-2}
-if [[ ! "$SEEDS" =~ ^[0-9]+$ ]] || (( 10#$SEEDS < 1 )); then
-  echo "gpu_exp1_shards.sh: SEEDS = '$SEEDS': must be an integer >= 1" >&2
-  exit 2
-fi
+# shellcheck source=bench/lib.sh
+source "$(dirname "$0")/lib.sh"
+require_positive_ints gpu_exp1_shards.sh SEEDS
 METHODS=${METHODS:-'["NOSAL","TD","BU+TD","BU","BU+BU*TD","PRIOR"]'}
 # P = 4 processes, as the committed run (results/exp1_gpu_seeds2) was made and resumed.
 CONFIG=configs/exp1_office.toml RUN=${RUN:-runs/gpu/exp1_seeds2} P=${P:-4} \

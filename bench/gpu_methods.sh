@@ -22,13 +22,9 @@ METHODS=${METHODS:?"gpu_methods.sh: set METHODS, e.g. \"TD BU+TD BU BU+BU*TD\""}
 OUT=${OUT:-runs/gpu/out}
 DEADLINE_S=${DEADLINE_S:-560}
 MIN_S=${MIN_S:-90}
-for name in DEADLINE_S MIN_S; do
-  value=${!name}
-  if [[ ! "$value" =~ ^[0-9]+$ ]] || (( 10#$value < 1 )); then
-    echo "gpu_methods.sh: $name = '$value': must be an integer >= 1" >&2
-    exit 2
-  fi
-done
+# shellcheck source=bench/lib.sh
+source "$(dirname "$0")/lib.sh"
+require_positive_ints gpu_methods.sh DEADLINE_S MIN_S
 started=$(date +%s)
 mkdir -p "$OUT" "$(dirname "$RUN_PREFIX")"
 # absolute, as tar resolves a relative -C against the -C before it

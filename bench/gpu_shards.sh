@@ -23,13 +23,9 @@ P=${P:-1}
 WORKERS=${WORKERS:-4}
 BUDGET_S=${BUDGET_S:-500}
 PACK=${PACK:-1}
-for name in P WORKERS BUDGET_S; do
-  value=${!name}
-  if [[ ! "$value" =~ ^[0-9]+$ ]] || (( 10#$value < 1 )); then
-    echo "gpu_shards.sh: $name = '$value': must be an integer >= 1" >&2
-    exit 2
-  fi
-done
+# shellcheck source=bench/lib.sh
+source "$(dirname "$0")/lib.sh"
+require_positive_ints gpu_shards.sh P WORKERS BUDGET_S
 if [[ "$PACK" != 0 && "$PACK" != 1 ]]; then
   echo "gpu_shards.sh: PACK = '$PACK': must be 0 (no packing) or 1 (pack, the default)" >&2
   exit 2

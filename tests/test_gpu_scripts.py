@@ -1,4 +1,5 @@
-"""bench/gpu_methods.sh and bench/gpu_shards.sh with stand-ins for `python` and `nvidia-smi`.
+"""bench/gpu_methods.sh, bench/gpu_shards.sh and bench/gpu_exp1_shards.sh with stand-ins for
+`python` and `nvidia-smi`.
 
 The stand-in `python` writes the run folder that `avs-jax run --out DIR` would (a config, one
 chunk, trials.csv) and logs its arguments, so that the scripts' packing, resuming and input
@@ -158,4 +159,24 @@ def test_gpu_shards_rejects_a_pack_that_is_not_0_or_1(fake_env, tmp_path):
     result = _shards(fake_env, tmp_path, "no", "out")
     assert result.returncode == 2
     assert "PACK = 'no': must be 0 (no packing) or 1" in result.stderr
+    assert not Path(fake_env["FAKE_CALLS"]).exists()
+
+
+@pytest.mark.parametrize(
+    "script, name, value",
+    [
+        ("gpu_shards.sh", "P", "two"),
+        ("gpu_shards.sh", "WORKERS", "0"),
+        ("gpu_shards.sh", "BUDGET_S", "-5"),
+        ("gpu_exp1_shards.sh", "SEEDS", "1.5"),
+    ],
+)
+def test_the_shard_scripts_reject_a_bad_number_before_running(
+    fake_env, tmp_path, script, name, value
+):
+    env = {**fake_env, "CONFIG": str(ROOT / "configs" / "smoke.toml"), "OUT": str(tmp_path)}
+    env.update(RUN=str(tmp_path / "runs" / "one"), **{name: value})
+    result = _bash(script, env)
+    assert result.returncode == 2
+    assert result.stderr.strip() == f"{script}: {name} = '{value}': must be an integer >= 1"
     assert not Path(fake_env["FAKE_CALLS"]).exists()
