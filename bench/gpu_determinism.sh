@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Does a search give the same record twice on this GPU? Runs bench/scatter_determinism.py
+# (the saliency-to-cell sum, R times on the same inputs) and a small TD run of experiment 2
+# (CPU-sized config, 7 trials, ACTIONS actions) twice with XLA's defaults, then both again
+# with XLA_FLAGS=--xla_gpu_deterministic_ops=true, and compares the runs' trials.csv.
+# Everything lands in $OUT/determinism/ (tables, logs, the four run folders' trials.csv).
+#   OUT=/tmp/out bash bench/gpu_determinism.sh
+set -uo pipefail
+OUT=${OUT:-runs/gpu/out}
+ACTIONS=${ACTIONS:-60}
+# shellcheck source=bench/lib.sh
+source "$(dirname "$0")/lib.sh"
+require_positive_ints gpu_determinism.sh ACTIONS
+dest="$OUT/determinism"
+mkdir -p "$dest"
+work=$(mktemp -d)
+nvidia-smi --query-gpu=name --format=csv,noheader > "$dest/card.txt" 2>&1
+for mode in default deterministic; do
+  flags=${XLA_FLAGS:-}
+  if [[ $mode == deterministic ]]; then flags="$flags --xla_gpu_deterministic_ops=true"; fi
+  XLA_FLAGS="$flags" python bench/scatter_determinism.py --worlds 1 35 256 --repeats 20 \
+    > "$dest/scatter_$mode.md" 2> "$dest/scatter_$mode.log"
+  for run in a b; do
+    start=$(date +%s)
+    XLA_FLAGS="$flags" AVS_JAX_COMPILE_CACHE="$work/cache_$mode" python -m avs_jax run \
+      configs/exp2_disaster_cpu.toml --set 'trials.methods=["TD"]' --set trials.seeds=1 \
+      --set trials.max_actions="$ACTIONS" --out "$work/$mode-$run" --quiet \
+      > "$dest/run_$mode-$run.log" 2>&1
+    echo "$mode-$run: rc $?, $(( $(date +%s) - start )) s" >> "$dest/runs.txt"
+    cp "$work/$mode-$run/trials.csv" "$dest/trials_$mode-$run.csv" 2>/dev/null
+  done
+  if cmp -s "$dest/trials_$mode-a.csv" "$dest/trials_$mode-b.csv"; then
+    echo "$mode: the two runs' trials.csv are identical" >> "$dest/runs.txt"
+  else
+    echo "$mode: the two runs' trials.csv differ" >> "$dest/runs.txt"
+  fi
+done
+cat "$dest/card.txt" "$dest"/scatter_*.md "$dest/runs.txt"
+rm -rf "$work"
