@@ -105,3 +105,75 @@ def test_horizon_cells_refuses_a_trial_held_twice_and_an_empty_folder(tmp_path):
         horizon_cells.collect([folder, folder / "horizon=3_execute=2"])
     with pytest.raises(ConfigError, match="no run folder"):
         horizon_cells.collect([tmp_path])
+
+
+seed_replicates = bench_module("seed_replicates")
+
+
+def _record(method, start, seed, actions, found_at="-1"):
+    return {
+        "method": method,
+        "layout": 0,
+        "target": 0,
+        "start": start,
+        "seed": seed,
+        "actions": actions,
+        "found_at": found_at,
+        "path_length_m": float(actions) / 2,
+        "stalls": 0,
+        "final_x": 1.0,
+        "final_y": 2.0,
+        "final_phi": 0.5,
+        "targets_found": int(found_at != "-1"),
+    }
+
+
+def test_seed_replicates_counts_configurations_that_repeat_for_every_seed():
+    rows = [
+        _record("NOSAL", 0, 0, 100),
+        _record("NOSAL", 0, 1, 100),
+        _record("NOSAL", 1, 0, 40, "40"),
+        _record("NOSAL", 1, 1, 40, "40"),
+        _record("TD", 0, 0, 100),
+        _record("TD", 0, 1, 90, "90"),
+        _record("TD", 1, 0, 12, "12"),
+    ]
+    summary = seed_replicates.replicates(rows)
+    assert summary["NOSAL"] == {
+        "configurations": 2,
+        "identical": 2,
+        "identical_unfound": 1,
+        "trials": 4,
+        "distinct": 2,
+    }
+    assert summary["TD"]["configurations"] == 1  # start 1 has one seed only
+    assert summary["TD"]["identical"] == 0 and summary["TD"]["distinct"] == 2
+
+
+def test_seed_replicates_of_experiment_1_on_the_gpu():
+    summary = seed_replicates.replicates(seed_replicates.load_run(_needs("exp1_gpu_seeds2")).rows)
+    assert summary["NOSAL"]["identical"] == 24 and summary["NOSAL"]["identical_unfound"] == 22
+    assert summary["NOSAL"]["distinct"] == 30
+    assert summary["BU"]["identical"] == 0 and summary["BU"]["distinct"] == 54
+    assert "| TD | 27 | 6 (3) | 54 | 48 |" in seed_replicates.to_markdown(summary)
+
+
+def test_the_fixed_order_sums_match_the_scatter_and_a_float64_sum():
+    import jax
+    import jax.numpy as jnp
+
+    scatter = bench_module("scatter_determinism")
+    inputs = scatter.scene(2, 12, 16, seed=4)
+    ref = scatter.reference(*inputs)
+    device_inputs = [jnp.asarray(x) for x in inputs]
+    got = {
+        name: np.asarray(jax.vmap(fn)(*device_inputs), np.float64)
+        for name, fn in (
+            ("scatter", lambda s, p, g: scatter.project_saliency(s, p, g, 0, 20, 1.0)),
+            ("one_hot", scatter.sum_one_hot),
+            ("sorted", scatter.sum_sorted),
+        )
+    }
+    assert ref.sum() > 10.0 and np.count_nonzero(ref) >= 10
+    for name, values in got.items():
+        np.testing.assert_allclose(values, ref, rtol=1e-5, atol=1e-5, err_msg=name)
