@@ -6,8 +6,10 @@ sums that differ in the last bits from one run to the next; a search that fuses 
 then drifts apart over its decisions. This runs the jitted, vmapped sum over B worlds of
 pixels that crowd into few cells (a camera facing a wall), R times on the same inputs, and
 reports how many runs gave bitwise the first run's sums and the largest difference, beside
-two sums in a fixed order: a one-hot matrix product and a sort then segmented cumulative
-sum. Each is also compared with a float64 numpy sum. Medians of R timed runs, compiled first.
+three sums in a fixed order: a one-hot matrix product (pixels x 400 cells), a separable one
+(the cell's row and column one-hot, a 20 x pixels x 20 product) and a sort then segmented
+cumulative sum. Each is also compared with a float64 numpy sum. Medians of R timed runs,
+compiled first.
 
     python bench/scatter_determinism.py [--worlds 1 64 512] [--repeats 20]
 """
@@ -61,6 +63,15 @@ def sum_one_hot(saliency, points, geom):
     return w @ jax.nn.one_hot(idx, N * N, dtype=jnp.float32)
 
 
+def sum_separable(saliency, points, geom):
+    """The same sum as (rows x pixels) @ (pixels x columns) of one-hot rows and columns:
+    a matrix product of 2 x 20 one-hot columns per pixel instead of 400."""
+    idx, w = _weights(saliency, points, geom)
+    rows = jax.nn.one_hot(idx // N, N, dtype=jnp.float32) * w[:, None]
+    cols = jax.nn.one_hot(idx % N, N, dtype=jnp.float32)
+    return (rows.T @ cols).reshape(N * N)
+
+
 def sum_sorted(saliency, points, geom):
     """The same sum by sorting the pixels by cell and differencing a cumulative sum."""
     idx, w = _weights(saliency, points, geom)
@@ -91,7 +102,12 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=20)
     args = ap.parse_args()
     scatter = lambda s, p, g: project_saliency(s, p, g, FLOOR, N, CELL_M)  # noqa: E731
-    sums = {"scatter-add": scatter, "one-hot product": sum_one_hot, "sort + cumsum": sum_sorted}
+    sums = {
+        "scatter-add": scatter,
+        "one-hot product": sum_one_hot,
+        "separable one-hot product": sum_separable,
+        "sort + cumsum": sum_sorted,
+    }
     device = device_description()
     rows = []
     print(
