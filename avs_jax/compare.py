@@ -13,8 +13,12 @@ ran, this gives:
   in actions.
 
 The statistics, seeds and definitions are the report's (:func:`avs_jax.report.paired_comparison`):
-a pair whose B is NOSAL gives the numbers of ``report.md``. Printed as markdown, all targets
-and then each target, or as JSON with ``--json``; nothing is written.
+a pair whose B is NOSAL gives the numbers of ``report.md``. With ``--seed-means`` each
+method's trials are first averaged over the seeds of each configuration ``(layout, target,
+start)``, and those means are paired: a seed changes only a trial's random draws, and where
+the seeds of a configuration give the same record (bench/seed_replicates.py) pairing trials
+would count that configuration once per seed. Printed as markdown, all targets and then each
+target, or as JSON with ``--json``; nothing is written.
 """
 
 from __future__ import annotations
@@ -22,9 +26,13 @@ from __future__ import annotations
 import argparse
 import sys
 
+import numpy as np
+
 from avs_jax.config import ConfigError
 from avs_jax.report import (
     BASELINE,
+    PAIR_KEY,
+    QUANTITIES,
     ReportError,
     Run,
     fmt_improvements,
@@ -78,14 +86,48 @@ def chosen_methods(run: Run, asked: list[str] | None) -> list[str]:
     return methods
 
 
+SEED_MEAN = -1
+"""The ``seed`` of a row that averages a configuration's seeds (:func:`seed_means`)."""
+
+
+def seed_means(rows: list[dict]) -> list[dict]:
+    """One method's rows averaged over the seeds of each configuration: per (layout, target,
+    start) a row with ``seed`` :data:`SEED_MEAN`, the float64 means of the
+    :data:`~avs_jax.report.QUANTITIES` columns and ``seeds``, how many were averaged.
+    Raises ReportError for rows of more than one method."""
+    methods = {r["method"] for r in rows}
+    if len(methods) > 1:
+        raise ReportError(f"seed means take one method's rows, got {', '.join(sorted(methods))}")
+    groups: dict[tuple, list[dict]] = {}
+    for r in rows:
+        groups.setdefault(tuple(r[k] for k in PAIR_KEY if k != "seed"), []).append(r)
+    columns = [col for _, col in QUANTITIES]
+    out = []
+    for key, group in sorted(groups.items()):
+        row = dict(zip([k for k in PAIR_KEY if k != "seed"], key, strict=True))
+        row.update(method=group[0]["method"], seed=SEED_MEAN, seeds=len(group))
+        for col in columns:
+            row[col] = float(np.mean(np.array([g[col] for g in group], np.float64)))
+        out.append(row)
+    return out
+
+
 def build_comparison(
-    run: Run, methods: list[str], n_boot: int = 2000, seed: int = 0, n_perm: int = 10_000
+    run: Run,
+    methods: list[str],
+    n_boot: int = 2000,
+    seed: int = 0,
+    n_perm: int = 10_000,
+    by_seed_means: bool = False,
 ) -> dict:
-    """Every pair of ``methods`` in every scope (all targets, then each target), JSON-ready."""
+    """Every pair of ``methods`` in every scope (all targets, then each target), JSON-ready;
+    ``by_seed_means`` pairs configurations' seed means (:func:`seed_means`), not trials."""
     scopes = []
     for scope, targets in scopes_of(run.config):
         rows = [r for r in run.rows if r["target"] in targets]
         by_method = {m: [r for r in rows if r["method"] == m] for m in methods}
+        if by_seed_means:
+            by_method = {m: seed_means(r) for m, r in by_method.items()}
         pairs = []
         for a, b in method_pairs(methods):
             labels = (scope, a) if b == BASELINE else (scope, a, "against", b)
@@ -97,6 +139,7 @@ def build_comparison(
         "methods": methods,
         "bootstrap": {"resamples": n_boot, "seed": seed},
         "sign_flip_permutations": n_perm,
+        "paired_on": "seed means of configurations" if by_seed_means else "trials",
         "scopes": scopes,
     }
 
@@ -105,13 +148,20 @@ def to_markdown(comparison: dict) -> str:
     """The comparison as markdown tables, one per scope, headed as the report's
     (:func:`~avs_jax.report.titled_scopes`)."""
     boot = comparison["bootstrap"]
+    if comparison.get("paired_on") == "seed means of configurations":
+        paired = (
+            "the configurations (layout, target, start) both ran, each method's trials "
+            "averaged over the seeds of a configuration first"
+        )
+    else:
+        paired = "the configurations (layout, target, start, seed) both ran"
     lines = [
         f"# Paired comparisons: {comparison['run']}",
         "",
-        "Each row pairs method A with method B on the configurations (layout, target, start, "
-        "seed) both ran. Differences are A − B in actions; improvement = 100 (1 − mean A / "
-        f"mean B). Intervals: 95 % percentile bootstrap, {boot['resamples']} resamples, seed "
-        f"{boot['seed']}, configurations resampled in pairs.",
+        f"Each row pairs method A with method B on {paired}. Differences are A − B in "
+        "actions; improvement = 100 (1 − mean A / mean B). Intervals: 95 % percentile "
+        f"bootstrap, {boot['resamples']} resamples, seed {boot['seed']}, configurations "
+        "resampled in pairs.",
     ]
     for title, scope in titled_scopes(comparison["scopes"]):
         lines += [
@@ -143,13 +193,20 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--bootstrap", type=int, default=2000, help="bootstrap resamples")
     p.add_argument("--permutations", type=int, default=10_000, help="sign-flip patterns drawn")
     p.add_argument("--seed", type=int, default=0, help="seed of the bootstrap and permutations")
+    p.add_argument(
+        "--seed-means",
+        action="store_true",
+        help="pair configurations (layout, target, start), each method's trials averaged "
+        "over their seeds first, instead of trials",
+    )
     p.add_argument("--json", action="store_true", help="print JSON instead of markdown")
     return p
 
 
 def main(argv: list[str]) -> int:
     """``avs-jax compare DIR [--methods M ...] [--bootstrap N] [--permutations N] [--seed S]
-    [--json]``; returns 0, or 2 with one ``avs-jax compare: error: ...`` line on stderr."""
+    [--seed-means] [--json]``; returns 0, or 2 with one ``avs-jax compare: error: ...`` line
+    on stderr."""
     from avs_jax.cli import error_line
 
     args = _parser().parse_args(argv)
@@ -158,7 +215,9 @@ def main(argv: list[str]) -> int:
             raise ReportError("--bootstrap and --permutations must be >= 1")
         run = load_run(args.run_dir)
         methods = chosen_methods(run, args.methods)
-        comparison = build_comparison(run, methods, args.bootstrap, args.seed, args.permutations)
+        comparison = build_comparison(
+            run, methods, args.bootstrap, args.seed, args.permutations, args.seed_means
+        )
     except (ConfigError, OSError) as e:
         print(error_line("compare", e), file=sys.stderr)
         return 2

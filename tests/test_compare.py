@@ -150,3 +150,46 @@ def test_a_run_of_one_method_is_refused(tmp_path, capsys):
     folder = write_run(tmp_path, config, synthetic_rows(config))
     assert compare.main([str(folder)]) == 2
     assert "found TD" in capsys.readouterr().err
+
+
+def test_seed_means_average_each_configurations_seeds(config):
+    rows = [r for r in synthetic_rows(config) if r["method"] == "TD"]
+    means = compare.seed_means(rows)
+    assert len(means) == 2 * 2 * 3  # layouts x targets x starts
+    for m in means:
+        group = [
+            r
+            for r in rows
+            if (r["layout"], r["target"], r["start"]) == (m["layout"], m["target"], m["start"])
+        ]
+        assert m["seeds"] == len(group) == 2 and m["seed"] == compare.SEED_MEAN
+        assert m["actions"] == pytest.approx(np.mean([float(r["actions"]) for r in group]))
+        assert m["sim_time_s"] == pytest.approx(np.mean([r["sim_time_s"] for r in group]))
+    with pytest.raises(report.ReportError, match="one method"):
+        compare.seed_means(synthetic_rows(config))
+
+
+def test_seed_means_pair_configurations_not_trials(run_dir, config, capsys):
+    stats = pytest.importorskip("scipy.stats")
+    ours = compare_json(run_dir, capsys, "--seed-means", "--methods", "TD", "NOSAL")
+    assert ours["paired_on"] == "seed means of configurations"
+    pair = pairs_of(ours, "all targets")[("TD", "NOSAL")]
+    rows = synthetic_rows(config)
+
+    def per_configuration(method):
+        out = {}
+        for r in rows:
+            if r["method"] == method:
+                out.setdefault((r["layout"], r["target"], r["start"]), []).append(r["actions"])
+        return {k: np.mean(np.array(v, np.float64)) for k, v in sorted(out.items())}
+
+    td, nosal = per_configuration("TD"), per_configuration("NOSAL")
+    d = np.array([td[k] - nosal[k] for k in td])
+    assert pair["pairs"] == 12
+    assert pair["paired_test"]["mean_difference"] == pytest.approx(d.mean(), rel=1e-12)
+    theirs = stats.wilcoxon(d, zero_method="wilcox", correction=False, method="approx")
+    assert pair["paired_test"]["wilcoxon"]["p"] == pytest.approx(theirs.pvalue, rel=1e-10)
+    by_trial = pairs_of(compare_json(run_dir, capsys, "--methods", "TD", "NOSAL"), "all targets")
+    assert by_trial[("TD", "NOSAL")]["pairs"] == 24
+    assert compare.main([str(run_dir), "--seed-means"]) == 0
+    assert "averaged over the seeds of a configuration first" in capsys.readouterr().out
