@@ -10,7 +10,8 @@ folders themselves), takes N and E from each run's config (``planner.horizon``,
 - per (N, E), all methods together: trials found, mean actions, mean simulated search time.
 
 A (method, N, E, trial) that two folders both hold is an error, as is a folder without runs.
-Nothing is simulated or compiled. Usage: ``python bench/horizon_cells.py FOLDER [FOLDER ...]``.
+Nothing is simulated or compiled. Usage: ``python bench/horizon_cells.py FOLDER [FOLDER ...]
+[--seeds FIRST LAST]``.
 """
 
 from __future__ import annotations
@@ -35,8 +36,11 @@ def run_folders(folder: Path) -> list[Path]:
     return sorted(p.parent for p in folder.glob("*/config.toml"))
 
 
-def collect(folders: list[str | Path]) -> dict[tuple[str, Cell], list[dict]]:
-    """(method, (N, E)) -> the trial rows of every run under ``folders``.
+def collect(
+    folders: list[str | Path], seeds: tuple[int, int] | None = None
+) -> dict[tuple[str, Cell], list[dict]]:
+    """(method, (N, E)) -> the trial rows of every run under ``folders``, only those with a
+    seed in the inclusive range ``seeds`` when given.
 
     Raises ConfigError for a folder without runs or a trial that two runs both hold."""
     cells: dict[tuple[str, Cell], list[dict]] = defaultdict(list)
@@ -49,6 +53,8 @@ def collect(folders: list[str | Path]) -> dict[tuple[str, Cell], list[dict]]:
             run = load_run(path)
             cell = (int(run.config.planner.horizon), int(run.config.planner.execute))
             for r in run.rows:
+                if seeds is not None and not seeds[0] <= int(r["seed"]) <= seeds[1]:
+                    continue
                 key = (r["method"], cell, r["layout"], r["target"], r["start"], r["seed"])
                 if key in seen:
                     raise ConfigError(
@@ -127,11 +133,22 @@ def to_markdown(cells: dict[tuple[str, Cell], list[dict]], method_order: list[st
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folders", nargs="+", help="sweep folders or run folders")
+    parser.add_argument(
+        "--seeds",
+        nargs=2,
+        type=int,
+        metavar=("FIRST", "LAST"),
+        help="only the trials with a seed from FIRST to LAST (inclusive)",
+    )
     args = parser.parse_args(argv)
+    if args.seeds and args.seeds[0] > args.seeds[1]:
+        parser.error(f"--seeds {args.seeds[0]} {args.seeds[1]}: FIRST must be <= LAST")
     try:
-        cells = collect(args.folders)
+        cells = collect(args.folders, tuple(args.seeds) if args.seeds else None)
     except ConfigError as e:
         parser.exit(2, f"horizon_cells: {e}\n")
+    if not cells:
+        parser.exit(2, f"horizon_cells: no finished trial with a seed in {args.seeds}\n")
     methods = []
     for method, _ in cells:
         if method not in methods:

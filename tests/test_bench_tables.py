@@ -82,7 +82,7 @@ def test_horizon_cells_of_the_cpu_size_study():
     folders = sorted(RESULTS.glob("exp0_horizon_cpu_*")) if RESULTS.is_dir() else []
     if len(folders) < 14:
         pytest.skip("the committed horizon study (results/exp0_horizon_cpu_*) is absent")
-    cells = horizon_cells.collect(folders)
+    cells = horizon_cells.collect(folders, seeds=(0, 0))
     assert len(cells) == 5 * 9
     assert all(len(rows) == 9 for rows in cells.values())
     nosal = horizon_cells.cell_row(cells[("NOSAL", (2, 1))], parts=4)
@@ -97,6 +97,19 @@ def test_horizon_cells_of_the_cpu_size_study():
     assert round(avg[(3, 2)]["mean_actions"], 1) == 138.4
     assert round(avg[(4, 4)]["mean_actions"], 1) == 132.2
     assert round(avg[(4, 1)]["mean_time_s"], 1) == 451.0
+    second = horizon_cells.collect(folders, seeds=(1, 1))
+    assert set(second) == {("NOSAL", cell) for cell in avg}
+    assert [horizon_cells.cell_row(second[("NOSAL", c)], 4)["found"] for c in avg] == [
+        1,
+        0,
+        1,
+        1,
+        0,
+        5,
+        1,
+        1,
+        1,
+    ]
 
 
 def test_horizon_cells_refuses_a_trial_held_twice_and_an_empty_folder(tmp_path):
