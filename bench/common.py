@@ -3,13 +3,22 @@ are :mod:`avs_jax.timing`'s."""
 
 from __future__ import annotations
 
+import argparse
 import csv
 import datetime
 from pathlib import Path
 
 from avs_jax.timing import device_description, median_seconds
 
-__all__ = ["append_rows", "device_description", "median_seconds", "print_table"]
+__all__ = [
+    "add_seeds_option",
+    "append_rows",
+    "device_description",
+    "in_seeds",
+    "median_seconds",
+    "print_table",
+    "seeds_of",
+]
 
 RESULTS = Path(__file__).resolve().parent / "results.csv"
 COLUMNS = ("date", "bench", "device", "metric", "size", "median", "unit", "repeats", "note")
@@ -33,3 +42,29 @@ def print_table(title: str, rows: list[dict]) -> None:
     print("| metric | size | median | unit | note |\n| --- | --- | --- | --- | --- |")
     for r in rows:
         print(f"| {r['metric']} | {r['size']} | {r['median']:.4g} | {r['unit']} | {r['note']} |")
+
+
+def add_seeds_option(parser: argparse.ArgumentParser) -> None:
+    """``--seeds FIRST LAST``: only the trials with a seed in that inclusive range."""
+    parser.add_argument(
+        "--seeds",
+        nargs=2,
+        type=int,
+        metavar=("FIRST", "LAST"),
+        help="only the trials with a seed from FIRST to LAST (inclusive)",
+    )
+
+
+def seeds_of(args: argparse.Namespace, parser: argparse.ArgumentParser) -> tuple[int, int] | None:
+    """The parsed ``--seeds`` range, or None; a parser error when FIRST > LAST."""
+    if args.seeds is None:
+        return None
+    first, last = args.seeds
+    if first > last:
+        parser.error(f"--seeds {first} {last}: FIRST must be <= LAST")
+    return first, last
+
+
+def in_seeds(row: dict, seeds: tuple[int, int] | None) -> bool:
+    """Whether a trial row's seed lies in ``seeds`` (always, for None)."""
+    return seeds is None or seeds[0] <= int(row["seed"]) <= seeds[1]

@@ -10,12 +10,17 @@ or compiled. Usage: ``python bench/find_times.py RUN_DIR [--seeds FIRST LAST]``.
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 import numpy as np
 
-from avs_jax.config import ConfigError
-from avs_jax.report import load_run
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from common import add_seeds_option, in_seeds, seeds_of  # noqa: E402
+
+from avs_jax.config import ConfigError  # noqa: E402
+from avs_jax.report import load_run  # noqa: E402
 
 
 def found_at_matrix(rows: list[dict]) -> np.ndarray:
@@ -87,8 +92,7 @@ def summarise_run(run_dir: str | Path, seeds: tuple[int, int] | None = None) -> 
     inclusive range ``seeds`` only when given. Raises ConfigError when no trial is left."""
     run = load_run(run_dir)
     rows = run.rows
-    if seeds is not None:
-        rows = [r for r in rows if seeds[0] <= int(r["seed"]) <= seeds[1]]
+    rows = [r for r in rows if in_seeds(r, seeds)]
     if not rows:
         raise ConfigError(f"{run_dir}: no finished trial with a seed in {seeds}")
     out = {}
@@ -102,18 +106,11 @@ def summarise_run(run_dir: str | Path, seeds: tuple[int, int] | None = None) -> 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run_dir")
-    parser.add_argument(
-        "--seeds",
-        nargs=2,
-        type=int,
-        metavar=("FIRST", "LAST"),
-        help="only the trials with a seed from FIRST to LAST (inclusive)",
-    )
+    add_seeds_option(parser)
     args = parser.parse_args(argv)
-    if args.seeds and args.seeds[0] > args.seeds[1]:
-        parser.error(f"--seeds {args.seeds[0]} {args.seeds[1]}: FIRST must be <= LAST")
+    seeds = seeds_of(args, parser)
     try:
-        summaries = summarise_run(args.run_dir, tuple(args.seeds) if args.seeds else None)
+        summaries = summarise_run(args.run_dir, seeds)
     except ConfigError as e:
         parser.exit(2, f"find_times: {e}\n")
     print(to_markdown(summaries))

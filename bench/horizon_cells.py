@@ -17,13 +17,18 @@ Nothing is simulated or compiled. Usage: ``python bench/horizon_cells.py FOLDER 
 from __future__ import annotations
 
 import argparse
+import sys
 from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
 
-from avs_jax.config import ConfigError
-from avs_jax.report import load_run
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from common import add_seeds_option, in_seeds, seeds_of  # noqa: E402
+
+from avs_jax.config import ConfigError  # noqa: E402
+from avs_jax.report import load_run  # noqa: E402
 
 Cell = tuple[int, int]
 """(N planned, E executed)."""
@@ -53,7 +58,7 @@ def collect(
             run = load_run(path)
             cell = (int(run.config.planner.horizon), int(run.config.planner.execute))
             for r in run.rows:
-                if seeds is not None and not seeds[0] <= int(r["seed"]) <= seeds[1]:
+                if not in_seeds(r, seeds):
                     continue
                 key = (r["method"], cell, r["layout"], r["target"], r["start"], r["seed"])
                 if key in seen:
@@ -133,18 +138,11 @@ def to_markdown(cells: dict[tuple[str, Cell], list[dict]], method_order: list[st
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folders", nargs="+", help="sweep folders or run folders")
-    parser.add_argument(
-        "--seeds",
-        nargs=2,
-        type=int,
-        metavar=("FIRST", "LAST"),
-        help="only the trials with a seed from FIRST to LAST (inclusive)",
-    )
+    add_seeds_option(parser)
     args = parser.parse_args(argv)
-    if args.seeds and args.seeds[0] > args.seeds[1]:
-        parser.error(f"--seeds {args.seeds[0]} {args.seeds[1]}: FIRST must be <= LAST")
+    seeds = seeds_of(args, parser)
     try:
-        cells = collect(args.folders, tuple(args.seeds) if args.seeds else None)
+        cells = collect(args.folders, seeds)
     except ConfigError as e:
         parser.exit(2, f"horizon_cells: {e}\n")
     if not cells:
