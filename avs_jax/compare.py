@@ -112,6 +112,18 @@ def seed_means(rows: list[dict]) -> list[dict]:
     return out
 
 
+def common_trials(rows_a: list[dict], rows_b: list[dict]) -> tuple[list[dict], list[dict]]:
+    """The rows of each set whose (layout, target, start, seed) the other set also holds, so
+    that seed means of two methods average the same seeds."""
+    keys_a = {tuple(r[k] for k in PAIR_KEY) for r in rows_a}
+    keys_b = {tuple(r[k] for k in PAIR_KEY) for r in rows_b}
+    both = keys_a & keys_b
+    return (
+        [r for r in rows_a if tuple(r[k] for k in PAIR_KEY) in both],
+        [r for r in rows_b if tuple(r[k] for k in PAIR_KEY) in both],
+    )
+
+
 def build_comparison(
     run: Run,
     methods: list[str],
@@ -121,17 +133,19 @@ def build_comparison(
     by_seed_means: bool = False,
 ) -> dict:
     """Every pair of ``methods`` in every scope (all targets, then each target), JSON-ready;
-    ``by_seed_means`` pairs configurations' seed means (:func:`seed_means`), not trials."""
+    ``by_seed_means`` pairs configurations' seed means (:func:`seed_means`) over the seeds
+    both methods ran (:func:`common_trials`), not trials."""
     scopes = []
     for scope, targets in scopes_of(run.config):
         rows = [r for r in run.rows if r["target"] in targets]
         by_method = {m: [r for r in rows if r["method"] == m] for m in methods}
-        if by_seed_means:
-            by_method = {m: seed_means(r) for m, r in by_method.items()}
         pairs = []
         for a, b in method_pairs(methods):
             labels = (scope, a) if b == BASELINE else (scope, a, "against", b)
-            vs = paired_comparison(by_method[a], by_method[b], labels, n_boot, seed, n_perm)
+            rows_a, rows_b = by_method[a], by_method[b]
+            if by_seed_means:
+                rows_a, rows_b = (seed_means(r) for r in common_trials(rows_a, rows_b))
+            vs = paired_comparison(rows_a, rows_b, labels, n_boot, seed, n_perm)
             pairs.append({"method": a, "against": b, **vs})
         scopes.append({"scope": scope, "targets": targets, "pairs": pairs})
     return {

@@ -193,3 +193,14 @@ def test_seed_means_pair_configurations_not_trials(run_dir, config, capsys):
     assert by_trial[("TD", "NOSAL")]["pairs"] == 24
     assert compare.main([str(run_dir), "--seed-means"]) == 0
     assert "averaged over the seeds of a configuration first" in capsys.readouterr().out
+
+
+def test_seed_means_average_only_the_seeds_both_methods_ran(config):
+    rows = synthetic_rows(config)
+    td = [r for r in rows if r["method"] == "TD"]
+    nosal = [r for r in rows if r["method"] == "NOSAL" and r["seed"] == 0]
+    td_common, nosal_common = compare.common_trials(td, nosal)
+    assert {r["seed"] for r in td_common} == {0} and len(td_common) == len(nosal) == 12
+    assert nosal_common == nosal
+    means = compare.seed_means(td_common)
+    assert all(m["seeds"] == 1 for m in means)
