@@ -31,12 +31,13 @@ import numpy as np
 from avs_jax.config import ConfigError
 from avs_jax.report import (
     BASELINE,
-    PAIR_KEY,
+    CONFIGURATION_KEY,
     QUANTITIES,
     ReportError,
     Run,
     fmt_improvements,
     load_run,
+    pair_key,
     paired_comparison,
     paired_test_cells,
     scopes_of,
@@ -100,11 +101,11 @@ def seed_means(rows: list[dict]) -> list[dict]:
         raise ReportError(f"seed means take one method's rows, got {', '.join(sorted(methods))}")
     groups: dict[tuple, list[dict]] = {}
     for r in rows:
-        groups.setdefault(tuple(r[k] for k in PAIR_KEY if k != "seed"), []).append(r)
+        groups.setdefault(tuple(r[k] for k in CONFIGURATION_KEY), []).append(r)
     columns = [col for _, col in QUANTITIES]
     out = []
     for key, group in sorted(groups.items()):
-        row = dict(zip([k for k in PAIR_KEY if k != "seed"], key, strict=True))
+        row = dict(zip(CONFIGURATION_KEY, key, strict=True))
         row.update(method=group[0]["method"], seed=SEED_MEAN, seeds=len(group))
         for col in columns:
             row[col] = float(np.mean(np.array([g[col] for g in group], np.float64)))
@@ -115,13 +116,8 @@ def seed_means(rows: list[dict]) -> list[dict]:
 def common_trials(rows_a: list[dict], rows_b: list[dict]) -> tuple[list[dict], list[dict]]:
     """The rows of each set whose (layout, target, start, seed) the other set also holds, so
     that seed means of two methods average the same seeds."""
-    keys_a = {tuple(r[k] for k in PAIR_KEY) for r in rows_a}
-    keys_b = {tuple(r[k] for k in PAIR_KEY) for r in rows_b}
-    both = keys_a & keys_b
-    return (
-        [r for r in rows_a if tuple(r[k] for k in PAIR_KEY) in both],
-        [r for r in rows_b if tuple(r[k] for k in PAIR_KEY) in both],
-    )
+    both = {pair_key(r) for r in rows_a} & {pair_key(r) for r in rows_b}
+    return [r for r in rows_a if pair_key(r) in both], [r for r in rows_b if pair_key(r) in both]
 
 
 def build_comparison(

@@ -69,8 +69,17 @@ from avs_jax.world.families import target_names
 BASELINE = "NOSAL"
 """The method every improvement and paired test is measured against."""
 
-PAIR_KEY = ("layout", "target", "start", "seed")
+CONFIGURATION_KEY = ("layout", "target", "start")
+"""What a trial's seed repeats: the fields of a trial row that its seeds share."""
+
+PAIR_KEY = (*CONFIGURATION_KEY, "seed")
 """A trial's configuration: trials of two methods with equal keys are a pair."""
+
+
+def pair_key(row: dict) -> tuple:
+    """A trial row's :data:`PAIR_KEY` values."""
+    return tuple(row[k] for k in PAIR_KEY)
+
 
 QUANTITIES = (("actions", "actions"), ("time", "sim_time_s"))
 """(name in the report, column of trials.csv) of the two measures of search cost."""
@@ -229,9 +238,9 @@ def pair_up(method_rows: list[dict], base_rows: list[dict], fields: tuple[str, .
     Returns:
       (method, base): float64 arrays of shape (pairs, len(fields)).
     """
-    base = {tuple(r[k] for k in PAIR_KEY): r for r in base_rows}
-    keys = sorted({tuple(r[k] for k in PAIR_KEY) for r in method_rows} & base.keys())
-    mine = {tuple(r[k] for k in PAIR_KEY): r for r in method_rows}
+    base = {pair_key(r): r for r in base_rows}
+    mine = {pair_key(r): r for r in method_rows}
+    keys = sorted(mine.keys() & base.keys())
     m = np.array([[mine[k][f] for f in fields] for k in keys], np.float64).reshape(-1, len(fields))
     b = np.array([[base[k][f] for f in fields] for k in keys], np.float64).reshape(-1, len(fields))
     return m, b
