@@ -15,6 +15,7 @@ __all__ = [
     "append_rows",
     "device_description",
     "in_seeds",
+    "markdown_table",
     "median_seconds",
     "print_table",
     "seeds_of",
@@ -68,3 +69,12 @@ def seeds_of(args: argparse.Namespace, parser: argparse.ArgumentParser) -> tuple
 def in_seeds(row: dict, seeds: tuple[int, int] | None) -> bool:
     """Whether a trial row's seed lies in ``seeds`` (always, for None)."""
     return seeds is None or seeds[0] <= int(row["seed"]) <= seeds[1]
+
+
+def markdown_table(head: list[str], rows: list[list[str]]) -> list[str]:
+    """The lines of a Markdown table: ``head``, its rule, then one line per row of cells."""
+    return [
+        "| " + " | ".join(head) + " |",
+        "| " + " | ".join("---" for _ in head) + " |",
+        *("| " + " | ".join(cells) + " |" for cells in rows),
+    ]

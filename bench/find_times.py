@@ -17,7 +17,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from common import add_seeds_option, in_seeds, seeds_of  # noqa: E402
+from common import add_seeds_option, in_seeds, markdown_table, seeds_of  # noqa: E402
 
 from avs_jax.config import ConfigError  # noqa: E402
 from avs_jax.report import load_run  # noqa: E402
@@ -79,20 +79,19 @@ def to_markdown(summaries: dict[str, dict]) -> str:
         "first → second",
         f"searches that missed target {misses}",
     ]
-    lines = ["| " + " | ".join(head) + " |", "| " + " | ".join("---" for _ in head) + " |"]
+    rows = []
     for method, s in summaries.items():
         cells = [method, str(s["searches"]), *(_cell(x) for x in s["kth_median"])]
         cells += [_cell(s["first_to_second"]), " / ".join(str(m) for m in s["missed"])]
-        lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines)
+        rows.append(cells)
+    return "\n".join(markdown_table(head, rows))
 
 
 def summarise_run(run_dir: str | Path, seeds: tuple[int, int] | None = None) -> dict[str, dict]:
     """method -> :func:`find_times` of a run folder's trials, those with a seed in the
     inclusive range ``seeds`` only when given. Raises ConfigError when no trial is left."""
     run = load_run(run_dir)
-    rows = run.rows
-    rows = [r for r in rows if in_seeds(r, seeds)]
+    rows = [r for r in run.rows if in_seeds(r, seeds)]
     if not rows:
         raise ConfigError(f"{run_dir}: no finished trial with a seed in {seeds}")
     out = {}

@@ -25,7 +25,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from common import add_seeds_option, in_seeds, seeds_of  # noqa: E402
+from common import add_seeds_option, in_seeds, markdown_table, seeds_of  # noqa: E402
 
 from avs_jax.config import ConfigError  # noqa: E402
 from avs_jax.report import load_run  # noqa: E402
@@ -109,29 +109,44 @@ def to_markdown(cells: dict[tuple[str, Cell], list[dict]], method_order: list[st
     parts = max(max(int(r["rooms_entered"]) for r in rows) for rows in cells.values())
     parts = max(parts, 1)
     entered_head = " / ".join(str(k) for k in range(1, parts + 1))
-    lines = [
-        "| method | N planned | E executed | found | found at (actions) | mean actions | "
-        f"path per action | stalls | rooms entered (trials with {entered_head}) |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    head = [
+        "method",
+        "N planned",
+        "E executed",
+        "found",
+        "found at (actions)",
+        "mean actions",
+        "path per action",
+        "stalls",
+        f"rooms entered (trials with {entered_head})",
     ]
     order = {m: i for i, m in enumerate(method_order)}
+    rows = []
     for method, cell in sorted(cells, key=lambda k: (order.get(k[0], len(order)), k[0], k[1])):
         c = cell_row(cells[(method, cell)], parts)
-        finds = ", ".join(str(a) for a in c["found_at"]) or "-"
-        lines.append(
-            f"| {method} | {cell[0]} | {cell[1]} | {c['found']} of {c['trials']} | {finds} | "
-            f"{c['mean_actions']:.1f} | {c['path_per_action']:.2f} m | {c['stalls']} | "
-            f"{' / '.join(str(n) for n in c['entered'])} |"
+        rows.append(
+            [
+                method,
+                str(cell[0]),
+                str(cell[1]),
+                f"{c['found']} of {c['trials']}",
+                ", ".join(str(a) for a in c["found_at"]) or "-",
+                f"{c['mean_actions']:.1f}",
+                f"{c['path_per_action']:.2f} m",
+                str(c["stalls"]),
+                " / ".join(str(n) for n in c["entered"]),
+            ]
         )
     avg = averaged(cells)
-    head = ["N, E", *(f"{n}, {e}" for n, e in avg)]
-    lines += ["", "| " + " | ".join(head) + " |", "| " + " | ".join("---" for _ in head) + " |"]
-    rows = {
-        "found": [f"{a['found']} of {a['trials']}" for a in avg.values()],
-        "mean actions": [f"{a['mean_actions']:.1f}" for a in avg.values()],
-        "mean search time (s)": [f"{a['mean_time_s']:.1f}" for a in avg.values()],
-    }
-    lines += [f"| {name} | " + " | ".join(values) + " |" for name, values in rows.items()]
+    lines = markdown_table(head, rows) + [""]
+    lines += markdown_table(
+        ["N, E", *(f"{n}, {e}" for n, e in avg)],
+        [
+            ["found", *(f"{a['found']} of {a['trials']}" for a in avg.values())],
+            ["mean actions", *(f"{a['mean_actions']:.1f}" for a in avg.values())],
+            ["mean search time (s)", *(f"{a['mean_time_s']:.1f}" for a in avg.values())],
+        ],
+    )
     return "\n".join(lines)
 
 
@@ -147,12 +162,11 @@ def main(argv: list[str] | None = None) -> int:
         parser.exit(2, f"horizon_cells: {e}\n")
     if not cells:
         parser.exit(2, f"horizon_cells: no finished trial with a seed in {args.seeds}\n")
-    methods = []
-    for method, _ in cells:
-        if method not in methods:
-            methods.append(method)
     paper_order = ["NOSAL", "TD", "BU", "BU+TD", "BU+BU*TD"]
-    methods.sort(key=lambda m: paper_order.index(m) if m in paper_order else len(paper_order))
+    methods = sorted(
+        dict.fromkeys(method for method, _ in cells),
+        key=lambda m: paper_order.index(m) if m in paper_order else len(paper_order),
+    )
     print(to_markdown(cells, methods))
     return 0
 

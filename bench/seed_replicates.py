@@ -12,11 +12,16 @@ Usage: ``python bench/seed_replicates.py RUN_DIR``.
 from __future__ import annotations
 
 import argparse
+import sys
 from collections import defaultdict
 from pathlib import Path
 
-from avs_jax.config import ConfigError
-from avs_jax.report import load_run
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from common import markdown_table  # noqa: E402
+
+from avs_jax.config import ConfigError  # noqa: E402
+from avs_jax.report import CONFIGURATION_KEY, load_run  # noqa: E402
 
 RECORD = ("actions", "found_at", "path_length_m", "stalls", "final_x", "final_y", "final_phi")
 
@@ -27,7 +32,7 @@ def replicates(rows: list[dict]) -> dict[str, dict]:
     ``trials`` and ``distinct`` (distinct records over the configurations)."""
     groups: dict[tuple, list[dict]] = defaultdict(list)
     for r in rows:
-        groups[(r["method"], r["layout"], r["target"], r["start"])].append(r)
+        groups[(r["method"], *(r[k] for k in CONFIGURATION_KEY))].append(r)
     out: dict[str, dict] = {}
     for (method, *_), group in groups.items():
         if len(group) < 2:
@@ -53,17 +58,24 @@ def replicates(rows: list[dict]) -> dict[str, dict]:
 
 
 def to_markdown(summary: dict[str, dict]) -> str:
-    lines = [
-        "| method | configurations | identical for every seed (of them, no target found) "
-        "| trials | distinct records |",
-        "| --- | --- | --- | --- | --- |",
+    head = [
+        "method",
+        "configurations",
+        "identical for every seed (of them, no target found)",
+        "trials",
+        "distinct records",
     ]
-    for method, s in summary.items():
-        lines.append(
-            f"| {method} | {s['configurations']} | {s['identical']} ({s['identical_unfound']}) "
-            f"| {s['trials']} | {s['distinct']} |"
-        )
-    return "\n".join(lines)
+    rows = [
+        [
+            method,
+            str(s["configurations"]),
+            f"{s['identical']} ({s['identical_unfound']})",
+            str(s["trials"]),
+            str(s["distinct"]),
+        ]
+        for method, s in summary.items()
+    ]
+    return "\n".join(markdown_table(head, rows))
 
 
 def main(argv: list[str] | None = None) -> int:
