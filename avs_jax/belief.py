@@ -102,10 +102,27 @@ def project_saliency(
     Returns:
       (n·n,) float32 stimulus mass per cell.
     """
+    idx, weight = saliency_weights(saliency, points, geom, floor_id, n, cell_m)
+    return jnp.zeros(n * n, jnp.float32).at[idx].add(weight)
+
+
+def saliency_weights(
+    saliency: jax.Array,
+    points: jax.Array,
+    geom: jax.Array,
+    floor_id: int,
+    n: int,
+    cell_m: float,
+) -> tuple[jax.Array, jax.Array]:
+    """What :func:`project_saliency` sums: each pixel's cell and its weight, f where it hit
+    something other than the floor inside the map and 0 elsewhere.
+
+    Returns:
+      ((H·W,) int32 flat cell index, (H·W,) float32 weight).
+    """
     keep = (saliency > 0) & (geom >= 0) & (geom != floor_id)
     idx, inside = cell_index(points[..., :2].reshape(-1, 2), n, cell_m)
-    weight = jnp.where(keep.reshape(-1) & inside, saliency.reshape(-1), 0.0)
-    return jnp.zeros(n * n, jnp.float32).at[idx].add(weight)
+    return idx, jnp.where(keep.reshape(-1) & inside, saliency.reshape(-1), 0.0)
 
 
 def inhibit(

@@ -28,7 +28,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from common import append_rows, device_description, median_seconds  # noqa: E402
 
-from avs_jax.belief import cell_index, project_saliency  # noqa: E402
+from avs_jax.belief import project_saliency, saliency_weights  # noqa: E402
 
 FLOOR = 0
 N = 20
@@ -52,9 +52,7 @@ def scene(worlds: int, height: int, width: int, seed: int = 0):
 
 
 def _weights(saliency, points, geom):
-    keep = (saliency > 0) & (geom >= 0) & (geom != FLOOR)
-    idx, inside = cell_index(points[..., :2].reshape(-1, 2), N, CELL_M)
-    return idx, jnp.where(keep.reshape(-1) & inside, saliency.reshape(-1), 0.0)
+    return saliency_weights(saliency, points, geom, FLOOR, N, CELL_M)
 
 
 def sum_one_hot(saliency, points, geom):
@@ -101,6 +99,11 @@ def main() -> None:
     ap.add_argument("--height", type=int, default=120)
     ap.add_argument("--repeats", type=int, default=20)
     args = ap.parse_args()
+    for name in ("width", "height", "repeats"):
+        if getattr(args, name) < 1:
+            ap.error(f"--{name} = {getattr(args, name)}: must be an integer >= 1")
+    if min(args.worlds) < 1:
+        ap.error(f"--worlds = {args.worlds}: each must be an integer >= 1")
     scatter = lambda s, p, g: project_saliency(s, p, g, FLOOR, N, CELL_M)  # noqa: E731
     sums = {
         "scatter-add": scatter,
