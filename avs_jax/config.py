@@ -243,6 +243,9 @@ class TrialsConfig:
     seeds: int = _f(1, ge=1)
     first_seed: int = _f(0, ge=0)  # seeds first_seed .. first_seed + seeds - 1
     seed: int = _f(0, ge=0)
+    # each trial turns its start heading by a uniform draw in +-start_turn_deg, from the run
+    # seed and the trial's (layout, target, start, seed): 0 keeps the configuration's heading
+    start_turn_deg: float = _f(0.0, ge=0.0, le=180.0)
     max_actions: int = _f(100, static="max_actions", ge=1)
     chunk_size: int = _f(32, ge=1)
     trace: bool = _f(False)  # write per-cycle rows to OUT/chunks/trace_*.csv (avs_jax.trace)

@@ -13,6 +13,7 @@ size or order.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import os
 import sys
@@ -45,7 +46,7 @@ from avs_jax.search_state import RECORD_FIELDS, records
 from avs_jax.trace import TRACE_FIELDS, TraceRecorder
 from avs_jax.world.batch import WorldBatch, make_batch
 from avs_jax.world.families import check_trials, family_of, family_template
-from avs_jax.world.layout import Layout
+from avs_jax.world.layout import Layout, rng_of
 from avs_jax.world.scene import SceneTemplate
 
 ID_FIELDS = ("trial_id", "method", "layout", "target", "start", "seed")
@@ -106,6 +107,32 @@ def trial_key(run_seed: int, trial: Trial) -> jax.Array:
     for value in (trial.layout, trial.target, trial.start, trial.seed):
         key = jax.random.fold_in(key, value)
     return key
+
+
+START_TURN_STREAM = 1
+"""Id of the random stream that draws a trial's start turn (``trials.start_turn_deg``)."""
+
+
+def start_turn(config: Config, trial: Trial) -> float:
+    """The trial's start-heading turn (rad): uniform in +-``trials.start_turn_deg``, drawn
+    from the run seed and the trial's (layout, target, start, seed), so seeds of one
+    configuration start alike but for their heading; exactly 0 when the option is 0."""
+    t = config.trials
+    if t.start_turn_deg == 0:
+        return 0.0
+    ids = (t.seed, START_TURN_STREAM, trial.layout, trial.target, trial.start, trial.seed)
+    limit = np.deg2rad(t.start_turn_deg)
+    return float(rng_of(*ids).uniform(-limit, limit))
+
+
+def turned(layout: Layout, turn: float) -> Layout:
+    """The layout with its (K, 3) start poses' headings turned by ``turn`` rad, wrapped to
+    [-pi, pi). The robot's collision geom is a sphere, so a turned start stays free."""
+    if turn == 0:
+        return layout
+    start = np.array(layout.start, np.float64)
+    start[:, 2] = (start[:, 2] + turn + np.pi) % (2 * np.pi) - np.pi
+    return dataclasses.replace(layout, start=start.astype(np.float32))
 
 
 def run_order(chunks: list[list[Trial]]) -> list[int]:
@@ -194,11 +221,17 @@ class Runner:
             self._layouts[key] = self.family.world(self.config, layout, target, start)
         return self._layouts[key]
 
+    def trial_world(self, trial: Trial) -> Layout:
+        """The world a trial searches: its configuration's, the start heading turned by
+        :func:`start_turn`."""
+        lay = self.layout(trial.layout, trial.target, trial.start)
+        return turned(lay, start_turn(self.config, trial))
+
     def batch(self, trials: list[Trial]) -> WorldBatch:
         """The batched worlds of these trials."""
         return make_batch(
             self.template,
-            [self.layout(t.layout, t.target, t.start) for t in trials],
+            [self.trial_world(t) for t in trials],
             [0] * len(trials),
             [self.template_index(t) for t in trials],
         )

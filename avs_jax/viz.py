@@ -108,7 +108,7 @@ def _top_down(runner: Runner, trial: Trial, frames: list[Frame]) -> np.ndarray:
         )
         tint = np.array([180, 140, 235], np.float32)  # BGR of a fully inflated cell
         img = (img * (1 - shade[..., None]) + tint * shade[..., None]).astype(np.uint8)
-    layout = runner.layout(trial.layout, trial.target, trial.start)
+    layout = runner.trial_world(trial)
     draw_layout(img, layout, px)
     trail = np.concatenate([f.trail for f in frames])
     pts = np.array([px(p) for p in trail], np.int32)

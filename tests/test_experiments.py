@@ -1,5 +1,6 @@
 """Chunked runs: an interrupted run resumed ends with every trial exactly once."""
 
+import numpy as np
 import pytest
 
 from avs_jax import experiments
@@ -73,3 +74,49 @@ def test_cli_rejects_bad_input_before_compiling(capsys, tmp_path):
         "trials.methods=['BU']", "camera.width=16"
     )
     assert not (tmp_path / "run").exists()
+
+
+def test_start_turn_turns_only_the_heading_and_only_per_trial(runner, monkeypatch):
+    from avs_jax.experiments import Trial, start_turn, trial_grid
+
+    plain = small_config()
+    turning = small_config("trials.start_turn_deg=30")
+    trials = [t for t in trial_grid(turning) if t.method == "NOSAL"]
+    assert all(start_turn(plain, t) == 0.0 for t in trials)
+    turns = np.array([start_turn(turning, t) for t in trials])
+    assert np.all(np.abs(turns) <= np.deg2rad(30)) and np.all(turns != 0)
+    assert len(set(turns.round(12))) == len(trials)  # every seed of a configuration differs
+    first = trials[0]
+    again = Trial(99, "PRIOR", first.layout, first.target, first.start, first.seed)
+    assert start_turn(turning, again) == turns[0]  # methods share a trial's turn
+    other_run = small_config("trials.start_turn_deg=30", "trials.seed=1")
+    assert start_turn(other_run, first) != turns[0]
+
+    chosen = trials[:4]
+    monkeypatch.setattr(runner, "config", plain)
+    before = np.asarray(runner.batch(chosen).info.start, np.float64)
+    monkeypatch.setattr(runner, "config", turning)
+    after = np.asarray(runner.batch(chosen).info.start, np.float64)
+    np.testing.assert_array_equal(after[:, :2], before[:, :2])
+    wrapped = (before[:, 2] + turns[:4] + np.pi) % (2 * np.pi) - np.pi
+    np.testing.assert_allclose(after[:, 2], wrapped, atol=1e-6)
+    assert np.all((after[:, 2] >= -np.pi) & (after[:, 2] < np.pi))
+
+
+def test_turned_wraps_headings_and_leaves_a_zero_turn_alone(runner):
+    from avs_jax.experiments import turned
+
+    lay = runner.layout(0, 0, 0)
+    assert turned(lay, 0.0) is lay
+    half_turn = turned(turned(lay, np.pi), np.pi)
+    np.testing.assert_allclose(
+        np.cos(half_turn.start[:, 2]), np.cos(lay.start[:, 2]), atol=1e-6
+    )
+    assert turned(lay, 3.0).start.dtype == np.float32
+    np.testing.assert_array_equal(turned(lay, 3.0).geom_pos, lay.geom_pos)
+
+
+@pytest.mark.parametrize("value", ["-1", "181"])
+def test_start_turn_outside_its_range_is_refused(value):
+    with pytest.raises(ConfigError, match=rf"trials.start_turn_deg.*{value}"):
+        small_config(f"trials.start_turn_deg={value}")
