@@ -109,9 +109,7 @@ def test_turned_wraps_headings_and_leaves_a_zero_turn_alone(runner):
     lay = runner.layout(0, 0, 0)
     assert turned(lay, 0.0) is lay
     half_turn = turned(turned(lay, np.pi), np.pi)
-    np.testing.assert_allclose(
-        np.cos(half_turn.start[:, 2]), np.cos(lay.start[:, 2]), atol=1e-6
-    )
+    np.testing.assert_allclose(np.cos(half_turn.start[:, 2]), np.cos(lay.start[:, 2]), atol=1e-6)
     assert turned(lay, 3.0).start.dtype == np.float32
     np.testing.assert_array_equal(turned(lay, 3.0).geom_pos, lay.geom_pos)
 
