@@ -43,10 +43,12 @@ def fake_env(tmp_path: Path) -> dict[str, str]:
     return env
 
 
-def _bash(script: str, env: dict[str, str], cwd: Path | None = None) -> subprocess.CompletedProcess:
-    """Runs bench/SCRIPT under ``env`` in ``cwd`` (this process's folder if None)."""
+def _bash(
+    script: str, env: dict[str, str], cwd: Path | None = None, args: tuple[str, ...] = ()
+) -> subprocess.CompletedProcess:
+    """Runs bench/SCRIPT ARGS under ``env`` in ``cwd`` (this process's folder if None)."""
     return subprocess.run(
-        ["bash", str(BENCH / script)],
+        ["bash", str(BENCH / script), *args],
         env=env,
         cwd=cwd,
         capture_output=True,
@@ -180,3 +182,15 @@ def test_the_shard_scripts_reject_a_bad_number_before_running(
     assert result.returncode == 2
     assert result.stderr.strip() == f"{script}: {name} = '{value}': must be an integer >= 1"
     assert not Path(fake_env["FAKE_CALLS"]).exists()
+
+
+def test_gpu_exp1_shards_passes_its_arguments_to_the_run(fake_env, tmp_path):
+    env = {**fake_env, "RUN": str(tmp_path / "runs" / "turned"), "OUT": str(tmp_path / "out")}
+    env.update(P="1", SEEDS="3", BUDGET_S="30", AVS_JAX_COMPILE_CACHE=str(tmp_path / "cache"))
+    result = _bash("gpu_exp1_shards.sh", env, args=("--set", "trials.start_turn_deg=180"))
+    assert result.returncode == 0, result.stderr
+    (call,) = Path(fake_env["FAKE_CALLS"]).read_text().splitlines()
+    assert "configs/exp1_office.toml" in call
+    assert "--set trials.seeds=3" in call
+    assert "--set trials.start_turn_deg=180" in call
+    assert (tmp_path / "out" / "turned.tar.gz").exists()
