@@ -90,11 +90,17 @@ def project_saliency(
     floor_id: int,
     n: int,
     cell_m: float,
+    how: str = "scatter",
 ) -> jax.Array:
     """P(τ | f) before normalisation: saliency summed into the cell under each 3-D hit.
 
     Pixels with f > 0 are back-projected through their depth; floor hits and misses are
     dropped ("summing the columns" of the 3-D occupancy).
+
+    ``how`` (static): ``"scatter"``, a scatter-add, whose order of addition XLA leaves open
+    (a GPU adds a crowded cell's pixels in whatever order its threads arrive, so runs may
+    differ in the last bits); ``"matmul"``, the (n, H·W) @ (H·W, n) product of the pixels'
+    weighted one-hot rows and one-hot columns, which adds in one order on every run.
 
     Args:
       saliency: (H, W) float32 f >= 0; points: (H, W, 3) float32 world hits;
@@ -103,7 +109,13 @@ def project_saliency(
       (n·n,) float32 stimulus mass per cell.
     """
     idx, weight = saliency_weights(saliency, points, geom, floor_id, n, cell_m)
-    return jnp.zeros(n * n, jnp.float32).at[idx].add(weight)
+    if how == "scatter":
+        return jnp.zeros(n * n, jnp.float32).at[idx].add(weight)
+    if how == "matmul":
+        rows = jax.nn.one_hot(idx // n, n, dtype=jnp.float32) * weight[:, None]
+        columns = jax.nn.one_hot(idx % n, n, dtype=jnp.float32)
+        return (rows.T @ columns).reshape(n * n)
+    raise ValueError(f"how = {how!r}: allowed 'scatter' or 'matmul'")
 
 
 def saliency_weights(

@@ -115,6 +115,10 @@ class DetectionConfig:
     stochastic: bool = _f(True, static="stochastic_detection")
 
 
+SALIENCY_SUMS = ("scatter", "matmul")
+"""The ways ``belief.saliency_sum`` may sum saliency into cells."""
+
+
 @dataclass(frozen=True)
 class BeliefConfig:
     """Belief fusion and priors."""
@@ -128,6 +132,10 @@ class BeliefConfig:
         choices=("after_inhibition", "before_inhibition"),
     )  # b_stim = η(P(τ|f)·I), or η(P(τ|f))·I (avs_jax.belief.fuse_stimulus)
     found_clear_radius_m: float = _f(1.0, traced="found_clear_radius", ge=0.0)
+    # how P(τ|f) sums pixels into cells: "scatter" (a scatter-add, whose order of addition a
+    # GPU may change between runs) or "matmul" (a one-hot matrix product: one order on every
+    # run; avs_jax.belief.project_saliency)
+    saliency_sum: str = _f("scatter", static="saliency_sum", choices=SALIENCY_SUMS)
 
 
 @dataclass(frozen=True)

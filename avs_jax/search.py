@@ -205,7 +205,13 @@ class Search:
         if self.method.attends:
             f = saliency
             stimulus = bel.project_saliency(
-                f, obs.points, obs.geom, self.template.floor_id, s.grid_side, s.cell_m
+                f,
+                obs.points,
+                obs.geom,
+                self.template.floor_id,
+                s.grid_side,
+                s.cell_m,
+                s.saliency_sum,
             )
             inhibited = bel.inhibit(
                 inhibition, stimulus, pose, self.centres, params.d_max, params.d_min

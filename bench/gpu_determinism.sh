@@ -1,30 +1,47 @@
 #!/usr/bin/env bash
-# Does a search give the same record twice on this GPU? Runs bench/scatter_determinism.py
-# (the saliency-to-cell sum, R times on the same inputs) and a small TD run of experiment 2
-# (CPU-sized config, 7 trials, ACTIONS actions) twice with XLA's defaults, then both again
-# with XLA_FLAGS=--xla_gpu_deterministic_ops=true, and compares the runs' trials.csv.
-# Everything lands in $OUT/determinism/ (tables, logs, the four run folders' trials.csv).
+# Does a search give the same record twice on this GPU? For each mode of MODES (default: all
+# three) runs a small TD run of experiment 2 (CPU-sized config, 7 trials, ACTIONS actions)
+# twice and compares the two runs' trials.csv: "default", XLA's defaults and the default
+# belief.saliency_sum = "scatter"; "deterministic", XLA_FLAGS=--xla_gpu_deterministic_ops=true;
+# "matmul", the defaults with belief.saliency_sum = "matmul". The first two modes also run
+# bench/scatter_determinism.py (the saliency-to-cell sums, R times on the same inputs).
+# Everything lands in $OUT/determinism/ (tables, logs, the run folders' trials.csv).
 #   OUT=/tmp/out bash bench/gpu_determinism.sh
 set -uo pipefail
 OUT=${OUT:-runs/gpu/out}
 ACTIONS=${ACTIONS:-60}
+MODES=${MODES:-default deterministic matmul}
 # shellcheck source=bench/lib.sh
 source "$(dirname "$0")/lib.sh"
 require_positive_ints gpu_determinism.sh ACTIONS
+for mode in $MODES; do
+  case $mode in
+    default | deterministic | matmul) ;;
+    *)
+      echo "gpu_determinism.sh: MODES holds '$mode': allowed default, deterministic, matmul" >&2
+      exit 2
+      ;;
+  esac
+done
 dest="$OUT/determinism"
 mkdir -p "$dest"
 work=$(mktemp -d)
 nvidia-smi --query-gpu=name --format=csv,noheader > "$dest/card.txt" 2>&1
-for mode in default deterministic; do
+for mode in $MODES; do
   flags=${XLA_FLAGS:-}
+  sum=scatter
   if [[ $mode == deterministic ]]; then flags="$flags --xla_gpu_deterministic_ops=true"; fi
-  XLA_FLAGS="$flags" python bench/scatter_determinism.py --worlds 1 35 256 --repeats 20 \
-    > "$dest/scatter_$mode.md" 2> "$dest/scatter_$mode.log"
+  if [[ $mode == matmul ]]; then sum=matmul; fi
+  if [[ $mode != matmul ]]; then
+    XLA_FLAGS="$flags" python bench/scatter_determinism.py --worlds 1 35 256 --repeats 20 \
+      > "$dest/scatter_$mode.md" 2> "$dest/scatter_$mode.log"
+  fi
   for run in a b; do
     start=$(date +%s)
     XLA_FLAGS="$flags" AVS_JAX_COMPILE_CACHE="$work/cache_$mode" python -m avs_jax run \
       configs/exp2_disaster_cpu.toml --set 'trials.methods=["TD"]' --set trials.seeds=1 \
-      --set trials.max_actions="$ACTIONS" --out "$work/$mode-$run" --quiet \
+      --set trials.max_actions="$ACTIONS" --set belief.saliency_sum="$sum" \
+      --out "$work/$mode-$run" --quiet \
       > "$dest/run_$mode-$run.log" 2>&1
     echo "$mode-$run: rc $?, $(( $(date +%s) - start )) s" >> "$dest/runs.txt"
     cp "$work/$mode-$run/trials.csv" "$dest/trials_$mode-$run.csv" 2>/dev/null

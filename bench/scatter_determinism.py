@@ -7,7 +7,8 @@ then drifts apart over its decisions. This runs the jitted, vmapped sum over B w
 pixels that crowd into few cells (a camera facing a wall), R times on the same inputs, and
 reports how many runs gave bitwise the first run's sums and the largest difference, beside
 three sums in a fixed order: a one-hot matrix product (pixels x 400 cells), a separable one
-(the cell's row and column one-hot, a 20 x pixels x 20 product) and a sort then segmented
+(the cell's row and column one-hot, a 20 x pixels x 20 product: ``belief.saliency_sum =
+"matmul"``) and a sort then segmented
 cumulative sum. Each is also compared with a float64 numpy sum. Medians of R timed runs,
 compiled first.
 
@@ -63,11 +64,9 @@ def sum_one_hot(saliency, points, geom):
 
 def sum_separable(saliency, points, geom):
     """The same sum as (rows x pixels) @ (pixels x columns) of one-hot rows and columns:
-    a matrix product of 2 x 20 one-hot columns per pixel instead of 400."""
-    idx, w = _weights(saliency, points, geom)
-    rows = jax.nn.one_hot(idx // N, N, dtype=jnp.float32) * w[:, None]
-    cols = jax.nn.one_hot(idx % N, N, dtype=jnp.float32)
-    return (rows.T @ cols).reshape(N * N)
+    a matrix product of 2 x 20 one-hot columns per pixel instead of 400
+    (``belief.saliency_sum = "matmul"``)."""
+    return project_saliency(saliency, points, geom, FLOOR, N, CELL_M, "matmul")
 
 
 def sum_sorted(saliency, points, geom):
@@ -108,7 +107,7 @@ def main() -> None:
     sums = {
         "scatter-add": scatter,
         "one-hot product": sum_one_hot,
-        "separable one-hot product": sum_separable,
+        "separable one-hot product (matmul)": sum_separable,
         "sort + cumsum": sum_sorted,
     }
     device = device_description()

@@ -49,6 +49,45 @@ def test_floor_hits_misses_and_outside_points_are_dropped():
     assert stim.sum() == 1.0 and stim[7 * N + 7] == 1.0
 
 
+def crowded_view(seed: int, height: int = 12, width: int = 16):
+    """Saliency, hits and geoms of a view whose pixels crowd into a dozen cells, with floor
+    hits, misses and points outside the map among them."""
+    rng = np.random.default_rng(seed)
+    xy = rng.uniform(3.0, 17.0, 2) + rng.uniform(-2.0, 2.0, (height, width, 2))
+    xy[0, :3] = [[-0.5, 4.0], [21.0, 3.0], [5.0, 20.5]]
+    points = np.concatenate([xy, rng.uniform(0, 2, (height, width, 1))], -1).astype(np.float32)
+    f = rng.gamma(0.5, 1.0, (height, width)).astype(np.float32)
+    f[rng.random((height, width)) < 0.3] = 0.0
+    geom = rng.integers(1, 50, (height, width)).astype(np.int32)
+    geom[rng.random((height, width)) < 0.1] = FLOOR
+    geom[1, :2] = -1
+    return f, points, geom
+
+
+def reference_projection(f, points, geom) -> np.ndarray:
+    """(N·N,) float64 numpy sum of f over the cells of the non-floor hits inside the map."""
+    cell = np.floor(points[..., :2].astype(np.float64) / CELL).astype(np.int64)
+    keep = (f > 0) & (geom >= 0) & (geom != FLOOR) & np.all((cell >= 0) & (cell < N), -1)
+    out = np.zeros(N * N)
+    np.add.at(out, cell[keep][:, 1] * N + cell[keep][:, 0], f[keep].astype(np.float64))
+    return out
+
+
+@pytest.mark.parametrize("how", ["scatter", "matmul"])
+def test_both_saliency_sums_match_a_float64_sum_and_batch_as_single(how):
+    views = [crowded_view(seed) for seed in range(3)]
+    project = jax.jit(jax.vmap(lambda f, p, g: bel.project_saliency(f, p, g, FLOOR, N, CELL, how)))
+    batch = np.asarray(project(*(jnp.asarray(np.stack(x)) for x in zip(*views))))
+    for i, view in enumerate(views):
+        want = reference_projection(*view)
+        assert np.count_nonzero(want) >= 8 and want.sum() > 20
+        np.testing.assert_allclose(batch[i], want, rtol=2e-6, atol=1e-5)
+        single = bel.project_saliency(*(jnp.asarray(x) for x in view), FLOOR, N, CELL, how)
+        np.testing.assert_allclose(batch[i], np.asarray(single), rtol=1e-6, atol=1e-6)
+    with pytest.raises(ValueError, match="how = 'atomic'"):
+        bel.project_saliency(*(jnp.asarray(x) for x in views[0]), FLOOR, N, CELL, "atomic")
+
+
 def reference_inhibit_and_fuse(b, stim, inh, pose, eps, d_max=3.0, d_min=0.4, norm="after"):
     c = np.asarray(CENTRES, np.float64)
     d = np.hypot(c[:, 0] - pose[0], c[:, 1] - pose[1])
@@ -218,6 +257,24 @@ def test_the_bottom_up_methods_run_end_to_end(tmp_path):
     rows = read_csv(tmp_path / "all" / "trials.csv")
     assert [r["method"] for r in rows] == [m for m in ("BU", "BU+TD", "BU+BU*TD") for _ in range(4)]
     assert all(r["error"] == 0 and 0 <= r["actions"] <= 4 for r in rows)
+
+
+def test_the_matmul_saliency_sum_runs_a_search_end_to_end(tmp_path):
+    from avs_jax.cli import main
+    from avs_jax.config import load_config, static_of
+    from avs_jax.experiments import expected_trials, read_csv
+
+    from .conftest import AIM_CAMERA, TINY
+
+    extra = ["belief.saliency_sum=matmul", "trials.methods=['BU+TD']", "trials.layouts=1"]
+    extra += ["trials.starts=2", "trials.max_actions=4", "trials.chunk_size=2"]
+    config = load_config("paper.toml", TINY + AIM_CAMERA + extra)
+    assert static_of(config).saliency_sum == "matmul"
+    sets = [x for o in TINY + AIM_CAMERA + extra for x in ("--set", o)]
+    assert main(["run", "paper.toml", *sets, "--out", str(tmp_path / "run"), "--quiet"]) == 0
+    rows = read_csv(tmp_path / "run" / "trials.csv")
+    assert len(rows) == expected_trials(config) >= 2
+    assert all(r["error"] == 0 and 1 <= r["actions"] <= 4 for r in rows)
 
 
 def test_replay_reproduces_a_trial_and_draws_it(tmp_path):
