@@ -42,7 +42,7 @@ from avs_jax.config import (
 )
 from avs_jax.methods import method_named
 from avs_jax.search import Search, run_batch
-from avs_jax.search_state import RECORD_FIELDS, records
+from avs_jax.search_state import RECORD_FIELDS, records, wrapped_heading
 from avs_jax.trace import TRACE_FIELDS, TraceRecorder
 from avs_jax.world.batch import WorldBatch, make_batch
 from avs_jax.world.families import check_trials, family_of, family_template
@@ -131,7 +131,7 @@ def turned(layout: Layout, turn: float) -> Layout:
     if turn == 0:
         return layout
     start = np.array(layout.start, np.float64)
-    start[:, 2] = (start[:, 2] + turn + np.pi) % (2 * np.pi) - np.pi
+    start[:, 2] = wrapped_heading(start[:, 2] + turn)
     return dataclasses.replace(layout, start=start.astype(np.float32))
 
 
