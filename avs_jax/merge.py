@@ -21,6 +21,11 @@ ran with. Where every run was traced (``trials.trace``), their traces, renumbere
 ``OUT/trace.csv``. A method that some runs lack over part of the joined grid is reported with
 those trials missing, as a run stopped early is. The merged folder holds no ``chunks/``: it
 is for reports and replays, not for ``--resume``.
+
+``--methods A B ...`` keeps only those methods of the runs, in that order (the rest of each
+run's rows and traces are left out), so that a merged run can be taken apart again and its
+methods joined with others, or one run's methods taken on their own; with it a single run
+may be given.
 """
 
 from __future__ import annotations
@@ -41,7 +46,7 @@ from avs_jax.experiments import (
     trial_grid,
     write_atomic,
 )
-from avs_jax.report import load_run
+from avs_jax.report import Run, load_run
 from avs_jax.trace import TRACE_FIELDS
 
 MERGEABLE = ("methods", "first_layout", "layouts", "first_seed", "seeds", "chunk_size", "trace")
@@ -87,18 +92,56 @@ def _seeds_note(config: Config) -> str:
     return "" if seeds.start == 0 else f", seeds {seeds[0]}-{seeds[-1]}"
 
 
-def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
+def _only_methods(runs: list[Run], keep: Sequence[str]) -> list[Run]:
+    """``runs`` with only the methods of ``keep``, in ``keep``'s order (rows and config).
+
+    Raises ConfigError for a method of ``keep`` that no run holds, or named twice, and for a
+    run that holds none of them.
+    """
+    held = {m for run in runs for m in run.config.trials.methods}
+    for method in keep:
+        if method not in held:
+            raise ConfigError(
+                f"--methods holds {method!r}, which none of the runs ran; "
+                f"allowed: {', '.join(sorted(held))}"
+            )
+    twice = sorted({m for m in keep if list(keep).count(m) > 1})
+    if twice:
+        raise ConfigError(f"--methods names {', '.join(twice)} more than once")
+    kept = []
+    for run in runs:
+        methods = tuple(m for m in keep if m in run.config.trials.methods)
+        if not methods:
+            raise ConfigError(
+                f"{run.path} holds none of --methods {', '.join(keep)} "
+                f"(it ran {', '.join(run.config.trials.methods)}); leave it out"
+            )
+        config = dataclasses.replace(
+            run.config, trials=dataclasses.replace(run.config.trials, methods=methods)
+        )
+        rows = [r for r in run.rows if r["method"] in methods]
+        kept.append(dataclasses.replace(run, config=config, rows=rows))
+    return kept
+
+
+def merge_runs(
+    out: str | Path, run_dirs: Sequence[str | Path], methods: Sequence[str] | None = None
+) -> list[dict]:
     """Write the merged run of ``run_dirs`` into ``out`` (see the module); returns its rows.
+    ``methods``: keep only these methods of the runs, in this order (None: all of them).
 
     Raises:
-      ConfigError, before anything is written: fewer than two runs; a folder that is not a
-        finished run (:func:`avs_jax.report.load_run`); configs that differ in any value but
-        those of :data:`MERGEABLE` (naming the values); a method, layout and seed in two
-        runs; layout or seed ranges with a gap between them; an ``out`` that holds a run or
-        is one of the inputs.
+      ConfigError, before anything is written: fewer than two runs (one is enough with
+        ``methods``); a folder that is not a finished run (:func:`avs_jax.report.load_run`);
+        a method of ``methods`` that no run holds, or a run that holds none of them; configs
+        that differ in any value but those of :data:`MERGEABLE` (naming the values); a
+        method, layout and seed in two runs; layout or seed ranges with a gap between them;
+        an ``out`` that holds a run or is one of the inputs.
     """
-    if len(run_dirs) < 2:
+    if methods is None and len(run_dirs) < 2:
         raise ConfigError(f"merge needs at least two run folders, got {len(run_dirs)}")
+    if not run_dirs:
+        raise ConfigError("merge needs at least one run folder, got 0")
     out = Path(out)
     check_out(out)
     if (out / "config.toml").exists() or (out / "trials.csv").exists():
@@ -106,6 +149,8 @@ def merge_runs(out: str | Path, run_dirs: Sequence[str | Path]) -> list[dict]:
     runs = [load_run(d) for d in run_dirs]
     if any(out.resolve() == r.path.resolve() for r in runs):
         raise ConfigError(f"--out {out} is one of the runs to merge; use another --out")
+    if methods is not None:
+        runs = _only_methods(runs, methods)
     first = runs[0]
     columns = [k for k in CSV_FIELDS if k in first.rows[0]]
     owner: dict[tuple[str, int, int], Path] = {}
@@ -195,17 +240,23 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("run_dirs", nargs="+", help="run folders (config.toml and trials.csv)")
     p.add_argument("--out", required=True, help="folder to write the merged run into")
+    p.add_argument(
+        "--methods",
+        nargs="+",
+        metavar="METHOD",
+        help="keep only these methods of the runs, in this order (one run is then enough)",
+    )
     return p
 
 
 def main(argv: list[str]) -> int:
-    """``avs-jax merge RUN_DIR... --out DIR``; returns 0, or 2 with one ``avs-jax merge:
+    """``avs-jax merge RUN_DIR... --out DIR [--methods M...]``; returns 0, or 2 with one ``avs-jax merge:
     error: ...`` line on stderr (nothing written) for runs that cannot be merged."""
     from avs_jax.cli import error_line
 
     args = _parser().parse_args(argv)
     try:
-        rows = merge_runs(args.out, args.run_dirs)
+        rows = merge_runs(args.out, args.run_dirs, args.methods)
     except (ConfigError, OSError) as e:
         print(error_line("merge", e), file=sys.stderr)
         return 2

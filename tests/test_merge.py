@@ -121,6 +121,38 @@ def test_merge_keeps_the_order_the_runs_are_given_in(runs):
     assert load_config(Path("merged/config.toml")).trials.methods == ("TD", "NOSAL", "PRIOR")
 
 
+def test_methods_taken_from_a_merged_run_join_other_runs_as_their_own_runs_would(runs, capsys):
+    """``--methods`` takes a run apart: NOSAL and TD taken from the whole run, with the
+    later seeds of the same methods, give the merge of the one-method runs of all seeds."""
+    config, rows, whole, _ = runs
+    first = part_run(Path("first"), rows, "trials.seeds=1")
+    later = part_run(Path("later"), rows, "trials.first_seed=1", "trials.seeds=1")
+    argv = ["merge", str(first), str(later), "--methods", "TD", "NOSAL", "--out", "picked"]
+    assert cli.main(argv) == 0
+    assert "48 trials of NOSAL, TD" in capsys.readouterr().out
+    picked = Path("picked")
+    assert load_config(picked / "config.toml").trials.methods == ("TD", "NOSAL")
+    td, nosal = (one_method_run(Path(f"only_{m}"), m, rows) for m in ("TD", "NOSAL"))
+    assert cli.main(["merge", str(td), str(nosal), "--out", "parts"]) == 0
+    assert read_csv(picked / "trials.csv") == read_csv(Path("parts/trials.csv"))
+    assert same_report(picked, Path("parts"))
+    assert cli.main(["merge", str(whole), "--methods", "PRIOR", "--out", "prior"]) == 0
+    assert read_csv(Path("prior/trials.csv")) == read_csv(
+        one_method_run(Path("only_prior"), "PRIOR", rows) / "trials.csv"
+    )
+
+
+def test_methods_that_no_run_holds_are_refused(runs, capsys):
+    _, _, whole, (nosal, _, td) = runs
+    msg = fails(capsys, ["merge", str(whole), "--methods", "BU", "--out", "merged"])
+    assert msg == "--methods holds 'BU', which none of the runs ran; allowed: NOSAL, PRIOR, TD"
+    msg = fails(capsys, ["merge", str(nosal), str(td), "--methods", "TD", "--out", "merged"])
+    assert msg == f"{nosal} holds none of --methods TD (it ran NOSAL); leave it out"
+    msg = fails(capsys, ["merge", str(whole), "--methods", "TD", "TD", "--out", "merged"])
+    assert msg == "--methods names TD more than once"
+    assert not Path("merged").exists()
+
+
 def test_runs_that_cannot_be_merged_are_refused(runs, capsys, tmp_path):
     _, rows, _, (nosal, prior, td) = runs
     msg = fails(capsys, ["merge", str(nosal), "--out", "merged"])
