@@ -250,8 +250,9 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str]) -> int:
-    """``avs-jax merge RUN_DIR... --out DIR [--methods M...]``; returns 0, or 2 with one ``avs-jax merge:
-    error: ...`` line on stderr (nothing written) for runs that cannot be merged."""
+    """``avs-jax merge RUN_DIR... --out DIR [--methods M...]``; returns 0, or 2 with one
+    ``avs-jax merge: error: ...`` line on stderr (nothing written) for runs that cannot be
+    merged."""
     from avs_jax.cli import error_line
 
     args = _parser().parse_args(argv)
