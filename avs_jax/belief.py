@@ -90,7 +90,7 @@ def project_saliency(
     floor_id: int,
     n: int,
     cell_m: float,
-    how: str = "scatter",
+    how: str = "auto",
 ) -> jax.Array:
     """P(τ | f) before normalisation: saliency summed into the cell under each 3-D hit.
 
@@ -100,7 +100,10 @@ def project_saliency(
     ``how`` (static): ``"scatter"``, a scatter-add, whose order of addition XLA leaves open
     (a GPU adds a crowded cell's pixels in whatever order its threads arrive, so runs may
     differ in the last bits); ``"matmul"``, the (n, H·W) @ (H·W, n) product of the pixels'
-    weighted one-hot rows and one-hot columns, which adds in one order on every run.
+    weighted one-hot rows and one-hot columns, which adds in one order on every run;
+    ``"auto"``, the scatter where the computation is lowered for a CPU (which adds in index
+    order, so it repeats, and is the fastest there) and the product on any other platform
+    (``jax.lax.platform_dependent``).
 
     Args:
       saliency: (H, W) float32 f >= 0; points: (H, W, 3) float32 world hits;
@@ -109,13 +112,22 @@ def project_saliency(
       (n·n,) float32 stimulus mass per cell.
     """
     idx, weight = saliency_weights(saliency, points, geom, floor_id, n, cell_m)
-    if how == "scatter":
+
+    def scatter(idx: jax.Array, weight: jax.Array) -> jax.Array:
         return jnp.zeros(n * n, jnp.float32).at[idx].add(weight)
-    if how == "matmul":
+
+    def matmul(idx: jax.Array, weight: jax.Array) -> jax.Array:
         rows = jax.nn.one_hot(idx // n, n, dtype=jnp.float32) * weight[:, None]
         columns = jax.nn.one_hot(idx % n, n, dtype=jnp.float32)
         return (rows.T @ columns).reshape(n * n)
-    raise ValueError(f"how = {how!r}: allowed 'scatter' or 'matmul'")
+
+    if how == "scatter":
+        return scatter(idx, weight)
+    if how == "matmul":
+        return matmul(idx, weight)
+    if how == "auto":
+        return jax.lax.platform_dependent(idx, weight, cpu=scatter, default=matmul)
+    raise ValueError(f"how = {how!r}: allowed 'auto', 'scatter' or 'matmul'")
 
 
 def saliency_weights(

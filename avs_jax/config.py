@@ -115,7 +115,7 @@ class DetectionConfig:
     stochastic: bool = _f(True, static="stochastic_detection")
 
 
-SALIENCY_SUMS = ("scatter", "matmul")
+SALIENCY_SUMS = ("auto", "scatter", "matmul")
 """The ways ``belief.saliency_sum`` may sum saliency into cells."""
 
 
@@ -133,9 +133,10 @@ class BeliefConfig:
     )  # b_stim = η(P(τ|f)·I), or η(P(τ|f))·I (avs_jax.belief.fuse_stimulus)
     found_clear_radius_m: float = _f(1.0, traced="found_clear_radius", ge=0.0)
     # how P(τ|f) sums pixels into cells: "scatter" (a scatter-add, whose order of addition a
-    # GPU may change between runs) or "matmul" (a one-hot matrix product: one order on every
-    # run; avs_jax.belief.project_saliency)
-    saliency_sum: str = _f("scatter", static="saliency_sum", choices=SALIENCY_SUMS)
+    # GPU changes between runs), "matmul" (a one-hot matrix product: one order on every run)
+    # or "auto" (the scatter on a CPU, where it repeats, the product elsewhere;
+    # avs_jax.belief.project_saliency)
+    saliency_sum: str = _f("auto", static="saliency_sum", choices=SALIENCY_SUMS)
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,8 @@ in the range), so such runs pair up exactly as the methods of one run do and giv
 one run over all layouts and seeds would. The merge checks that the runs' configs agree in
 everything but ``trials.methods``, ``trials.first_layout``, ``trials.layouts``,
 ``trials.first_seed`` and ``trials.seeds`` (and ``trials.chunk_size`` and ``trials.trace``,
-which change no record; the merged config keeps the first run's), that the runs' layout
+which change no record, and ``belief.saliency_sum``, which changes a record only as another
+card does; the merged config keeps the first run's), that the runs' layout
 ranges and seed ranges each join without a gap, and that no (method, layout, seed) is in two
 runs. It writes ``OUT/config.toml`` (the common config with the runs' methods in the order
 given and the joined layout and seed ranges) and ``OUT/trials.csv`` (every row, its
@@ -53,6 +54,12 @@ MERGEABLE = ("methods", "first_layout", "layouts", "first_seed", "seeds", "chunk
 """The ``trials`` values in which runs to merge may differ: which trials they ran, and how
 they batched and traced them, which leaves each trial's record as it is."""
 
+SUMMED_ALIKE = "saliency_sum"
+"""The ``belief`` value in which runs to merge may differ too: the order in which P(τ|f) adds
+its pixels, which changes a record as a change of card or batch does (in the last bits, and
+then in the decisions that follow), not the model. Each run's sum goes into the merged
+config's notes where they differ."""
+
 
 def _without_mergeable(config: Config) -> Config:
     trials = dataclasses.replace(
@@ -65,7 +72,8 @@ def _without_mergeable(config: Config) -> Config:
         chunk_size=1,
         trace=False,
     )
-    return dataclasses.replace(config, trials=trials)
+    belief = dataclasses.replace(config.belief, **{SUMMED_ALIKE: "auto"})
+    return dataclasses.replace(config, trials=trials, belief=belief)
 
 
 def _gap(values: list[int]) -> int | None:
@@ -158,7 +166,7 @@ def merge_runs(
     for run in runs:
         differ = config_differences(first.config, run.config)
         if differ:
-            allowed = ", ".join(f"trials.{k}" for k in MERGEABLE)
+            allowed = ", ".join([*(f"trials.{k}" for k in MERGEABLE), f"belief.{SUMMED_ALIKE}"])
             raise ConfigError(
                 f"{run.path} was made with another config than {first.path}: "
                 f"{', '.join(differ)} differ (only {allowed} may)"
@@ -214,10 +222,16 @@ def merge_runs(
             if (run.path, r["trial_id"]) in renumber
         ]
         trace.sort(key=lambda r: (r["trial_id"], r["cycle"]))
+    sums = {getattr(run.config.belief, SUMMED_ALIKE) for run in runs}
     note = "".join(
         f"# merged: {', '.join(run.config.trials.methods)}, layouts "
         f"{layout_range(run.config)[0]}-{layout_range(run.config)[-1]}"
         + _seeds_note(run.config)
+        + (
+            f", belief.{SUMMED_ALIKE} {getattr(run.config.belief, SUMMED_ALIKE)}"
+            if len(sums) > 1
+            else ""
+        )
         + f" from {run.path}\n"
         for run in runs
     )

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Does a search give the same record twice on this GPU? For each mode of MODES (default: all
 # three) runs a small TD run of experiment 2 (CPU-sized config, 7 trials, ACTIONS actions)
-# twice and compares the two runs' trials.csv: "default", XLA's defaults and the default
-# belief.saliency_sum = "scatter"; "deterministic", XLA_FLAGS=--xla_gpu_deterministic_ops=true;
-# "matmul", the defaults with belief.saliency_sum = "matmul". The first two modes also run
-# bench/scatter_determinism.py (the saliency-to-cell sums, R times on the same inputs).
+# twice and compares the two runs' trials.csv: "default", XLA's defaults and
+# belief.saliency_sum = "scatter"; "deterministic", the scatter with
+# XLA_FLAGS=--xla_gpu_deterministic_ops=true; "matmul", XLA's defaults with
+# belief.saliency_sum = "matmul" (what the default "auto" picks on a GPU). The first two
+# modes also run bench/scatter_determinism.py (the saliency-to-cell sums, R times on the same
+# inputs).
 # Everything lands in $OUT/determinism/ (tables, logs, the run folders' trials.csv).
 #   OUT=/tmp/out bash bench/gpu_determinism.sh
 set -uo pipefail

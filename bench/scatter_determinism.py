@@ -103,7 +103,7 @@ def main() -> None:
             ap.error(f"--{name} = {getattr(args, name)}: must be an integer >= 1")
     if min(args.worlds) < 1:
         ap.error(f"--worlds = {args.worlds}: each must be an integer >= 1")
-    scatter = lambda s, p, g: project_saliency(s, p, g, FLOOR, N, CELL_M)  # noqa: E731
+    scatter = lambda s, p, g: project_saliency(s, p, g, FLOOR, N, CELL_M, "scatter")  # noqa: E731
     sums = {
         "scatter-add": scatter,
         "one-hot product": sum_one_hot,

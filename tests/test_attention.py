@@ -73,8 +73,8 @@ def reference_projection(f, points, geom) -> np.ndarray:
     return out
 
 
-@pytest.mark.parametrize("how", ["scatter", "matmul"])
-def test_both_saliency_sums_match_a_float64_sum_and_batch_as_single(how):
+@pytest.mark.parametrize("how", ["scatter", "matmul", "auto"])
+def test_every_saliency_sum_matches_a_float64_sum_and_batch_as_single(how):
     views = [crowded_view(seed) for seed in range(3)]
     project = jax.jit(jax.vmap(lambda f, p, g: bel.project_saliency(f, p, g, FLOOR, N, CELL, how)))
     batch = np.asarray(project(*(jnp.asarray(np.stack(x)) for x in zip(*views))))
@@ -86,6 +86,24 @@ def test_both_saliency_sums_match_a_float64_sum_and_batch_as_single(how):
         np.testing.assert_allclose(batch[i], np.asarray(single), rtol=1e-6, atol=1e-6)
     with pytest.raises(ValueError, match="how = 'atomic'"):
         bel.project_saliency(*(jnp.asarray(x) for x in views[0]), FLOOR, N, CELL, "atomic")
+
+
+def test_the_auto_saliency_sum_is_the_scatter_on_a_cpu_bit_for_bit():
+    """``"auto"`` (the default) lowers to the scatter on a CPU, so every record made on a CPU
+    with ``"scatter"`` is the record ``"auto"`` makes; the product differs from it in the
+    last bits, which is what makes the check able to fail."""
+    if jax.default_backend() != "cpu":
+        pytest.skip(f"checks the CPU lowering; JAX runs on {jax.default_backend()}")
+    big = (crowded_view(seed, 120, 160) for seed in range(3))  # hundreds of pixels a cell
+    views = [jnp.asarray(np.stack(x)) for x in zip(*big)]
+
+    def summed(how: str) -> np.ndarray:
+        project = lambda f, p, g: bel.project_saliency(f, p, g, FLOOR, N, CELL, how)  # noqa: E731
+        return np.asarray(jax.jit(jax.vmap(project))(*views))
+
+    sums = {how: summed(how) for how in ("auto", "scatter", "matmul")}
+    assert sums["auto"].tobytes() == sums["scatter"].tobytes()
+    assert sums["matmul"].tobytes() != sums["scatter"].tobytes()
 
 
 def reference_inhibit_and_fuse(b, stim, inh, pose, eps, d_max=3.0, d_min=0.4, norm="after"):

@@ -142,6 +142,21 @@ def test_methods_taken_from_a_merged_run_join_other_runs_as_their_own_runs_would
     )
 
 
+def test_runs_that_sum_saliency_in_another_order_merge_and_say_so(runs, capsys):
+    """``belief.saliency_sum`` changes a record only as another card does, so runs made with
+    different sums merge (a GPU run's scatter seeds with its later product seeds), and the
+    merged config's notes say which run summed how."""
+    config, rows, whole, _ = runs
+    first = part_run(Path("first"), rows, "trials.seeds=1", "belief.saliency_sum=scatter")
+    later = part_run(Path("later"), rows, "trials.first_seed=1", "trials.seeds=1")
+    assert cli.main(["merge", str(first), str(later), "--out", "merged"]) == 0
+    text = Path("merged/config.toml").read_text()
+    assert ", belief.saliency_sum scatter from first" in text
+    assert "seeds 1-1, belief.saliency_sum auto from later" in text
+    assert load_config(Path("merged/config.toml")).belief.saliency_sum == "scatter"
+    assert read_csv(Path("merged/trials.csv")) == read_csv(whole / "trials.csv")
+
+
 def test_methods_that_no_run_holds_are_refused(runs, capsys):
     _, _, whole, (nosal, _, td) = runs
     msg = fails(capsys, ["merge", str(whole), "--methods", "BU", "--out", "merged"])
@@ -161,7 +176,7 @@ def test_runs_that_cannot_be_merged_are_refused(runs, capsys, tmp_path):
     msg = fails(capsys, ["merge", str(nosal), str(longer), "--out", "merged"])
     only = (
         "(only trials.methods, trials.first_layout, trials.layouts, trials.first_seed, "
-        "trials.seeds, trials.chunk_size, trials.trace may)"
+        "trials.seeds, trials.chunk_size, trials.trace, belief.saliency_sum may)"
     )
     assert f"trials.max_actions differ {only}" in msg
     msg = fails(capsys, ["merge", str(nosal), str(td), str(td), "--out", "merged"])
