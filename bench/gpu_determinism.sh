@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Does a search give the same record twice on this GPU? For each mode of MODES (default: all
-# three) runs a small TD run of experiment 2 (CPU-sized config, 7 trials, ACTIONS actions)
+# four) runs a small TD run of experiment 2 (CPU-sized config, 7 trials, ACTIONS actions)
 # twice and compares the two runs' trials.csv: "default", XLA's defaults and
 # belief.saliency_sum = "scatter"; "deterministic", the scatter with
 # XLA_FLAGS=--xla_gpu_deterministic_ops=true; "matmul", XLA's defaults with
-# belief.saliency_sum = "matmul" (what the default "auto" picks on a GPU). The first two
+# belief.saliency_sum = "matmul"; "auto", XLA's defaults with the default
+# belief.saliency_sum = "auto" (the product on a GPU, the scatter on a CPU). The first two
 # modes also run bench/scatter_determinism.py (the saliency-to-cell sums, R times on the same
 # inputs).
 # Everything lands in $OUT/determinism/ (tables, logs, the run folders' trials.csv).
@@ -12,15 +13,15 @@
 set -uo pipefail
 OUT=${OUT:-runs/gpu/out}
 ACTIONS=${ACTIONS:-60}
-MODES=${MODES:-default deterministic matmul}
+MODES=${MODES:-default deterministic matmul auto}
 # shellcheck source=bench/lib.sh
 source "$(dirname "$0")/lib.sh"
 require_positive_ints gpu_determinism.sh ACTIONS
 for mode in $MODES; do
   case $mode in
-    default | deterministic | matmul) ;;
+    default | deterministic | matmul | auto) ;;
     *)
-      echo "gpu_determinism.sh: MODES holds '$mode': allowed default, deterministic, matmul" >&2
+      echo "gpu_determinism.sh: MODES holds '$mode': allowed default, deterministic, matmul, auto" >&2
       exit 2
       ;;
   esac
@@ -33,8 +34,8 @@ for mode in $MODES; do
   flags=${XLA_FLAGS:-}
   sum=scatter
   if [[ $mode == deterministic ]]; then flags="$flags --xla_gpu_deterministic_ops=true"; fi
-  if [[ $mode == matmul ]]; then sum=matmul; fi
-  if [[ $mode != matmul ]]; then
+  if [[ $mode == matmul || $mode == auto ]]; then sum=$mode; fi
+  if [[ $mode == default || $mode == deterministic ]]; then
     XLA_FLAGS="$flags" python bench/scatter_determinism.py --worlds 1 35 256 --repeats 20 \
       > "$dest/scatter_$mode.md" 2> "$dest/scatter_$mode.log"
   fi

@@ -200,17 +200,18 @@ def test_gpu_determinism_rejects_an_unknown_mode_before_running(fake_env, tmp_pa
     env = {**fake_env, "OUT": str(tmp_path / "out"), "MODES": "default atomic"}
     result = _bash("gpu_determinism.sh", env)
     assert result.returncode == 2
-    assert "MODES holds 'atomic': allowed default, deterministic, matmul" in result.stderr
+    assert "MODES holds 'atomic': allowed default, deterministic, matmul, auto" in result.stderr
     assert not Path(fake_env["FAKE_CALLS"]).exists()
     assert not (tmp_path / "out").exists()
 
 
-def test_gpu_determinism_runs_each_mode_twice_with_its_sum(fake_env, tmp_path):
-    env = {**fake_env, "OUT": str(tmp_path / "out"), "MODES": "matmul", "ACTIONS": "3"}
+@pytest.mark.parametrize("mode", ["matmul", "auto"])
+def test_gpu_determinism_runs_each_mode_twice_with_its_sum(fake_env, tmp_path, mode):
+    env = {**fake_env, "OUT": str(tmp_path / "out"), "MODES": mode, "ACTIONS": "3"}
     result = _bash("gpu_determinism.sh", env, cwd=ROOT)
     assert result.returncode == 0, result.stderr
     calls = Path(fake_env["FAKE_CALLS"]).read_text().splitlines()
-    assert len(calls) == 2  # no scatter bench in matmul mode, two runs
-    assert all("--set belief.saliency_sum=matmul" in c and "max_actions=3" in c for c in calls)
+    assert len(calls) == 2  # no scatter bench in these modes, two runs
+    assert all(f"--set belief.saliency_sum={mode}" in c and "max_actions=3" in c for c in calls)
     runs = (tmp_path / "out" / "determinism" / "runs.txt").read_text()
-    assert "matmul: the two runs' trials.csv are identical" in runs
+    assert f"{mode}: the two runs' trials.csv are identical" in runs
