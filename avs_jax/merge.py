@@ -15,7 +15,8 @@ which change no record, and ``belief.saliency_sum``, which changes a record only
 card does; the merged config keeps the first run's), that the runs' layout
 ranges and seed ranges each join without a gap, and that no (method, layout, seed) is in two
 runs. It writes ``OUT/config.toml`` (the common config with the runs' methods in the order
-given and the joined layout and seed ranges) and ``OUT/trials.csv`` (every row, its
+given and the joined layout and seed ranges; its closing notes say which run gave what and
+keep, indented, the notes of runs that were merges) and ``OUT/trials.csv`` (every row, its
 ``trial_id`` renumbered to the merged trial grid). ``avs-jax report OUT`` then pairs every
 method with NOSAL, and ``avs-jax replay OUT --trial K`` re-runs a merged trial with the key it
 ran with. Where every run was traced (``trials.trace``), their traces, renumbered alike, go to
@@ -98,6 +99,13 @@ def _seeds_note(config: Config) -> str:
     (so the notes of runs that only split methods or layouts read as before)."""
     seeds = seed_range(config)
     return "" if seeds.start == 0 else f", seeds {seeds[0]}-{seeds[-1]}"
+
+
+def _earlier_notes(run_dir: Path) -> str:
+    """The ``# merged:`` notes of a run that was itself merged, each indented one step
+    deeper under the note of that run, so that a merge of merges keeps every part's source."""
+    lines = (run_dir / "config.toml").read_text().splitlines()
+    return "".join(f"#  {line[1:]}\n" for line in lines if line.lstrip("# ").startswith("merged: "))
 
 
 def _only_methods(runs: list[Run], keep: Sequence[str]) -> list[Run]:
@@ -233,6 +241,7 @@ def merge_runs(
             else ""
         )
         + f" from {run.path}\n"
+        + _earlier_notes(run.path)
         for run in runs
     )
     out.mkdir(parents=True, exist_ok=True)

@@ -157,6 +157,22 @@ def test_runs_that_sum_saliency_in_another_order_merge_and_say_so(runs, capsys):
     assert read_csv(Path("merged/trials.csv")) == read_csv(whole / "trials.csv")
 
 
+def test_a_merge_of_merges_keeps_the_notes_of_its_parts(runs):
+    """Seeds added to a merged run: the new notes name the merged run and, under it, the
+    parts it was made of."""
+    _, _, _, (nosal, prior, td) = runs
+    first = Path("first")
+    assert cli.main(["merge", str(nosal), str(td), "--out", str(first)]) == 0
+    assert cli.main(["merge", str(first), str(prior), "--out", "again"]) == 0
+    notes = [line for line in Path("again/config.toml").read_text().splitlines() if "#" in line]
+    assert notes == [
+        "# merged: NOSAL, TD, layouts 0-1 from first",
+        f"#   merged: NOSAL, layouts 0-1 from {nosal}",
+        f"#   merged: TD, layouts 0-1 from {td}",
+        f"# merged: PRIOR, layouts 0-1 from {prior}",
+    ]
+
+
 def test_methods_that_no_run_holds_are_refused(runs, capsys):
     _, _, whole, (nosal, _, td) = runs
     msg = fails(capsys, ["merge", str(whole), "--methods", "BU", "--out", "merged"])
