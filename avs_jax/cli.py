@@ -36,7 +36,7 @@ SUBCOMMANDS = {
     "ica": ("avs_jax.attention.ica", "train or show the AIM ICA basis"),
     "scene": ("avs_jax.scene_tools", "draw a scene family's layout or print its statistics"),
     "report": ("avs_jax.report", "tables, statistics and figures of a finished run"),
-    "compare": ("avs_jax.compare", "every pair of a run's methods: paired tests and intervals"),
+    "compare": ("avs_jax.compare", "paired tests of a run's methods, or against another run's"),
     "merge": ("avs_jax.merge", "join runs of one config, made method by method, into one run"),
     "bench": ("avs_jax.profiling", "profile a search step or run the planner study"),
     "cache": ("avs_jax.compile_cache", "show or clear the persistent compilation cache"),

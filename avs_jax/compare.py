@@ -19,16 +19,25 @@ start)``, and those means are paired: a seed changes only a trial's random draws
 the seeds of a configuration give the same record (bench/seed_replicates.py) pairing trials
 would count that configuration once per seed. Printed as markdown, all targets and then each
 target, or as JSON with ``--json``; nothing is written.
+
+``--against OTHER`` compares two runs instead of two methods, for an ablation: each method
+that both runs ran is paired with itself in ``OTHER`` (A: this run, B: ``OTHER``) on the
+configurations both ran, with the same statistics. The runs must agree in what a
+configuration ``(layout, target, start, seed)`` is (:data:`CONFIGURATION_VALUES`); every
+other value in which their configs differ is listed beside the tables, the switch under
+study and any other.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 
 import numpy as np
 
-from avs_jax.config import ConfigError
+from avs_jax.config import ConfigError, to_dict
+from avs_jax.merge import MERGEABLE
 from avs_jax.report import (
     BASELINE,
     CONFIGURATION_KEY,
@@ -85,6 +94,72 @@ def chosen_methods(run: Run, asked: list[str] | None) -> list[str]:
             f"found {', '.join(methods) or 'none'}"
         )
     return methods
+
+
+CONFIGURATION_VALUES = (
+    "trials.targets",
+    "trials.starts",
+    "trials.seed",
+    "trials.start_turn_deg",
+)
+"""With every ``scene`` value, what makes a (layout, target, start, seed) the same trial in
+two runs (its office, target, start pose and heading, and PRNG key): runs compared with
+``--against`` must agree in them."""
+
+
+def config_changes(run: Run, other: Run) -> list[dict]:
+    """``{"value": "section.key", "run": ..., "against": ...}`` for every config value in
+    which ``run`` and ``other`` differ, the trials' ranges and batching
+    (:data:`~avs_jax.merge.MERGEABLE`) aside. Raises ReportError where they differ in a
+    ``scene`` value or one of :data:`CONFIGURATION_VALUES`."""
+    a, b = to_dict(run.config), to_dict(other.config)
+    changes = [
+        {"value": f"{section}.{key}", "run": a[section][key], "against": b[section].get(key)}
+        for section in a
+        for key in a[section]
+        if a[section][key] != b.get(section, {}).get(key)
+        and not (section == "trials" and key in MERGEABLE)
+    ]
+    fixed = [
+        c["value"]
+        for c in changes
+        if c["value"].startswith("scene.") or c["value"] in CONFIGURATION_VALUES
+    ]
+    if fixed:
+        raise ReportError(
+            f"--against {other.path}: its {', '.join(fixed)} "
+            f"{'differs' if len(fixed) == 1 else 'differ'} from {run.path}'s, so "
+            "their trials are not the same configurations; runs compared so must agree in "
+            f"every scene value and in {', '.join(CONFIGURATION_VALUES)}"
+        )
+    return changes
+
+
+def shared_methods(run: Run, other: Run, asked: list[str] | None) -> list[str]:
+    """The methods to pair across two runs: ``asked`` (each must have finished trials in
+    both), else those with finished trials in both, in ``run``'s order. Raises ReportError
+    for a method missing from either, a repeated one, or none."""
+    finished = [
+        {m for m in r.methods if any(row["method"] == m for row in r.rows)} for r in (run, other)
+    ]
+    both = [m for m in run.methods if m in finished[0] & finished[1]]
+    if asked is not None:
+        missing = [m for m in asked if m not in both]
+        if missing:
+            raise ReportError(
+                f"--methods: {', '.join(missing)} not finished in both {run.path} and "
+                f"{other.path}; both hold {', '.join(both) or 'no method'}"
+            )
+        if len(set(asked)) != len(asked):
+            raise ReportError(f"--methods: {' '.join(asked)} names a method twice")
+        return list(asked)
+    if not both:
+        raise ReportError(
+            f"{run.path} ({', '.join(sorted(finished[0])) or 'no method'}) and {other.path} "
+            f"({', '.join(sorted(finished[1])) or 'no method'}) have no method with finished "
+            "trials in common"
+        )
+    return both
 
 
 SEED_MEAN = -1
@@ -154,6 +229,56 @@ def build_comparison(
     }
 
 
+def build_run_comparison(
+    run: Run,
+    other: Run,
+    methods: list[str],
+    n_boot: int = 2000,
+    seed: int = 0,
+    n_perm: int = 10_000,
+    by_seed_means: bool = False,
+) -> dict:
+    """Each of ``methods`` in ``run`` (A) against the same method in ``other`` (B), in every
+    scope, JSON-ready, with the config values in which the runs differ
+    (:func:`config_changes`, which raises first for runs whose trials are not the same)."""
+    changes = config_changes(run, other)
+    scopes = []
+    for scope, targets in scopes_of(run.config):
+        pairs = []
+        for method in methods:
+            rows_a, rows_b = (
+                [r for r in r_.rows if r["method"] == method and r["target"] in targets]
+                for r_ in (run, other)
+            )
+            if by_seed_means:
+                rows_a, rows_b = (seed_means(r) for r in common_trials(rows_a, rows_b))
+            labels = (scope, method, "against run")
+            vs = paired_comparison(rows_a, rows_b, labels, n_boot, seed, n_perm)
+            pairs.append({"method": method, "against": method, **vs})
+        scopes.append({"scope": scope, "targets": targets, "pairs": pairs})
+    return {
+        "run": str(run.path),
+        "against_run": str(other.path),
+        "differences": changes,
+        "methods": methods,
+        "bootstrap": {"resamples": n_boot, "seed": seed},
+        "sign_flip_permutations": n_perm,
+        "paired_on": "seed means of configurations" if by_seed_means else "trials",
+        "scopes": scopes,
+    }
+
+
+def _changes_line(comparison: dict) -> str:
+    changes = comparison["differences"]
+    if not changes:
+        return "The two runs' configs differ in no value but the trials' ranges and batching."
+    listed = "; ".join(
+        f"{c['value']} = {json.dumps(c['run'])} (A) against {json.dumps(c['against'])} (B)"
+        for c in changes
+    )
+    return f"The two runs' configs differ in: {listed}."
+
+
 def to_markdown(comparison: dict) -> str:
     """The comparison as markdown tables, one per scope, headed as the report's
     (:func:`~avs_jax.report.titled_scopes`)."""
@@ -165,14 +290,22 @@ def to_markdown(comparison: dict) -> str:
         )
     else:
         paired = "the configurations (layout, target, start, seed) both ran"
+    against = comparison.get("against_run")
+    if against is None:
+        title, who = comparison["run"], "method A with method B"
+    else:
+        title = f"{comparison['run']} (A) against {against} (B)"
+        who = f"each method of {comparison['run']} (A) with the same method of {against} (B)"
     lines = [
-        f"# Paired comparisons: {comparison['run']}",
+        f"# Paired comparisons: {title}",
         "",
-        f"Each row pairs method A with method B on {paired}. Differences are A − B in "
+        f"Each row pairs {who} on {paired}. Differences are A − B in "
         "actions; improvement = 100 (1 − mean A / mean B). Intervals: 95 % percentile "
         f"bootstrap, {boot['resamples']} resamples, seed {boot['seed']}, configurations "
         "resampled in pairs.",
     ]
+    if against is not None:
+        lines += ["", _changes_line(comparison)]
     for title, scope in titled_scopes(comparison["scopes"]):
         lines += [
             "",
@@ -200,6 +333,13 @@ def _parser() -> argparse.ArgumentParser:
         metavar="METHOD",
         help="the methods to pair, in this order (default: the run's, in config order)",
     )
+    p.add_argument(
+        "--against",
+        default=None,
+        metavar="OTHER_RUN",
+        help="pair each method with the same method of this run (an ablation: the runs "
+        "differ in a switch, not in their trials) instead of with the run's other methods",
+    )
     p.add_argument("--bootstrap", type=int, default=2000, help="bootstrap resamples")
     p.add_argument("--permutations", type=int, default=10_000, help="sign-flip patterns drawn")
     p.add_argument("--seed", type=int, default=0, help="seed of the bootstrap and permutations")
@@ -214,9 +354,9 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str]) -> int:
-    """``avs-jax compare DIR [--methods M ...] [--bootstrap N] [--permutations N] [--seed S]
-    [--seed-means] [--json]``; returns 0, or 2 with one ``avs-jax compare: error: ...`` line
-    on stderr."""
+    """``avs-jax compare DIR [--against OTHER] [--methods M ...] [--bootstrap N]
+    [--permutations N] [--seed S] [--seed-means] [--json]``; returns 0, or 2 with one
+    ``avs-jax compare: error: ...`` line on stderr."""
     from avs_jax.cli import error_line
 
     args = _parser().parse_args(argv)
@@ -224,10 +364,13 @@ def main(argv: list[str]) -> int:
         if args.bootstrap < 1 or args.permutations < 1:
             raise ReportError("--bootstrap and --permutations must be >= 1")
         run = load_run(args.run_dir)
-        methods = chosen_methods(run, args.methods)
-        comparison = build_comparison(
-            run, methods, args.bootstrap, args.seed, args.permutations, args.seed_means
-        )
+        stats = (args.bootstrap, args.seed, args.permutations, args.seed_means)
+        if args.against is None:
+            comparison = build_comparison(run, chosen_methods(run, args.methods), *stats)
+        else:
+            other = load_run(args.against)
+            methods = shared_methods(run, other, args.methods)
+            comparison = build_run_comparison(run, other, methods, *stats)
     except (ConfigError, OSError) as e:
         print(error_line("compare", e), file=sys.stderr)
         return 2

@@ -204,3 +204,76 @@ def test_seed_means_average_only_the_seeds_both_methods_ran(config):
     assert nosal_common == nosal
     means = compare.seed_means(td_common)
     assert all(m["seeds"] == 1 for m in means)
+
+
+@pytest.fixture(scope="module")
+def ablated_dir(tmp_path_factory, config):
+    """NOSAL and TD on the synthetic grid with the angle model's peak at 1 and other rows."""
+    ablated = load_config(
+        "paper.toml", [*SYNTHETIC, "trials.methods=['NOSAL', 'TD']", "sensor.angle_peak_one=true"]
+    )
+    return write_run(tmp_path_factory.mktemp("ablated"), ablated, synthetic_rows(ablated, seed=2))
+
+
+def by_key(rows: list[dict], method: str, column: str) -> dict[tuple, float]:
+    return {report.pair_key(r): float(r[column]) for r in rows if r["method"] == method}
+
+
+def test_a_run_against_another_pairs_each_method_with_itself(ablated_dir, run_dir, config, capsys):
+    stats = pytest.importorskip("scipy.stats")
+    ours = compare_json(ablated_dir, capsys, "--against", str(run_dir))
+    assert ours["methods"] == ["NOSAL", "TD"]  # PRIOR: not in the ablated run
+    assert ours["differences"] == [
+        {"value": "sensor.angle_peak_one", "run": True, "against": False}
+    ]
+    mine = report.load_run(ablated_dir).rows
+    theirs = synthetic_rows(config)
+    for method in ("NOSAL", "TD"):
+        pair = pairs_of(ours, "all targets")[(method, method)]
+        a, b = (by_key(rows, method, "actions") for rows in (mine, theirs))
+        keys = sorted(a)
+        d = np.array([a[k] - b[k] for k in keys], np.float64)
+        assert pair["pairs"] == d.size == 24
+        assert pair["paired_test"]["mean_difference"] == pytest.approx(d.mean(), rel=1e-12)
+        expected = stats.wilcoxon(d, zero_method="wilcox", correction=False, method="approx")
+        assert pair["paired_test"]["wilcoxon"]["p"] == pytest.approx(expected.pvalue, rel=1e-10)
+        mean_a, mean_b = np.mean([a[k] for k in keys]), np.mean([b[k] for k in keys])
+        assert pair["actions"]["improvement_pct"] == pytest.approx(
+            100.0 * (1.0 - mean_a / mean_b), rel=1e-12
+        )
+    assert compare.main([str(ablated_dir), "--against", str(run_dir)]) == 0
+    text = capsys.readouterr().out
+    assert "differ in: sensor.angle_peak_one = true (A) against false (B)." in text
+    assert "| TD | TD | 24 |" in text and "| NOSAL | NOSAL | 12 |" in text
+
+
+def test_a_run_against_itself_differs_in_nothing(run_dir, capsys):
+    ours = compare_json(run_dir, capsys, "--against", str(run_dir), "--seed-means")
+    assert ours["differences"] == [] and ours["methods"] == ["NOSAL", "PRIOR", "TD"]
+    for scope in ours["scopes"]:
+        for pair in scope["pairs"]:
+            assert pair["paired_test"]["mean_difference"] == 0.0
+            assert pair["actions"]["improvement_pct"] == 0.0
+
+
+@pytest.mark.parametrize(
+    ("override", "extra", "message"),
+    [
+        (
+            "trials.start_turn_deg=90",
+            [],
+            "its trials.start_turn_deg differs from",
+        ),
+        ("trials.methods=['BU']", [], "have no method with finished trials in common"),
+        ("trials.methods=['TD']", ["--methods", "PRIOR"], "--methods: PRIOR not finished in both"),
+    ],
+)
+def test_runs_that_cannot_be_paired_are_refused(
+    run_dir, tmp_path, capsys, override, extra, message
+):
+    other = load_config("paper.toml", [*SYNTHETIC, override])
+    folder = write_run(tmp_path / "other", other, synthetic_rows(other))
+    assert compare.main([str(folder), "--against", str(run_dir), *extra]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.startswith("avs-jax compare: error: ")
+    assert message in captured.err
