@@ -71,23 +71,33 @@ def method_pairs(methods: list[str]) -> list[tuple[str, str]]:
     return pairs
 
 
+def finished_methods(run: Run) -> list[str]:
+    """The run's methods (:attr:`Run.methods`, the report's order) that have finished trials."""
+    return [m for m in run.methods if any(r["method"] == m for r in run.rows)]
+
+
+def _asked_methods(asked: list[str], present: list[str], where: str) -> list[str]:
+    """``asked``, each checked to be one of ``present`` and named once; ``where`` ends the
+    message for one that is not. Raises ReportError."""
+    unknown = [m for m in asked if m not in present]
+    if unknown:
+        raise ReportError(f"--methods: {', '.join(unknown)} {where}")
+    if len(set(asked)) != len(asked):
+        raise ReportError(f"--methods: {' '.join(asked)} names a method twice")
+    return list(asked)
+
+
 def chosen_methods(run: Run, asked: list[str] | None) -> list[str]:
-    """The methods to pair: ``asked`` (checked against the run's), else those of the run's
-    methods (:attr:`Run.methods`, the report's order) that have finished trials. Raises
-    ReportError for an unknown or repeated method, or fewer than two."""
-    present = [m for m in run.methods if any(r["method"] == m for r in run.rows)]
-    if asked is None:
-        methods = present
-    else:
-        unknown = [m for m in asked if m not in present]
-        if unknown:
-            raise ReportError(
-                f"--methods: {', '.join(unknown)} not in {run.path}, whose finished trials "
-                f"are of {', '.join(present) or 'no method'}"
-            )
-        if len(set(asked)) != len(asked):
-            raise ReportError(f"--methods: {' '.join(asked)} names a method twice")
-        methods = list(asked)
+    """The methods to pair: ``asked`` (checked against the run's), else the run's methods
+    that have finished trials (:func:`finished_methods`). Raises ReportError for an unknown
+    or repeated method, or fewer than two."""
+    present = finished_methods(run)
+    methods = present
+    if asked is not None:
+        held = ", ".join(present) or "no method"
+        methods = _asked_methods(
+            asked, present, f"not in {run.path}, whose finished trials are of {held}"
+        )
     if len(methods) < 2:
         raise ReportError(
             f"{run.path}: compare needs two methods with finished trials, "
@@ -139,25 +149,16 @@ def shared_methods(run: Run, other: Run, asked: list[str] | None) -> list[str]:
     """The methods to pair across two runs: ``asked`` (each must have finished trials in
     both), else those with finished trials in both, in ``run``'s order. Raises ReportError
     for a method missing from either, a repeated one, or none."""
-    finished = [
-        {m for m in r.methods if any(row["method"] == m for row in r.rows)} for r in (run, other)
-    ]
-    both = [m for m in run.methods if m in finished[0] & finished[1]]
+    mine, theirs = finished_methods(run), finished_methods(other)
+    both = [m for m in mine if m in theirs]
     if asked is not None:
-        missing = [m for m in asked if m not in both]
-        if missing:
-            raise ReportError(
-                f"--methods: {', '.join(missing)} not finished in both {run.path} and "
-                f"{other.path}; both hold {', '.join(both) or 'no method'}"
-            )
-        if len(set(asked)) != len(asked):
-            raise ReportError(f"--methods: {' '.join(asked)} names a method twice")
-        return list(asked)
+        where = f"not finished in both {run.path} and {other.path}; both hold"
+        return _asked_methods(asked, both, f"{where} {', '.join(both) or 'no method'}")
     if not both:
         raise ReportError(
-            f"{run.path} ({', '.join(sorted(finished[0])) or 'no method'}) and {other.path} "
-            f"({', '.join(sorted(finished[1])) or 'no method'}) have no method with finished "
-            "trials in common"
+            f"{run.path} ({', '.join(mine) or 'no method'}) and {other.path} "
+            f"({', '.join(theirs) or 'no method'}) have no method with finished trials in "
+            "common"
         )
     return both
 
@@ -195,6 +196,11 @@ def common_trials(rows_a: list[dict], rows_b: list[dict]) -> tuple[list[dict], l
     return [r for r in rows_a if pair_key(r) in both], [r for r in rows_b if pair_key(r) in both]
 
 
+def _rows(run: Run, method: str, targets: list[int]) -> list[dict]:
+    """The rows of one method of ``run`` whose target is one of ``targets``."""
+    return [r for r in run.rows if r["method"] == method and r["target"] in targets]
+
+
 def build_comparison(
     run: Run,
     methods: list[str],
@@ -202,64 +208,37 @@ def build_comparison(
     seed: int = 0,
     n_perm: int = 10_000,
     by_seed_means: bool = False,
+    against: Run | None = None,
 ) -> dict:
     """Every pair of ``methods`` in every scope (all targets, then each target), JSON-ready;
+    with ``against``, each of ``methods`` in ``run`` (A) against the same method in
+    ``against`` (B) instead, with the config values in which the runs differ
+    (:func:`config_changes`, which raises first for runs whose trials are not the same).
     ``by_seed_means`` pairs configurations' seed means (:func:`seed_means`) over the seeds
-    both methods ran (:func:`common_trials`), not trials."""
+    both sides ran (:func:`common_trials`), not trials."""
+    changes = None if against is None else config_changes(run, against)
     scopes = []
     for scope, targets in scopes_of(run.config):
-        rows = [r for r in run.rows if r["target"] in targets]
-        by_method = {m: [r for r in rows if r["method"] == m] for m in methods}
+        if against is None:
+            sides = [
+                (a, run, b, run, (scope, a) if b == BASELINE else (scope, a, "against", b))
+                for a, b in method_pairs(methods)
+            ]
+        else:
+            sides = [(m, run, m, against, (scope, m, "against run")) for m in methods]
         pairs = []
-        for a, b in method_pairs(methods):
-            labels = (scope, a) if b == BASELINE else (scope, a, "against", b)
-            rows_a, rows_b = by_method[a], by_method[b]
+        for a, run_a, b, run_b, labels in sides:
+            rows_a, rows_b = _rows(run_a, a, targets), _rows(run_b, b, targets)
             if by_seed_means:
                 rows_a, rows_b = (seed_means(r) for r in common_trials(rows_a, rows_b))
             vs = paired_comparison(rows_a, rows_b, labels, n_boot, seed, n_perm)
             pairs.append({"method": a, "against": b, **vs})
         scopes.append({"scope": scope, "targets": targets, "pairs": pairs})
+    out: dict = {"run": str(run.path)}
+    if against is not None:
+        out.update(against_run=str(against.path), differences=changes)
     return {
-        "run": str(run.path),
-        "methods": methods,
-        "bootstrap": {"resamples": n_boot, "seed": seed},
-        "sign_flip_permutations": n_perm,
-        "paired_on": "seed means of configurations" if by_seed_means else "trials",
-        "scopes": scopes,
-    }
-
-
-def build_run_comparison(
-    run: Run,
-    other: Run,
-    methods: list[str],
-    n_boot: int = 2000,
-    seed: int = 0,
-    n_perm: int = 10_000,
-    by_seed_means: bool = False,
-) -> dict:
-    """Each of ``methods`` in ``run`` (A) against the same method in ``other`` (B), in every
-    scope, JSON-ready, with the config values in which the runs differ
-    (:func:`config_changes`, which raises first for runs whose trials are not the same)."""
-    changes = config_changes(run, other)
-    scopes = []
-    for scope, targets in scopes_of(run.config):
-        pairs = []
-        for method in methods:
-            rows_a, rows_b = (
-                [r for r in r_.rows if r["method"] == method and r["target"] in targets]
-                for r_ in (run, other)
-            )
-            if by_seed_means:
-                rows_a, rows_b = (seed_means(r) for r in common_trials(rows_a, rows_b))
-            labels = (scope, method, "against run")
-            vs = paired_comparison(rows_a, rows_b, labels, n_boot, seed, n_perm)
-            pairs.append({"method": method, "against": method, **vs})
-        scopes.append({"scope": scope, "targets": targets, "pairs": pairs})
-    return {
-        "run": str(run.path),
-        "against_run": str(other.path),
-        "differences": changes,
+        **out,
         "methods": methods,
         "bootstrap": {"resamples": n_boot, "seed": seed},
         "sign_flip_permutations": n_perm,
@@ -370,7 +349,7 @@ def main(argv: list[str]) -> int:
         else:
             other = load_run(args.against)
             methods = shared_methods(run, other, args.methods)
-            comparison = build_run_comparison(run, other, methods, *stats)
+            comparison = build_comparison(run, methods, *stats, against=other)
     except (ConfigError, OSError) as e:
         print(error_line("compare", e), file=sys.stderr)
         return 2
