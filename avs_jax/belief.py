@@ -100,7 +100,9 @@ def project_saliency(
     ``how`` (static): ``"scatter"``, a scatter-add, whose order of addition XLA leaves open
     (a GPU adds a crowded cell's pixels in whatever order its threads arrive, so runs may
     differ in the last bits); ``"matmul"``, the (n, H·W) @ (H·W, n) product of the pixels'
-    weighted one-hot rows and one-hot columns, which adds in one order on every run;
+    weighted one-hot rows and one-hot columns, which adds in one order on every run (in full
+    float32: at JAX's default precision an H100 multiplies float32 in TF32, which would round
+    each weight to 11 significant bits);
     ``"auto"``, the scatter where the computation is lowered for a CPU (which adds in index
     order, so it repeats, and is the fastest there) and the product on any other platform
     (``jax.lax.platform_dependent``).
@@ -119,7 +121,7 @@ def project_saliency(
     def matmul(idx: jax.Array, weight: jax.Array) -> jax.Array:
         rows = jax.nn.one_hot(idx // n, n, dtype=jnp.float32) * weight[:, None]
         columns = jax.nn.one_hot(idx % n, n, dtype=jnp.float32)
-        return (rows.T @ columns).reshape(n * n)
+        return jnp.matmul(rows.T, columns, precision=jax.lax.Precision.HIGHEST).reshape(n * n)
 
     if how == "scatter":
         return scatter(idx, weight)

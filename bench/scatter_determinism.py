@@ -6,11 +6,11 @@ sums that differ in the last bits from one run to the next; a search that fuses 
 then drifts apart over its decisions. This runs the jitted, vmapped sum over B worlds of
 pixels that crowd into few cells (a camera facing a wall), R times on the same inputs, and
 reports how many runs gave bitwise the first run's sums and the largest difference, beside
-three sums in a fixed order: a one-hot matrix product (pixels x 400 cells), a separable one
+sums in a fixed order: a one-hot matrix product (pixels x 400 cells), a separable one
 (the cell's row and column one-hot, a 20 x pixels x 20 product: ``belief.saliency_sum =
-"matmul"``) and a sort then segmented
-cumulative sum. Each is also compared with a float64 numpy sum. Medians of R timed runs,
-compiled first.
+"matmul"``, in full float32), the separable one at JAX's default precision (TF32 on a recent
+GPU) and a sort then segmented cumulative sum. Each is also compared with a float64 numpy
+sum. Medians of R timed runs, compiled first.
 
     python bench/scatter_determinism.py [--worlds 1 64 512] [--repeats 20]
 """
@@ -69,6 +69,14 @@ def sum_separable(saliency, points, geom):
     return project_saliency(saliency, points, geom, FLOOR, N, CELL_M, "matmul")
 
 
+def sum_separable_default(saliency, points, geom):
+    """The separable product at JAX's default precision, which lets a recent GPU multiply
+    float32 in TF32 (11 significant bits); the library's ``"matmul"`` asks for float32."""
+    idx, w = _weights(saliency, points, geom)
+    rows = jax.nn.one_hot(idx // N, N, dtype=jnp.float32) * w[:, None]
+    return jnp.einsum("pr,pc->rc", rows, jax.nn.one_hot(idx % N, N, dtype=jnp.float32)).ravel()
+
+
 def sum_sorted(saliency, points, geom):
     """The same sum by sorting the pixels by cell and differencing a cumulative sum."""
     idx, w = _weights(saliency, points, geom)
@@ -108,6 +116,7 @@ def main() -> None:
         "scatter-add": scatter,
         "one-hot product": sum_one_hot,
         "separable one-hot product (matmul)": sum_separable,
+        "separable one-hot product, JAX's default precision": sum_separable_default,
         "sort + cumsum": sum_sorted,
     }
     device = device_description()

@@ -185,6 +185,7 @@ def test_the_fixed_order_sums_match_the_scatter_and_a_float64_sum():
             ("scatter", lambda s, p, g: scatter.project_saliency(s, p, g, 0, 20, 1.0)),
             ("one_hot", scatter.sum_one_hot),
             ("separable", scatter.sum_separable),
+            ("separable_default", scatter.sum_separable_default),
             ("sorted", scatter.sum_sorted),
         )
     }

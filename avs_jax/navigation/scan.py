@@ -93,8 +93,9 @@ def nearest_hits(
     nearest = jnp.full(dirs.shape[0], jnp.inf, jnp.float32)
     for gtype, ids in geoms:
         rot = data.geom_xmat[ids]  # (K, 3, 3)
-        local_origin = jnp.einsum("kji,kj->ki", rot, origin - data.geom_xpos[ids])
-        local_dirs = jnp.einsum("kji,rj->rki", rot, dirs)  # (R, K, 3)
+        full = jax.lax.Precision.HIGHEST  # float32, not a recent GPU's default TF32
+        local_origin = jnp.einsum("kji,kj->ki", rot, origin - data.geom_xpos[ids], precision=full)
+        local_dirs = jnp.einsum("kji,rj->rki", rot, dirs, precision=full)  # (R, K, 3)
         size = model.geom_size[ids]
         fn = jax.vmap(functools.partial(ray_geom, geomtype=mjx.GeomType(gtype)))  # over K
         dist = jax.vmap(lambda v, fn=fn, s=size, p=local_origin: fn(s, p, v))(local_dirs)

@@ -22,6 +22,10 @@ from avs_jax.config import Static
 _SUN = np.array([0.35, 0.25, 1.0]) / np.linalg.norm([0.35, 0.25, 1.0])
 _SKY = np.array([0.78, 0.8, 0.84], np.float32)
 
+FULL = jax.lax.Precision.HIGHEST
+"""The precision of the sensing's float32 products: JAX's default lets a recent GPU (an H100)
+multiply float32 in TF32, which keeps 11 significant bits; on a CPU both are float32."""
+
 
 class Observation(NamedTuple):
     """One camera image (H, W rows x columns).
@@ -55,6 +59,12 @@ def camera_frame(pose: jax.Array, height: float) -> tuple[jax.Array, jax.Array]:
     return origin, rot
 
 
+def world_directions(rot: jax.Array, static: Static) -> jax.Array:
+    """(H·W, 3) float32 unit ray directions of the pixels in the world, for the camera's
+    (3, 3) rotation ``rot`` (columns forward, left, up) from :func:`camera_frame`."""
+    return jnp.matmul(jnp.asarray(pixel_directions(static)), rot.T, precision=FULL)
+
+
 def _hash(ijk: jax.Array) -> jax.Array:
     """A value in [0, 1) per integer lattice point (..., 3): exact uint32 bit mixing, so the
     texture is the same on every backend and batch shape (a sin-based hash is not)."""
@@ -74,7 +84,7 @@ def surface_normals(
     """World-frame unit normals (P, 3) at hit ``points`` (P, 3) on geoms ``geom`` (P,)."""
     g = jnp.maximum(geom, 0)
     rot = data.geom_xmat[g]
-    local = jnp.einsum("pji,pj->pi", rot, points - data.geom_xpos[g])
+    local = jnp.einsum("pji,pj->pi", rot, points - data.geom_xpos[g], precision=FULL)
     size = model.geom_size[g]
     gtype = jnp.asarray(np.asarray(model.geom_type))[g]
     ratio = jnp.abs(local) / jnp.maximum(size, 1e-6)
@@ -95,7 +105,7 @@ def surface_normals(
         plane,
     )
     n = n / jnp.maximum(jnp.linalg.norm(n, axis=-1, keepdims=True), 1e-9)
-    return jnp.einsum("pij,pj->pi", rot, n)
+    return jnp.einsum("pij,pj->pi", rot, n, precision=FULL)
 
 
 def shade(
@@ -110,7 +120,9 @@ def shade(
     """(P, 3) float32 RGB in [0, 1] for hits; the sky colour on misses."""
     normal = surface_normals(model, data, geom, points)
     base = model.geom_rgba[jnp.maximum(geom, 0), :3]
-    light = 0.32 + 0.5 * jnp.maximum(normal @ jnp.asarray(_SUN, jnp.float32), 0.0)
+    light = 0.32 + 0.5 * jnp.maximum(
+        jnp.matmul(normal, jnp.asarray(_SUN, jnp.float32), precision=FULL), 0.0
+    )
     light = light + 0.25 * jnp.maximum(-jnp.sum(normal * dirs, axis=-1), 0.0)
     fine = _hash(jnp.floor(points * 9.0) + geom[:, None])
     coarse = _hash(jnp.floor(points * 2.5) + 7.0 * geom[:, None])
@@ -132,7 +144,7 @@ def render(
 ) -> Observation:
     """Ray-cast one image of one world from (3,) ``pose``. Vmap it over worlds."""
     origin, rot = camera_frame(pose, static.camera_height_m)
-    dirs = jnp.asarray(pixel_directions(static)) @ rot.T
+    dirs = world_directions(rot, static)
     dist, geom = jax.vmap(lambda v: mjx.ray(model, data, origin, v, bodyexclude=robot_body))(dirs)
     return observation_of_hits(model, data, origin, dirs, dist, geom, static, floor_id)
 

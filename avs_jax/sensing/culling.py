@@ -31,11 +31,12 @@ from mujoco.mjx._src.ray import ray_geom
 
 from avs_jax.config import Static
 from avs_jax.sensing.camera import (
+    FULL,
     Observation,
     camera_frame,
     observation_of_hits,
-    pixel_directions,
     render,
+    world_directions,
 )
 
 CULL_TYPES = (mjx.GeomType.SPHERE, mjx.GeomType.CAPSULE, mjx.GeomType.ELLIPSOID, mjx.GeomType.BOX)
@@ -170,10 +171,11 @@ def candidates(
     is :attr:`Tiles.planes` (T, 4, 3).
     """
     size = model.geom_size[ids]
-    centre = (data.geom_xpos[ids] - origin) @ rot  # (N, 3) camera frame
-    axes = jnp.einsum("ji,njk->nik", rot, data.geom_xmat[ids])  # camera-frame geom axes
-    proj = jnp.einsum("tpi,nik->tpnk", jnp.asarray(planes), axes)  # (T, 4, N, 3)
-    reach = jnp.einsum("tpi,ni->tpn", jnp.asarray(planes), centre) + _support(gtype, proj, size)
+    centre = jnp.matmul(data.geom_xpos[ids] - origin, rot, precision=FULL)  # (N, 3) camera
+    axes = jnp.einsum("ji,njk->nik", rot, data.geom_xmat[ids], precision=FULL)  # geom axes
+    proj = jnp.einsum("tpi,nik->tpnk", jnp.asarray(planes), axes, precision=FULL)  # (T,4,N,3)
+    reach = jnp.einsum("tpi,ni->tpn", jnp.asarray(planes), centre, precision=FULL)
+    reach = reach + _support(gtype, proj, size)
     near = jnp.linalg.norm(centre, axis=-1) - _bound_radius(gtype, size)
     inside = jnp.all(reach >= -_MARGIN_M, axis=1)
     hittable = inside & (near <= max_range + _MARGIN_M) & _visible(model)[ids]
@@ -198,8 +200,8 @@ def _local_rays(
     """Ray origin (..., K, 3) and directions (..., P, K, 3) in the frames of geoms ``gid``
     (..., K), for world directions ``dirs`` (..., P, 3); as mjx.ray maps them."""
     xmat = data.geom_xmat[gid]
-    pnt = jnp.einsum("...kji,...kj->...ki", xmat, origin - data.geom_xpos[gid])
-    vec = jnp.einsum("...kji,...pj->...pki", xmat, dirs)
+    pnt = jnp.einsum("...kji,...kj->...ki", xmat, origin - data.geom_xpos[gid], precision=FULL)
+    vec = jnp.einsum("...kji,...pj->...pki", xmat, dirs, precision=FULL)
     return pnt, vec
 
 
@@ -278,7 +280,7 @@ def render_culled_stats(
     """Ray-cast one image from (3,) ``pose`` with culling; also its :class:`CullStats`."""
     tiles = make_tiles(static)
     origin, rot = camera_frame(pose, static.camera_height_m)
-    flat_dirs = jnp.asarray(pixel_directions(static)) @ rot.T  # (H·W, 3), as render
+    flat_dirs = world_directions(rot, static)  # (H·W, 3), as render
     dirs = flat_dirs[tiles.pixels]
     dist, geom, counts, cutoff = cast(
         model, data, origin, rot, dirs, tiles, quota_map(static), robot_body, static.max_range_m
