@@ -56,7 +56,8 @@ def dots_by_origin(text: str) -> dict[str, list[str]]:
             continue
         m = _OP_LOC.search(line)
         path = innermost_file(m.group(1), defs) if m else None
-        out["ours" if path and path.startswith(PACKAGE) else "theirs"].append(line)
+        ours = path is not None and str(Path(path).resolve()).startswith(PACKAGE)
+        out["ours" if ours else "theirs"].append(line)
     return out
 
 
