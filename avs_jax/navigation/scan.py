@@ -21,6 +21,7 @@ from mujoco import mjx
 from mujoco.mjx._src.ray import ray_geom
 
 from avs_jax.config import Static
+from avs_jax.sensing.camera import rays_in_geom_frames
 
 RAY_TYPES = (mjx.GeomType.SPHERE, mjx.GeomType.CAPSULE, mjx.GeomType.ELLIPSOID, mjx.GeomType.BOX)
 """Collision geom types the laser sees (planes are floors: a level scan never meets them)."""
@@ -92,10 +93,7 @@ def nearest_hits(
     to the first of ``geoms`` (inf where none is met)."""
     nearest = jnp.full(dirs.shape[0], jnp.inf, jnp.float32)
     for gtype, ids in geoms:
-        rot = data.geom_xmat[ids]  # (K, 3, 3)
-        full = jax.lax.Precision.HIGHEST  # float32, not a recent GPU's default TF32
-        local_origin = jnp.einsum("kji,kj->ki", rot, origin - data.geom_xpos[ids], precision=full)
-        local_dirs = jnp.einsum("kji,rj->rki", rot, dirs, precision=full)  # (R, K, 3)
+        local_origin, local_dirs = rays_in_geom_frames(data, ids, origin, dirs)  # (K,3), (R,K,3)
         size = model.geom_size[ids]
         fn = jax.vmap(functools.partial(ray_geom, geomtype=mjx.GeomType(gtype)))  # over K
         dist = jax.vmap(lambda v, fn=fn, s=size, p=local_origin: fn(s, p, v))(local_dirs)

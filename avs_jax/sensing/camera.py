@@ -65,6 +65,18 @@ def world_directions(rot: jax.Array, static: Static) -> jax.Array:
     return jnp.matmul(jnp.asarray(pixel_directions(static)), rot.T, precision=FULL)
 
 
+def rays_in_geom_frames(
+    data: mjx.Data, gid: jax.Array, origin: jax.Array, dirs: jax.Array
+) -> tuple[jax.Array, jax.Array]:
+    """Ray origin (..., K, 3) and directions (..., P, K, 3) in the frames of geoms ``gid``
+    (..., K), for a world ``origin`` (3,) and world directions ``dirs`` (..., P, 3), as
+    mjx.ray maps them before its per-type tests."""
+    xmat = data.geom_xmat[gid]
+    pnt = jnp.einsum("...kji,...kj->...ki", xmat, origin - data.geom_xpos[gid], precision=FULL)
+    vec = jnp.einsum("...kji,...pj->...pki", xmat, dirs, precision=FULL)
+    return pnt, vec
+
+
 def _hash(ijk: jax.Array) -> jax.Array:
     """A value in [0, 1) per integer lattice point (..., 3): exact uint32 bit mixing, so the
     texture is the same on every backend and batch shape (a sin-based hash is not)."""

@@ -35,6 +35,7 @@ from avs_jax.sensing.camera import (
     Observation,
     camera_frame,
     observation_of_hits,
+    rays_in_geom_frames,
     render,
     world_directions,
 )
@@ -194,17 +195,6 @@ def _nearest_hit(
     return jnp.where(take, d, best[0]), jnp.where(take, i, best[1])
 
 
-def _local_rays(
-    data: mjx.Data, gid: jax.Array, origin: jax.Array, dirs: jax.Array
-) -> tuple[jax.Array, jax.Array]:
-    """Ray origin (..., K, 3) and directions (..., P, K, 3) in the frames of geoms ``gid``
-    (..., K), for world directions ``dirs`` (..., P, 3); as mjx.ray maps them."""
-    xmat = data.geom_xmat[gid]
-    pnt = jnp.einsum("...kji,...kj->...ki", xmat, origin - data.geom_xpos[gid], precision=FULL)
-    vec = jnp.einsum("...kji,...pj->...pki", xmat, dirs, precision=FULL)
-    return pnt, vec
-
-
 def cast(
     model: mjx.Model,
     data: mjx.Data,
@@ -227,7 +217,7 @@ def cast(
     best = (jnp.full(dirs.shape[:2], jnp.inf), jnp.full(dirs.shape[:2], -1, jnp.int32))
     planes = ids[int(mjx.GeomType.PLANE)]
     if planes.size:
-        pnt, vec = _local_rays(data, jnp.asarray(planes), origin, dirs)
+        pnt, vec = rays_in_geom_frames(data, jnp.asarray(planes), origin, dirs)
         fn = jax.vmap(functools.partial(ray_geom, geomtype=mjx.GeomType.PLANE))
         d = jax.vmap(jax.vmap(lambda v: fn(model.geom_size[planes], pnt, v)))(vec)
         d = jnp.where(_visible(model)[planes], d, jnp.inf)
@@ -252,7 +242,7 @@ def cast(
         score, slot = score[:, :k], slot[:, :k]
         valid = score > -jnp.inf
         gid = jnp.asarray(gids, jnp.int32)[slot]
-        pnt, vec = _local_rays(data, gid, origin, dirs)
+        pnt, vec = rays_in_geom_frames(data, gid, origin, dirs)
         size = model.geom_size[gid]
         fn = jax.vmap(functools.partial(ray_geom, geomtype=gtype))  # over K
         d = jax.vmap(jax.vmap(fn, in_axes=(None, None, 0)))(size, pnt, vec)  # (T, P, K)
