@@ -8,12 +8,17 @@
 # belief.saliency_sum = "auto" (the product on a GPU, the scatter on a CPU). The first two
 # modes also run bench/scatter_determinism.py (the saliency-to-cell sums, R times on the same
 # inputs).
+# COMPILES=shared (the default) lets the second run load the first run's compiled programs
+# from the compile cache, so the two runs execute the same kernels; COMPILES=separate gives
+# each run a cache of its own, so each compiles (and autotunes) afresh.
 # Everything lands in $OUT/determinism/ (tables, logs, the run folders' trials.csv).
 #   OUT=/tmp/out bash bench/gpu_determinism.sh
+#   MODES=auto COMPILES=separate OUT=/tmp/out bash bench/gpu_determinism.sh
 set -uo pipefail
 OUT=${OUT:-runs/gpu/out}
 ACTIONS=${ACTIONS:-60}
 MODES=${MODES:-default deterministic matmul auto}
+COMPILES=${COMPILES:-shared}
 # shellcheck source=bench/lib.sh
 source "$(dirname "$0")/lib.sh"
 require_positive_ints gpu_determinism.sh ACTIONS
@@ -26,6 +31,10 @@ for mode in $MODES; do
       ;;
   esac
 done
+if [[ $COMPILES != shared && $COMPILES != separate ]]; then
+  echo "gpu_determinism.sh: COMPILES = '$COMPILES': allowed shared, separate" >&2
+  exit 2
+fi
 dest="$OUT/determinism"
 mkdir -p "$dest"
 work=$(mktemp -d)
@@ -41,12 +50,14 @@ for mode in $MODES; do
   fi
   for run in a b; do
     start=$(date +%s)
-    XLA_FLAGS="$flags" AVS_JAX_COMPILE_CACHE="$work/cache_$mode" python -m avs_jax run \
+    cache="$work/cache_$mode"
+    if [[ $COMPILES == separate ]]; then cache="$work/cache_$mode-$run"; fi
+    XLA_FLAGS="$flags" AVS_JAX_COMPILE_CACHE="$cache" python -m avs_jax run \
       configs/exp2_disaster_cpu.toml --set 'trials.methods=["TD"]' --set trials.seeds=1 \
       --set trials.max_actions="$ACTIONS" --set belief.saliency_sum="$sum" \
       --out "$work/$mode-$run" --quiet \
       > "$dest/run_$mode-$run.log" 2>&1
-    echo "$mode-$run: rc $?, $(( $(date +%s) - start )) s" >> "$dest/runs.txt"
+    echo "$mode-$run: rc $?, $(( $(date +%s) - start )) s (compiles $COMPILES)" >> "$dest/runs.txt"
     cp "$work/$mode-$run/trials.csv" "$dest/trials_$mode-$run.csv" 2>/dev/null
   done
   if cmp -s "$dest/trials_$mode-a.csv" "$dest/trials_$mode-b.csv"; then

@@ -20,6 +20,7 @@ BENCH = ROOT / "bench"
 
 FAKE_PYTHON = """#!/bin/bash
 echo "$*" >> "$FAKE_CALLS"
+if [ -n "${FAKE_CACHES:-}" ]; then echo "${AVS_JAX_COMPILE_CACHE:-}" >> "$FAKE_CACHES"; fi
 while [ $# -gt 0 ]; do [ "$1" = --out ] && out=$2; shift; done
 mkdir -p "$out/chunks"
 echo cfg > "$out/config.toml"
@@ -215,3 +216,33 @@ def test_gpu_determinism_runs_each_mode_twice_with_its_sum(fake_env, tmp_path, m
     assert all(f"--set belief.saliency_sum={mode}" in c and "max_actions=3" in c for c in calls)
     runs = (tmp_path / "out" / "determinism" / "runs.txt").read_text()
     assert f"{mode}: the two runs' trials.csv are identical" in runs
+
+
+def test_gpu_determinism_rejects_an_unknown_compiles_value_before_running(fake_env, tmp_path):
+    env = {**fake_env, "OUT": str(tmp_path / "out"), "MODES": "matmul", "COMPILES": "fresh"}
+    result = _bash("gpu_determinism.sh", env)
+    assert result.returncode == 2
+    assert "COMPILES = 'fresh': allowed shared, separate" in result.stderr
+    assert not Path(fake_env["FAKE_CALLS"]).exists()
+
+
+@pytest.mark.parametrize("compiles, caches_used", [("shared", 1), ("separate", 2)])
+def test_gpu_determinism_shares_or_separates_the_two_runs_compile_caches(
+    fake_env, tmp_path, compiles, caches_used
+):
+    caches = tmp_path / "caches.txt"
+    env = {
+        **fake_env,
+        "OUT": str(tmp_path / "out"),
+        "MODES": "auto",
+        "ACTIONS": "3",
+        "COMPILES": compiles,
+        "FAKE_CACHES": str(caches),
+    }
+    result = _bash("gpu_determinism.sh", env, cwd=ROOT)
+    assert result.returncode == 0, result.stderr
+    used = caches.read_text().splitlines()
+    assert len(used) == 2 and all(used)
+    assert len(set(used)) == caches_used
+    runs = (tmp_path / "out" / "determinism" / "runs.txt").read_text()
+    assert f"(compiles {compiles})" in runs
