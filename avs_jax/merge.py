@@ -19,9 +19,11 @@ given and the joined layout and seed ranges; its closing notes say which run gav
 keep, indented, the notes of runs that were merges) and ``OUT/trials.csv`` (every row, its
 ``trial_id`` renumbered to the merged trial grid). ``avs-jax report OUT`` then pairs every
 method with NOSAL, and ``avs-jax replay OUT --trial K`` re-runs a merged trial with the key it
-ran with. Where every run was traced (``trials.trace``), their traces, renumbered alike, go to
-``OUT/trace.csv``. A method that some runs lack over part of the joined grid is reported with
-those trials missing, as a run stopped early is. The merged folder holds no ``chunks/``: it
+ran with. A run made in shards (``--process-count``, its shard-K-of-N folders) counts
+as one run, read as ``avs-jax report`` reads it. Where every run was traced
+(``trials.trace``), their traces, renumbered alike, go to ``OUT/trace.csv``. A method
+that some runs lack over part of the joined grid is reported with those trials missing, as
+a run stopped early is. The merged folder holds no ``chunks/``: it
 is for reports and replays, not for ``--resume``.
 
 ``--methods A B ...`` keeps only those methods of the runs, in that order (the rest of each
@@ -101,10 +103,11 @@ def _seeds_note(config: Config) -> str:
     return "" if seeds.start == 0 else f", seeds {seeds[0]}-{seeds[-1]}"
 
 
-def _earlier_notes(run_dir: Path) -> str:
-    """The ``# merged:`` notes of a run that was itself merged, each indented one step
-    deeper under the note of that run, so that a merge of merges keeps every part's source."""
-    lines = (run_dir / "config.toml").read_text().splitlines()
+def _earlier_notes(config_text: str) -> str:
+    """The ``# merged:`` notes in a run's config.toml text (a run that was itself merged),
+    each indented one step deeper under the note of that run, so that a merge of merges keeps
+    every part's source."""
+    lines = config_text.splitlines()
     return "".join(f"#  {line[1:]}\n" for line in lines if line.lstrip("# ").startswith("merged: "))
 
 
@@ -241,7 +244,7 @@ def merge_runs(
             else ""
         )
         + f" from {run.path}\n"
-        + _earlier_notes(run.path)
+        + _earlier_notes(run.config_text)
         for run in runs
     )
     out.mkdir(parents=True, exist_ok=True)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from avs_jax import cli, report
+from avs_jax import cli, report, sharding
 from avs_jax.config import load_config
 from avs_jax.experiments import read_csv, trial_grid
 
@@ -103,6 +103,27 @@ def test_runs_of_seed_ranges_merge_into_the_run_over_all_seeds(runs, capsys):
     assert read_csv(merged / "trials.csv") == read_csv(whole / "trials.csv")
     assert same_report(merged, whole)
     assert "seeds 1-1 from later" in (merged / "config.toml").read_text()
+
+
+def test_a_run_made_in_shards_merges_as_its_shards_together_would(runs, capsys):
+    """A multi-process run (shard-K-of-N folders, no trials.csv of its own) merges with a
+    run of later seeds, as ``avs-jax report`` reads it."""
+    config, rows, whole, _ = runs
+    first = part_run(Path("first"), rows, "trials.seeds=1")
+    first_rows = read_csv(first / "trials.csv")
+    sharded = Path("sharded")
+    for k in range(2):
+        write_run(
+            sharding.shard_dir(sharded, k, 2), load_config(first / "config.toml"), first_rows[k::2]
+        )
+    later = part_run(Path("later"), rows, "trials.first_seed=1", "trials.seeds=1")
+    assert not (sharded / "trials.csv").exists()
+    assert cli.main(["merge", str(sharded), str(later), "--out", "merged"]) == 0
+    assert "72 trials of NOSAL, PRIOR, TD" in capsys.readouterr().out
+    merged = Path("merged")
+    assert load_config(merged / "config.toml") == config
+    assert read_csv(merged / "trials.csv") == read_csv(whole / "trials.csv")
+    assert same_report(merged, whole)
 
 
 def test_a_method_missing_on_some_layouts_is_reported_as_missing_trials(runs):
