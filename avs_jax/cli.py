@@ -13,6 +13,7 @@ import argparse
 import contextlib
 import importlib
 import io
+import math
 import re
 import shlex
 import sys
@@ -113,6 +114,14 @@ def _parser() -> argparse.ArgumentParser:
     )
     run.add_argument("--quiet", action="store_true", help="no progress display")
     run.add_argument(
+        "--checkpoint-s",
+        type=float,
+        default=60.0,
+        metavar="S",
+        help="save the chunk in flight every S seconds of wall time, so that --resume goes on "
+        "from there (default 60; 0: after every decision cycle; -1: never)",
+    )
+    run.add_argument(
         "--devices",
         type=int,
         default=None,
@@ -205,6 +214,11 @@ def _replay(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
+    every = args.checkpoint_s
+    if not (math.isfinite(every) and (every >= 0 or every == -1)):
+        raise ConfigError(
+            f"--checkpoint-s = {every:g} is not allowed: seconds >= 0, or -1 for no checkpoints"
+        )
     config = load_config(args.config, args.overrides)
     if config.sweep.vary:
         raise ConfigError(
@@ -244,6 +258,7 @@ def _run(args: argparse.Namespace) -> int:
         process=(k, n),
         note=note,
         on_ready=announce,
+        checkpoint_s=None if every == -1 else every,
     )
     print(summarise(rows))
     print(

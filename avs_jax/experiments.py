@@ -4,8 +4,10 @@ A run expands ``layouts x targets x starts x methods x seeds`` into trials, grou
 by method into chunks of ``trials.chunk_size`` worlds, and runs each chunk as one batch,
 taking the methods' chunks in turn (:func:`run_order`).
 Every finished chunk is written atomically to ``OUT/chunks/`` and ``OUT/trials.csv`` is
-rebuilt from all finished chunks, so a killed run loses at most the chunk in flight;
-``resume=True`` skips the chunks already on disk. A trial's PRNG key depends only on the
+rebuilt from all finished chunks, so a killed run loses at most the chunk in flight, and of
+that only the cycles since its last checkpoint (:mod:`avs_jax.checkpoint`, every
+``checkpoint_s`` seconds); ``resume=True`` skips the chunks already on disk and goes on with
+a checkpointed chunk from its checkpoint. A trial's PRNG key depends only on the
 run seed and the trial's identity, so a trial gives the same record in any chunk, batch
 size or order.
 """
@@ -15,6 +17,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import io
+import math
 import os
 import sys
 import time
@@ -31,6 +34,7 @@ from avs_jax.attention.saliency import (
     load_attention_basis,
 )
 from avs_jax.attention.templates import target_histogram
+from avs_jax.checkpoint import ChunkCheckpoint
 from avs_jax.config import (
     MAX_TRIALS,
     Config,
@@ -243,6 +247,7 @@ class Runner:
         on_cycle: Callable[[int, int], None] | None = None,
         mesh: jax.sharding.Mesh | None = None,
         trace: list[dict] | None = None,
+        checkpoint: ChunkCheckpoint | None = None,
     ) -> list[dict]:
         """Run trials of one method as one batch, padded to ``pad_to`` (default: the chunk
         size) by repeating the last trial, so that every run of a trial uses the same
@@ -251,7 +256,8 @@ class Runner:
         With a ``mesh`` (see :func:`avs_jax.sharding.make_world_mesh`) the batch is padded further
         to a multiple of its devices and its worlds are split over them. With a ``trace``
         list, the trials' per-cycle rows (:data:`~avs_jax.trace.TRACE_FIELDS`) are appended
-        to it."""
+        to it. With a ``checkpoint``, the chunk goes on from the checkpoint's state if its file
+        exists, and its state is saved whenever the checkpoint is due (after a cycle)."""
         pad_to = pad_to or self.config.trials.chunk_size
         methods = {t.method for t in trials}
         if len(methods) != 1:
@@ -277,7 +283,10 @@ class Runner:
                 self.config.sensor.d_max_m,
             )
         search = self.search_for(method)
-        final = run_batch(search, batch, keys, params, method, on_cycle, recorder)
+        on_state, resume_from = recorder, None
+        if checkpoint is not None:
+            on_state, resume_from = _checkpointed(checkpoint, recorder)
+        final = run_batch(search, batch, keys, params, method, on_cycle, on_state, resume_from)
         if recorder is not None:
             trace += recorder.rows
         rec = records(final, batch.info)
@@ -287,6 +296,33 @@ class Runner:
             row.update({f: _plain(rec[f][i]) for f in RECORD_FIELDS})
             rows.append(row)
         return rows
+
+
+def _checkpointed(checkpoint: ChunkCheckpoint, recorder: TraceRecorder | None):
+    """run_batch's ``on_state`` and ``resume_from`` for a checkpointed chunk: the recorder
+    (if any) books each cycle, then the state (with the recorder's rows) is saved when due."""
+
+    def on_state(cycle: int, state) -> None:
+        if recorder is not None:
+            recorder(cycle, state)
+        if cycle > 0 and checkpoint.due():
+            checkpoint.save(cycle, state, {"trace": recorder.snapshot()} if recorder else None)
+
+    def resume_from(like):
+        loaded = checkpoint.load(like)
+        if loaded is None:
+            return None
+        cycles, state, extra = loaded
+        if recorder is not None:
+            if "trace" not in extra:
+                raise ConfigError(
+                    f"{checkpoint.path} was saved by an untraced run, this one is traced; "
+                    "delete it to run the chunk again from its start"
+                )
+            recorder.restore(extra["trace"])
+        return cycles, state
+
+    return on_state, resume_from
 
 
 def _plain(v):
@@ -379,6 +415,10 @@ def _chunk_path(out: Path, index: int) -> Path:
     return out / "chunks" / f"chunk_{index:05d}.csv"
 
 
+def _state_path(out: Path, index: int) -> Path:
+    return out / "chunks" / f"chunk_{index:05d}.state.npz"
+
+
 def _trace_path(out: Path, index: int) -> Path:
     return out / "chunks" / f"trace_{index:05d}.csv"
 
@@ -392,6 +432,7 @@ def run_experiment(
     process: tuple[int, int] = (0, 1),
     note: str = "",
     on_ready: Callable[[], None] | None = None,
+    checkpoint_s: float | None = 60.0,
 ) -> list[dict]:
     """Run (or resume) the config's whole trial grid into ``out``; returns all rows.
 
@@ -409,8 +450,19 @@ def run_experiment(
       note: text written after the resolved config in ``config.toml``, each line made a
         TOML comment (which files the config came from, say); ignored by ``resume``.
       on_ready: called once everything is checked, before anything is written.
+      checkpoint_s: save the chunk in flight every this many seconds of wall time (after the
+        cycle that passes it; 0: after every cycle), into ``chunks/chunk_NNNNN.state.npz``,
+        deleted when the chunk finishes; None: no checkpoints (a resumed run still goes on
+        from one it finds).
     """
     from avs_jax import sharding
+
+    if checkpoint_s is not None and not (
+        isinstance(checkpoint_s, int | float) and math.isfinite(checkpoint_s) and checkpoint_s >= 0
+    ):
+        raise ConfigError(
+            f"checkpoint_s = {checkpoint_s!r} is not allowed: seconds >= 0, or None for none"
+        )
 
     k, n = sharding.check_processes(*process)
     root = Path(out)
@@ -461,12 +513,26 @@ def run_experiment(
                 )
 
         trace = [] if config.trials.trace else None
+        checkpoint = ChunkCheckpoint(
+            _state_path(out, i),
+            [t.trial_id for t in chunk],
+            chunk[0].method,
+            math.inf if checkpoint_s is None else checkpoint_s,
+        )
+        if progress and checkpoint.path.exists():
+            print(f"  chunk {i + 1}/{len(chunks)}: from its checkpoint", file=sys.stderr)
         new = runner.run_trials(
-            chunk, pad_to=config.trials.chunk_size, on_cycle=on_cycle, mesh=mesh, trace=trace
+            chunk,
+            pad_to=config.trials.chunk_size,
+            on_cycle=on_cycle,
+            mesh=mesh,
+            trace=trace,
+            checkpoint=checkpoint,
         )
         if trace is not None:  # before the chunk file, whose presence marks the chunk done
             write_atomic(_trace_path(out, i), rows_to_csv(trace, TRACE_FIELDS))
         write_atomic(_chunk_path(out, i), rows_to_csv(new))
+        checkpoint.remove()
         rows.update((r["trial_id"], r) for r in new)
         write_atomic(out / "trials.csv", rows_to_csv(sorted(rows.values(), key=_trial_id)))
         ran_trials += len(chunk)

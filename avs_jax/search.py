@@ -555,6 +555,7 @@ def run_batch(
     method: Method | str = "NOSAL",
     on_cycle: Callable[[int, int], None] | None = None,
     on_state: Callable[[int, SearchState], None] | None = None,
+    resume_from: Callable[[SearchState], tuple[int, SearchState] | None] | None = None,
 ) -> SearchState:
     """Run B searches of one method to the end (all found, error, or max actions).
 
@@ -564,11 +565,18 @@ def run_batch(
       on_cycle: optional progress callback (cycle, worlds still searching).
       on_state: optional callback (cycle, batched state) with the state after the first
         observation (cycle 0) and after each decision cycle (see :mod:`avs_jax.trace`).
+      resume_from: optional; called with the state after the first observation, it returns
+        (cycles done, the state after them) to go on from, or None to start there
+        (see :mod:`avs_jax.checkpoint`). ``on_state`` is not called for the restored cycle.
     """
     state = SearchEnv(search, batch, params, method).reset(keys)
-    if on_state is not None:
+    first = 0
+    restored = resume_from(state) if resume_from is not None else None
+    if restored is not None:
+        first, state = restored
+    elif on_state is not None:
         on_state(0, state)
-    for c in range(max_cycles(search.static)):
+    for c in range(first, max_cycles(search.static)):
         remaining = int(np.sum(~np.asarray(state.done)))
         if on_cycle is not None:
             on_cycle(c, remaining)

@@ -128,6 +128,16 @@ class TraceRecorder:
             )
         self._ended |= done
 
+    def snapshot(self) -> dict:
+        """The rows so far and which worlds have ended, as JSON-able values (for a chunk's
+        checkpoint, :mod:`avs_jax.checkpoint`)."""
+        return {"rows": self.rows, "ended": self._ended.tolist()}
+
+    def restore(self, snapshot: dict) -> None:
+        """Go on from a :meth:`snapshot`."""
+        self.rows = [dict(r) for r in snapshot["rows"]]
+        self._ended = np.asarray(snapshot["ended"], bool)
+
 
 def trace_files(run: str | Path) -> list[Path]:
     """The trace files of a run folder (``trace.csv`` of a merged run, ``chunks/trace_*.csv``)

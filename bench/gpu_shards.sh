@@ -6,7 +6,9 @@
 # compile included (bench/README.md); prefer one process with large chunks
 # (trials.chunk_size). Resumable: the run folder is $RUN; a shard folder (the run folder itself
 # for P = 1) that already holds a config is resumed (`--resume`). Every call packs
-# $RUN, with every finished chunk, into $OUT/<basename of RUN>.tar.gz (PACK=0: no packing,
+# $RUN, with every finished chunk and the checkpoint of each chunk in flight (saved every
+# 60 s by avs-jax run, so a shard killed at BUDGET_S goes on from there next call), into
+# $OUT/<basename of RUN>.tar.gz (PACK=0: no packing,
 # for a caller that packs). Unpack that into the
 # folder above $RUN and carry it to go on elsewhere. Arguments after the script go to
 # `avs-jax run` (the same ones on every call, or --resume refuses the changed config):

@@ -235,7 +235,9 @@ def test_the_banner_follows_validation_and_the_run_says_which_files(workdir, cap
     search itself replaced by a stub: this is about the command, not the search)."""
     calls = []
 
-    def fake_run_trials(self, trials, pad_to=None, on_cycle=None, mesh=None, trace=None):
+    def fake_run_trials(
+        self, trials, pad_to=None, on_cycle=None, mesh=None, trace=None, checkpoint=None
+    ):
         calls.append(len(trials))
         return [
             {f: getattr(t, f) for f in experiments.ID_FIELDS}
