@@ -41,6 +41,18 @@ def same_report(a: Path, b: Path) -> bool:
     return reports[0] == reports[1]
 
 
+def merges_into_whole(run_dirs, config, whole: Path, capsys) -> Path:
+    """``avs-jax merge RUN_DIRS --out merged``: check that it gives the whole run (config, rows
+    and report) and return the merged folder."""
+    assert cli.main(["merge", *map(str, run_dirs), "--out", "merged"]) == 0
+    assert "72 trials of NOSAL, PRIOR, TD" in capsys.readouterr().out
+    merged = Path("merged")
+    assert load_config(merged / "config.toml") == config
+    assert read_csv(merged / "trials.csv") == read_csv(whole / "trials.csv")
+    assert same_report(merged, whole)
+    return merged
+
+
 @pytest.fixture
 def runs(tmp_path, monkeypatch):
     """The synthetic run with NOSAL, PRIOR and TD, and the same rows as three runs."""
@@ -81,12 +93,7 @@ def test_runs_of_layout_ranges_merge_into_the_run_over_all_layouts(runs, capsys)
         "trials.chunk_size=7",  # batching changes no record; the merge keeps the first's
     )
     assert {r["layout"] for r in read_csv(nosal / "trials.csv")} == {1}
-    assert cli.main(["merge", str(first), str(nosal), str(rest), "--out", "merged"]) == 0
-    assert "72 trials of NOSAL, PRIOR, TD" in capsys.readouterr().out
-    merged = Path("merged")
-    assert load_config(merged / "config.toml") == config
-    assert read_csv(merged / "trials.csv") == read_csv(whole / "trials.csv")
-    assert same_report(merged, whole)
+    merges_into_whole([first, nosal, rest], config, whole, capsys)
 
 
 def test_runs_of_seed_ranges_merge_into_the_run_over_all_seeds(runs, capsys):
@@ -96,12 +103,7 @@ def test_runs_of_seed_ranges_merge_into_the_run_over_all_seeds(runs, capsys):
     first = part_run(Path("first"), rows, "trials.seeds=1")
     later = part_run(Path("later"), rows, "trials.first_seed=1", "trials.seeds=1")
     assert {r["seed"] for r in read_csv(later / "trials.csv")} == {1}
-    assert cli.main(["merge", str(first), str(later), "--out", "merged"]) == 0
-    assert "72 trials of NOSAL, PRIOR, TD" in capsys.readouterr().out
-    merged = Path("merged")
-    assert load_config(merged / "config.toml") == config
-    assert read_csv(merged / "trials.csv") == read_csv(whole / "trials.csv")
-    assert same_report(merged, whole)
+    merged = merges_into_whole([first, later], config, whole, capsys)
     assert "seeds 1-1 from later" in (merged / "config.toml").read_text()
 
 
@@ -118,12 +120,7 @@ def test_a_run_made_in_shards_merges_as_its_shards_together_would(runs, capsys):
         )
     later = part_run(Path("later"), rows, "trials.first_seed=1", "trials.seeds=1")
     assert not (sharded / "trials.csv").exists()
-    assert cli.main(["merge", str(sharded), str(later), "--out", "merged"]) == 0
-    assert "72 trials of NOSAL, PRIOR, TD" in capsys.readouterr().out
-    merged = Path("merged")
-    assert load_config(merged / "config.toml") == config
-    assert read_csv(merged / "trials.csv") == read_csv(whole / "trials.csv")
-    assert same_report(merged, whole)
+    merges_into_whole([sharded, later], config, whole, capsys)
 
 
 def test_a_method_missing_on_some_layouts_is_reported_as_missing_trials(runs):
