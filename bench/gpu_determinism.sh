@@ -10,7 +10,8 @@
 # inputs).
 # COMPILES=shared (the default) lets the second run load the first run's compiled programs
 # from the compile cache, so the two runs execute the same kernels; COMPILES=separate gives
-# each run a cache of its own, so each compiles (and autotunes) afresh.
+# each run a cache of its own, so each compiles (and autotunes) afresh. XLA_FLAGS from the
+# environment goes to every run (XLA_FLAGS=--xla_gpu_autotune_level=0: no autotuning).
 # Everything lands in $OUT/determinism/ (tables, logs, the run folders' trials.csv).
 #   OUT=/tmp/out bash bench/gpu_determinism.sh
 #   MODES=auto COMPILES=separate OUT=/tmp/out bash bench/gpu_determinism.sh
