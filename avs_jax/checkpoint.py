@@ -18,6 +18,7 @@ import io
 import json
 import os
 import time
+import zipfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -131,7 +132,7 @@ class ChunkCheckpoint:
                 meta = json.loads(str(f["meta"]))
                 names = sorted(k for k in f.files if k.startswith("leaf_"))
                 arrays = [f[k] for k in names]
-        except (OSError, ValueError, KeyError) as e:
+        except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as e:
             raise ConfigError(
                 f"{where} is not a chunk checkpoint ({e}); delete it to run the chunk again "
                 "from its start"

@@ -101,9 +101,11 @@ def test_checkpoints_of_another_chunk_or_not_checkpoints_are_refused(
         runner.run_trials(chunk, checkpoint=other)
     with pytest.raises(ConfigError, match="saved by an untraced run"):
         runner.run_trials(chunk, trace=[], checkpoint=checkpoint_for(path, chunk, math.inf))
-    path.write_bytes(b"torn")
-    with pytest.raises(ConfigError, match="is not a chunk checkpoint"):
-        runner.run_trials(chunk, checkpoint=checkpoint_for(path, chunk, math.inf))
+    whole = path.read_bytes()
+    for torn in (whole[: len(whole) // 2], b"torn"):  # a cut copy; not a checkpoint at all
+        path.write_bytes(torn)
+        with pytest.raises(ConfigError, match="is not a chunk checkpoint"):
+            runner.run_trials(chunk, checkpoint=checkpoint_for(path, chunk, math.inf))
 
 
 def test_a_run_killed_mid_chunk_resumes_from_the_checkpoint_and_removes_it(
