@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import io
 import json
-import os
 import time
 import zipfile
 from collections.abc import Callable, Sequence
@@ -26,14 +25,15 @@ import jax
 import numpy as np
 
 from avs_jax.config import ConfigError
+from avs_jax.files import write_atomic
 from avs_jax.search_state import SearchState
 
 FORMAT = 1
 """Version of the checkpoint file's layout; a file of another version is refused."""
 
 
-def _is_key(leaf) -> bool:
-    return hasattr(leaf, "dtype") and jax.dtypes.issubdtype(leaf.dtype, jax.dtypes.prng_key)
+def _is_key(leaf: jax.Array) -> bool:
+    return jax.dtypes.issubdtype(leaf.dtype, jax.dtypes.prng_key)
 
 
 def _plain(leaf):
@@ -48,6 +48,7 @@ def state_arrays(state: SearchState) -> list[np.ndarray]:
 
 def state_from_arrays(arrays: Sequence[np.ndarray], like: SearchState, where: str) -> SearchState:
     """A state with ``like``'s structure, placement and key type holding ``arrays``.
+    ``like`` comes out of a jitted function, so every leaf is a ``jax.Array``.
 
     Raises:
       ConfigError: the arrays do not fit ``like`` (count, shapes or dtypes), naming ``where``.
@@ -61,15 +62,11 @@ def state_from_arrays(arrays: Sequence[np.ndarray], like: SearchState, where: st
     out = []
     for i, (a, leaf) in enumerate(zip(arrays, leaves)):
         want = _plain(leaf)
-        shape, dtype = np.shape(want), getattr(want, "dtype", None) or np.asarray(want).dtype
-        if a.shape != shape or a.dtype != dtype:
+        if a.shape != want.shape or a.dtype != want.dtype:
             raise ConfigError(
                 f"{where}: array {i} is {a.dtype}{list(a.shape)}, the search state's is "
-                f"{dtype}{list(shape)}; delete it to run the chunk again from its start"
+                f"{want.dtype}{list(want.shape)}; delete it to run the chunk again from its start"
             )
-        if not isinstance(want, jax.Array):  # a host constant of the state
-            out.append(a)
-            continue
         placed = jax.device_put(a, want.sharding)
         if _is_key(leaf):
             placed = jax.random.wrap_key_data(placed, impl=jax.random.key_impl(leaf))
@@ -111,9 +108,7 @@ class ChunkCheckpoint:
         arrays = {f"leaf_{i:04d}": a for i, a in enumerate(state_arrays(state))}
         buffer = io.BytesIO()
         np.savez(buffer, meta=np.array(json.dumps(meta)), **arrays)
-        tmp = self.path.with_name(f".{self.path.name}.tmp{os.getpid()}")
-        tmp.write_bytes(buffer.getvalue())
-        os.replace(tmp, self.path)
+        write_atomic(self.path, buffer.getvalue())
         self.saved_at = self.clock()
         self.saves += 1
 

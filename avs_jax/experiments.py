@@ -44,6 +44,7 @@ from avs_jax.config import (
     params_of,
     static_of,
 )
+from avs_jax.files import write_atomic
 from avs_jax.methods import method_named
 from avs_jax.search import Search, run_batch
 from avs_jax.search_state import RECORD_FIELDS, records, wrapped_heading
@@ -329,12 +330,6 @@ def _plain(v):
     if isinstance(v, np.generic):
         return v.item()
     return v
-
-
-def write_atomic(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_text(text)
-    os.replace(tmp, path)
 
 
 def rows_to_csv(rows: Iterable[dict], fields: Sequence[str] = CSV_FIELDS) -> str:
