@@ -6,7 +6,8 @@ A chunk's state is a pytree of arrays (:class:`avs_jax.search_state.SearchState`
 decision cycle is a pure function of it, so the state after ``k`` cycles, saved and loaded
 bit for bit, continues exactly as the uninterrupted run would on the same compiled program:
 same records, same traces. The file is ``chunks/chunk_NNNNN.state.npz`` beside the chunk's
-CSV (written atomically, so a kill leaves the previous checkpoint whole); it holds every leaf
+CSV (compressed, as the belief grids and masks are mostly constant, and written atomically,
+so a kill leaves the previous checkpoint whole); it holds every leaf
 of the state (PRNG keys as their key data), the cycles done, the chunk's trial ids and
 method, and, for a traced run, the trace rows so far. It is deleted once the chunk's CSV is
 written.
@@ -107,7 +108,7 @@ class ChunkCheckpoint:
         meta = {"format": FORMAT, "cycles": int(cycles), **self.ident, "extra": extra or {}}
         arrays = {f"leaf_{i:04d}": a for i, a in enumerate(state_arrays(state))}
         buffer = io.BytesIO()
-        np.savez(buffer, meta=np.array(json.dumps(meta)), **arrays)
+        np.savez_compressed(buffer, meta=np.array(json.dumps(meta)), **arrays)
         write_atomic(self.path, buffer.getvalue())
         self.saved_at = self.clock()
         self.saves += 1

@@ -134,7 +134,8 @@ def _parser() -> argparse.ArgumentParser:
         default=None,
         metavar="K",
         help="this process's index in a multi-process run (default: $JAX_PROCESS_ID); "
-        "it runs the chunks i with i %% N == K into OUT/shard-K-of-N",
+        "it runs every N-th chunk of the run's order from position K on, into "
+        "OUT/shard-K-of-N",
     )
     run.add_argument(
         "--process-count",
@@ -233,7 +234,8 @@ def _run(args: argparse.Namespace) -> int:
     mesh = sharding.make_world_mesh(args.devices)
     out = Path(args.out or Path("runs") / Path(args.config).stem)
     folder = sharding.shard_dir(out, k, n) if n > 1 else out
-    share = f", process {k} of {n} (chunks i % {n} == {k})" if n > 1 else ""
+    positions = f"{k}, {k + n}, {k + 2 * n}, ..."
+    share = f", process {k} of {n} (chunks {positions} of the run's order)" if n > 1 else ""
 
     def announce() -> None:  # once every input is checked, before anything is written
         print(

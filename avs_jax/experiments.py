@@ -439,9 +439,11 @@ def run_experiment(
         ConfigError if ``out`` holds no run.
       mesh: local devices to split each chunk's worlds over (see
         :func:`avs_jax.sharding.make_world_mesh`); None runs on JAX's default device.
-      process: (k, n) with n > 1: run only the chunks i with i % n == k, into the run folder
+      process: (k, n) with n > 1: run only process k's share of the chunks
+        (:func:`avs_jax.sharding.process_chunks`), into the run folder
         ``out/shard-{k}-of-{n}`` (same config.toml text, chunks/ and trials.csv of its own
-        trials); returns this process's rows. See :func:`merge_shards`.
+        trials), skipping a chunk that another shard folder of the run already holds;
+        returns this process's rows. See :func:`merge_shards`.
       note: text written after the resolved config in ``config.toml``, each line made a
         TOML comment (which files the config came from, say); ignored by ``resume``.
       on_ready: called once everything is checked, before anything is written.
@@ -487,11 +489,12 @@ def run_experiment(
         write_atomic(config_file, resolved + ("\n" + comment if comment else ""))
     except OSError as e:
         raise ConfigError(f"--out {out}: cannot write there: {e.strerror}") from None
-    mine = set(sharding.process_chunks(len(chunks), k, n))
+    mine = sharding.process_chunks(run_order(chunks), k, n)
     finished = collect(out, len(chunks))
     rows = {r["trial_id"]: r for r in finished}
-    todo = [i for i in run_order(chunks) if i in mine and not _chunk_path(out, i).exists()]
-    total = sum(len(chunks[i]) for i in mine)
+    elsewhere = _chunks_of_other_shards(root, k, n, len(chunks))
+    todo = [i for i in mine if not _chunk_path(out, i).exists() and i not in elsewhere]
+    total = sum(len(chunks[i]) for i in mine if i not in elsewhere)
     started = time.perf_counter()
     ran_trials = 0
     for i in todo:
@@ -544,6 +547,22 @@ def run_experiment(
     if not todo:
         write_atomic(out / "trials.csv", rows_to_csv(ordered))
     return ordered
+
+
+def _chunks_of_other_shards(root: Path, k: int, n: int, n_chunks: int) -> set[int]:
+    """The chunks that shard folders of ``root`` other than shard k of n have finished (none
+    for n = 1): a run resumed after its shares changed runs none of them twice."""
+    from avs_jax import sharding
+
+    if n == 1:
+        return set()
+    return {
+        i
+        for (j, count), folder in sharding.shard_dirs(root).items()
+        if count == n and j != k
+        for i in range(n_chunks)
+        if _chunk_path(folder, i).exists()
+    }
 
 
 def _trial_id(row: dict) -> int:

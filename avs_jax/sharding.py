@@ -9,7 +9,8 @@ vmapped one-world program on every device for its own B / N worlds (:func:`per_d
 no communication between devices; a batch compiles once per (shape, mesh), and the outputs stay
 split like the inputs, so the next call does not compile again.
 
-**Processes.** Process k of n runs the chunks i of the trial grid with i % n == k, on its own
+**Processes.** Process k of n runs every n-th chunk of the run's order from position k on
+(:func:`process_chunks`), on its own
 local devices (no communication between processes), into ``OUT/shard-{k}-of-{n}/``, a normal
 run folder. The process index and count come from ``--process-index``/``--process-count``,
 else from the environment variables ``JAX_PROCESS_ID``/``JAX_NUM_PROCESSES``, else (with
@@ -21,7 +22,7 @@ from __future__ import annotations
 
 import os
 import re
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
 import jax
@@ -199,10 +200,15 @@ def resolve_processes(
     return jax.process_index(), jax.process_count()
 
 
-def process_chunks(n_chunks: int, index: int, count: int) -> list[int]:
-    """Indices of the chunks process ``index`` of ``count`` runs: i % count == index (round
-    robin, so that the method-major chunks spread every method over the processes)."""
-    return [i for i in range(n_chunks) if i % count == index]
+def process_chunks(order: Sequence[int], index: int, count: int) -> list[int]:
+    """The chunks process ``index`` of ``count`` runs, in the order it runs them: every
+    ``count``-th chunk of the run's order (``order``, chunk indices as
+    :func:`avs_jax.experiments.run_order` gives them), from position ``index`` on.
+
+    Dealt out in the run's order, the chunks that the processes together have finished after
+    ``r`` rounds are the run's first ``r * count`` chunks, so a sharded run stopped early
+    holds about as many trials of each method, as a single-process run does."""
+    return list(order[index::count])
 
 
 def shard_dir(out: Path, index: int, count: int) -> Path:

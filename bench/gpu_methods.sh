@@ -7,7 +7,7 @@
 # config); a finished one has no chunk left to run and only writes its trials.csv again. The
 # run folders are $RUN_PREFIX<slug>, the method's name with + as p and * as m (BU+BU*TD:
 # BUpBUmTD). After each method the call packs every run folder it touched, with each
-# method's logs (<basename of RUN_PREFIX>logs/<slug>/: shard0.log, shards.txt, card.txt),
+# method's logs (<basename of RUN_PREFIX>logs/<slug>/: shard0.log, shards.txt with the card),
 # into one file, $OUT/<basename of RUN_PREFIX>methods.tar.gz, so that what comes back from
 # a call is one file however many methods ran (a packing that fails makes the call exit 1). Unpack it into the folder above RUN_PREFIX to go on or to
 # merge: `avs-jax merge` joins the run folders (REPRODUCTION.md). Arguments after the script

@@ -6,11 +6,12 @@
 # compile included (bench/README.md); prefer one process with large chunks
 # (trials.chunk_size). Resumable: the run folder is $RUN; a shard folder (the run folder itself
 # for P = 1) that already holds a config is resumed (`--resume`). Every call packs
-# $RUN, with every finished chunk and the checkpoint of each chunk in flight (saved every
-# 60 s by avs-jax run, so a shard killed at BUDGET_S goes on from there next call), into
-# $OUT/<basename of RUN>.tar.gz (PACK=0: no packing,
-# for a caller that packs). Unpack that into the
-# folder above $RUN and carry it to go on elsewhere. Arguments after the script go to
+# $RUN with every finished chunk into $OUT/<basename of RUN>.tar.gz, and the checkpoint of
+# each chunk in flight (saved every 60 s by avs-jax run, so a shard killed at BUDGET_S goes
+# on from there) apart into $OUT/<basename of RUN>.checkpoints.tar.part00, part01, ... (PACK=0:
+# no packing, for a caller that packs). Unpack both into the folder above $RUN
+# (`cat NAME.checkpoints.tar.part* | tar xf -`) and carry it to go on elsewhere. The card's
+# name and each shard's count of finished and checkpointed chunks go to $OUT/shards.txt. Arguments after the script go to
 # `avs-jax run` (the same ones on every call, or --resume refuses the changed config):
 #   CONFIG=configs/exp2_disaster.toml RUN=runs/gpu/exp2_seeds20 BUDGET_S=540 \
 #     bash bench/gpu_shards.sh --set trials.seeds=20 --set trials.chunk_size=70
@@ -37,7 +38,8 @@ if [ ! -f "$CONFIG" ]; then
   exit 2
 fi
 mkdir -p "$RUN" "$OUT"
-nvidia-smi --query-gpu=name --format=csv,noheader | tee "$OUT/card.txt"
+OUT=$(cd "$OUT" && pwd)
+nvidia-smi --query-gpu=name --format=csv,noheader | sed 's/^/card: /' | tee -a "$OUT/shards.txt"
 # Each process takes a share of the card's memory.
 XLA_PYTHON_CLIENT_MEM_FRACTION=$(python3 -c "print(round(0.9 / $P, 3))")
 export XLA_PYTHON_CLIENT_MEM_FRACTION PYTHONUNBUFFERED=1
@@ -54,9 +56,17 @@ done
 wait
 echo "shards stopped after $(( $(date +%s) - started )) s" | tee -a "$OUT/shards.txt"
 for k in $(seq 0 $((P - 1))); do
-  echo "shard $k: $(ls "$(shard_folder "$k")/chunks" 2>/dev/null | grep -c '^chunk_') chunks" \
-    | tee -a "$OUT/shards.txt"
+  chunks=$(ls "$(shard_folder "$k")/chunks" 2>/dev/null)
+  echo "shard $k: $(grep -c '^chunk_[0-9]*\.csv$' <<< "$chunks") chunks finished," \
+    "$(grep -c '\.state\.npz$' <<< "$chunks") checkpointed" | tee -a "$OUT/shards.txt"
 done
 if (( PACK == 1 )); then
-  tar czf "$OUT/$(basename "$RUN").tar.gz" -C "$(dirname "$RUN")" "$(basename "$RUN")"
+  # The checkpoints go in a tar file of their own: the finished chunks come back even where
+  # a machine's limit on the size of a returned file keeps the checkpoints there.
+  name=$(basename "$RUN")
+  tar czf "$OUT/$name.tar.gz" --exclude='*.state.npz' -C "$(dirname "$RUN")" "$name"
+  # In parts of at most 15 MiB (cat them back together), for the same reason.
+  rm -f "$OUT/$name".checkpoints.tar.part*
+  (cd "$(dirname "$RUN")" && find "$name" -name '*.state.npz' -print0 \
+    | tar cf - --null -T - | split -b 15M -d - "$OUT/$name.checkpoints.tar.part")
 fi

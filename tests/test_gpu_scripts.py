@@ -26,6 +26,9 @@ mkdir -p "$out/chunks"
 echo cfg > "$out/config.toml"
 echo chunk > "$out/chunks/chunk_00000.csv"
 echo trials > "$out/trials.csv"
+if [ -n "${FAKE_STATE_BYTES:-}" ]; then
+  head -c "$FAKE_STATE_BYTES" /dev/urandom > "$out/chunks/chunk_00001.state.npz"
+fi
 """
 
 
@@ -86,7 +89,7 @@ def test_gpu_methods_packs_one_file_with_every_run_and_log(fake_env, tmp_path):
         assert f"smoke_{slug}/chunks/chunk_00000.csv" in names
         assert f"smoke_{slug}/trials.csv" in names
         assert f"smoke_logs/{slug}/shard0.log" in names
-        assert f"smoke_logs/{slug}/card.txt" in names
+        assert f"smoke_logs/{slug}/shards.txt" in names
     assert not any(name.endswith(".tar.gz") for name in names)
     calls = Path(fake_env["FAKE_CALLS"]).read_text().splitlines()
     assert len(calls) == 2
@@ -156,6 +159,32 @@ def test_gpu_shards_packs_its_run_unless_told_not_to(fake_env, tmp_path):
     assert (tmp_path / "packed" / "one.tar.gz").exists()
     assert not list((tmp_path / "unpacked").glob("*.tar.gz"))
     assert (tmp_path / "unpacked" / "shard0.log").exists()
+
+
+def test_gpu_shards_packs_checkpoints_apart_in_parts_and_counts_them(fake_env, tmp_path):
+    """The chunk in flight's checkpoint (here 20 MB) stays out of the run's tar file and comes
+    in parts of at most 15 MiB that join into a tar holding it; shards.txt names the card and
+    counts finished and checkpointed chunks apart."""
+    env = {**fake_env, "FAKE_STATE_BYTES": str(20_000_000)}
+    result = _shards(env, tmp_path, "1", "packed")
+    assert result.returncode == 0, result.stderr
+    out = tmp_path / "packed"
+    with tarfile.open(out / "one.tar.gz") as tar:
+        names = set(tar.getnames())
+    assert "one/chunks/chunk_00000.csv" in names
+    assert not any(n.endswith(".state.npz") for n in names)
+    parts = sorted(out.glob("one.checkpoints.tar.part*"))
+    assert [p.name for p in parts] == ["one.checkpoints.tar.part00", "one.checkpoints.tar.part01"]
+    assert all(p.stat().st_size <= 15 * 2**20 for p in parts)
+    joined = tmp_path / "joined.tar"
+    joined.write_bytes(b"".join(p.read_bytes() for p in parts))
+    with tarfile.open(joined) as tar:
+        (member,) = tar.getmembers()
+    assert member.name == "one/chunks/chunk_00001.state.npz"
+    assert member.size == 20_000_000
+    shards = (out / "shards.txt").read_text()
+    assert "card: Stand-in GPU" in shards
+    assert "shard 0: 1 chunks finished, 1 checkpointed" in shards
 
 
 def test_gpu_shards_rejects_a_pack_that_is_not_0_or_1(fake_env, tmp_path):

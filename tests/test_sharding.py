@@ -35,10 +35,11 @@ GRID = [
 
 
 def test_every_chunk_goes_to_exactly_one_process_and_batches_divide_over_devices():
+    order = [0, 2, 4, 6, 1, 3, 5]
     for n in range(1, 5):
-        shares = [sharding.process_chunks(7, k, n) for k in range(n)]
+        shares = [sharding.process_chunks(order, k, n) for k in range(n)]
         assert sorted(i for s in shares for i in s) == list(range(7))
-        assert all(i % n == k for k, s in enumerate(shares) for i in s)
+        assert all(s == order[k::n] for k, s in enumerate(shares))
     assert [sharding.padded_size(t, 6, 4) for t in (1, 6)] == [8, 8]
     assert [sharding.padded_size(t, 8, 4) for t in (3, 8, 9)] == [8, 8, 12]
     assert sharding.padded_size(5, 5, 1) == 5
@@ -129,6 +130,61 @@ def test_merge_shards_merges_in_trial_order_and_refuses_mixed_or_missing_shards(
         merge_shards(tmp_path / "twice")
     with pytest.raises(ConfigError, match="no trials.csv and no shard"):
         merge_shards(tmp_path / "nothing")
+
+
+def test_processes_stopped_early_hold_every_method_as_one_process_would():
+    """Six methods, two chunks each, four processes: after two chunks each, the processes
+    hold the first eight chunks of the run's order, the first of every method and the second
+    of two, not all of four methods and none of two."""
+    from avs_jax.experiments import Trial, run_order
+
+    methods = ["NOSAL", "TD", "BU+TD", "BU", "BU+BU*TD", "PRIOR"]
+    chunks = [
+        [Trial(2 * m + seed, name, 0, 0, 0, seed)]
+        for m, name in enumerate(methods)
+        for seed in (0, 1)
+    ]
+    order = run_order(chunks)
+    shares = [sharding.process_chunks(order, k, 4) for k in range(4)]
+    first_two_rounds = [i for share in shares for i in share[:2]]
+    assert sorted(first_two_rounds) == sorted(order[:8])
+    held = [chunks[i][0].method for i in first_two_rounds]
+    assert sorted(set(held)) == sorted(methods)
+    assert max(held.count(m) for m in methods) == 2
+
+
+def test_resumed_shard_skips_chunks_that_another_shard_folder_holds(tmp_path):
+    """A run whose chunks were shared out otherwise (an older assignment) resumes without
+    running any chunk twice: every chunk is finished in some shard folder, so shard 0 runs
+    nothing and the merge holds each trial once."""
+    from avs_jax.config import dump_toml, load_config
+    from avs_jax.experiments import chunk_trials, trial_grid
+
+    config = load_config("paper.toml", TINY + GRID + ["trials.chunk_size=4"])
+    chunks = chunk_trials(trial_grid(config), 4)
+    assert [c[0].method for c in chunks] == ["NOSAL", "NOSAL", "PRIOR", "PRIOR"]
+    held = {0: [0, 2], 1: [1, 3]}  # chunks i % 2 == k, not this version's shares
+    for k, mine in held.items():
+        folder = sharding.shard_dir(tmp_path, k, 2)
+        (folder / "chunks").mkdir(parents=True)
+        (folder / "config.toml").write_text(dump_toml(config))
+        rows = []
+        for i in mine:
+            part = [
+                {**dict.fromkeys(CSV_FIELDS, 0), "trial_id": t.trial_id, "method": t.method}
+                for t in chunks[i]
+            ]
+            (folder / "chunks" / f"chunk_{i:05d}.csv").write_text(rows_to_csv(part))
+            rows += part
+        (folder / "trials.csv").write_text(rows_to_csv(rows))
+    assert sharding.process_chunks([0, 2, 1, 3], 0, 2) == [0, 1]  # chunk 1 is shard 1's
+    got = run_experiment(config, tmp_path, resume=True, progress=False, process=(0, 2))
+    assert [r["trial_id"] for r in got] == [t.trial_id for i in held[0] for t in chunks[i]]
+    assert sorted(p.name for p in (sharding.shard_dir(tmp_path, 0, 2) / "chunks").iterdir()) == [
+        "chunk_00000.csv",
+        "chunk_00002.csv",
+    ]
+    assert [r["trial_id"] for r in merge_shards(tmp_path)] == list(range(16))
 
 
 def test_single_and_multi_process_runs_refuse_each_others_folders(tmp_path):
