@@ -494,7 +494,7 @@ def run_experiment(
     rows = {r["trial_id"]: r for r in finished}
     elsewhere = _chunks_of_other_shards(root, k, n, len(chunks))
     todo = [i for i in mine if not _chunk_path(out, i).exists() and i not in elsewhere]
-    total = sum(len(chunks[i]) for i in mine if i not in elsewhere)
+    total = len(rows) + sum(len(chunks[i]) for i in todo)
     started = time.perf_counter()
     ran_trials = 0
     for i in todo:
@@ -517,7 +517,7 @@ def run_experiment(
             chunk[0].method,
             math.inf if checkpoint_s is None else checkpoint_s,
         )
-        if progress and checkpoint.path.exists():
+        if checkpoint.path.exists():  # said even without progress: a log shows the resume
             print(f"  chunk {i + 1}/{len(chunks)}: from its checkpoint", file=sys.stderr)
         new = runner.run_trials(
             chunk,

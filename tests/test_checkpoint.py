@@ -109,10 +109,11 @@ def test_checkpoints_of_another_chunk_or_not_checkpoints_are_refused(
 
 
 def test_a_run_killed_mid_chunk_resumes_from_the_checkpoint_and_removes_it(
-    tmp_path, monkeypatch, runner
+    tmp_path, monkeypatch, runner, capsys
 ):
     """``run_experiment`` end to end: the killed chunk's file is there after the kill, the
-    resumed run's rows equal an unbroken run's, and no checkpoint is left."""
+    resumed run's rows equal an unbroken run's, the resume is said even without progress
+    (so a quiet run's log shows it), and no checkpoint is left."""
     config = load_config(
         "paper.toml", TINY + ["trials.layouts=1", "trials.starts=2", "trials.seeds=1"]
     )
@@ -143,7 +144,9 @@ def test_a_run_killed_mid_chunk_resumes_from_the_checkpoint_and_removes_it(
     first = chunks[experiments.run_order(chunks)[0]]
     assert [r["trial_id"] for r in read_csv(out / "trials.csv")] == [t.trial_id for t in first]
 
+    capsys.readouterr()
     rows = run_experiment(config, out, resume=True, progress=False, checkpoint_s=0)
+    assert f"chunk {second + 1}/{len(chunks)}: from its checkpoint" in capsys.readouterr().err
     assert resumed_cycles[0] == 2
     assert rows == whole
     assert read_csv(out / "trials.csv") == read_csv(tmp_path / "whole" / "trials.csv")
