@@ -10,12 +10,12 @@ no communication between devices; a batch compiles once per (shape, mesh), and t
 split like the inputs, so the next call does not compile again.
 
 **Processes.** Process k of n runs every n-th chunk of the run's order from position k on
-(:func:`process_chunks`), on its own
-local devices (no communication between processes), into ``OUT/shard-{k}-of-{n}/``, a normal
-run folder. The process index and count come from ``--process-index``/``--process-count``,
-else from the environment variables ``JAX_PROCESS_ID``/``JAX_NUM_PROCESSES``, else (with
-``--coordinator ADDR``) from :func:`jax.distributed.initialize`, which can also detect them on
-SLURM, Open MPI and other cluster environments.
+(:func:`process_chunks`), on its own local devices (no communication between processes), into
+``OUT/shard-{k}-of-{n}/``, a normal run folder. The process index and count come from
+``--process-index``/``--process-count``, else from the environment variables
+``JAX_PROCESS_ID``/``JAX_NUM_PROCESSES``, else (with ``--coordinator ADDR``) from
+:func:`jax.distributed.initialize`, which can also detect them on SLURM, Open MPI and other
+cluster environments.
 """
 
 from __future__ import annotations

@@ -10,9 +10,9 @@
 # each chunk in flight (saved every 60 s by avs-jax run, so a shard killed at BUDGET_S goes
 # on from there) apart into $OUT/<basename of RUN>.checkpoints.tar.part00, part01, ... (PACK=0:
 # no packing, for a caller that packs). Unpack both into the folder above $RUN
-# (`cat NAME.checkpoints.tar.part* | tar xf -`) and carry it to go on elsewhere. The card's
-# name and each shard's count of finished and checkpointed chunks go to $OUT/shards.txt. Arguments after the script go to
-# `avs-jax run` (the same ones on every call, or --resume refuses the changed config):
+# (`cat NAME.checkpoints.tar.part* | tar xf -`; no parts where no chunk was in flight) and
+# carry it to go on elsewhere. The card's name and each shard's count of finished and
+# checkpointed chunks go to $OUT/shards.txt. Arguments after the script go to `avs-jax run` (the same ones on every call, or --resume refuses the changed config):
 #   CONFIG=configs/exp2_disaster.toml RUN=runs/gpu/exp2_seeds20 BUDGET_S=540 \
 #     bash bench/gpu_shards.sh --set trials.seeds=20 --set trials.chunk_size=70
 # then: avs-jax report $RUN. WORKERS is attention.workers (AIM host threads per process),
@@ -67,6 +67,8 @@ if (( PACK == 1 )); then
   tar czf "$OUT/$name.tar.gz" --exclude='*.state.npz' -C "$(dirname "$RUN")" "$name"
   # In parts of at most 15 MiB (cat them back together), for the same reason.
   rm -f "$OUT/$name".checkpoints.tar.part*
-  (cd "$(dirname "$RUN")" && find "$name" -name '*.state.npz' -print0 \
-    | tar cf - --null -T - | split -b 15M -d - "$OUT/$name.checkpoints.tar.part")
+  if [ -n "$(find "$RUN" -name '*.state.npz' -print -quit)" ]; then
+    (cd "$(dirname "$RUN")" && find "$name" -name '*.state.npz' -print0 \
+      | tar cf - --null -T - | split -b 15M -d - "$OUT/$name.checkpoints.tar.part")
+  fi
 fi

@@ -157,6 +157,7 @@ def test_gpu_shards_packs_its_run_unless_told_not_to(fake_env, tmp_path):
         result = _shards(fake_env, tmp_path, pack, out)
         assert result.returncode == 0, result.stderr
     assert (tmp_path / "packed" / "one.tar.gz").exists()
+    assert not list((tmp_path / "packed").glob("*.checkpoints.tar.part*"))  # none in flight
     assert not list((tmp_path / "unpacked").glob("*.tar.gz"))
     assert (tmp_path / "unpacked" / "shard0.log").exists()
 
