@@ -98,18 +98,21 @@ def test_horizon_cells_of_the_cpu_size_study():
     assert round(avg[(4, 4)]["mean_actions"], 1) == 132.2
     assert round(avg[(4, 1)]["mean_time_s"], 1) == 451.0
     second = horizon_cells.collect(folders, seeds=(1, 1))
-    assert set(second) == {("NOSAL", cell) for cell in avg}
-    assert [horizon_cells.cell_row(second[("NOSAL", c)], 4)["found"] for c in avg] == [
-        1,
-        0,
-        1,
-        1,
-        0,
-        5,
-        1,
-        1,
-        1,
-    ]
+    assert set(second) == {(m, cell) for m in ("NOSAL", "TD") for cell in avg}
+    found = {
+        m: [horizon_cells.cell_row(second[(m, c)], 4)["found"] for c in avg]
+        for m in ("NOSAL", "TD")
+    }
+    assert found["NOSAL"] == [1, 0, 1, 1, 0, 5, 1, 1, 1]
+    assert found["TD"] == [0, 3, 2, 2, 3, 1, 3, 2, 2]
+
+
+def test_horizon_cells_leaves_out_the_rerun_of_a_cell():
+    """The rerun of TD's (3, 3) cell lies outside the study's glob: it holds the same trials."""
+    rerun = _needs("rerun_exp0_horizon_td_n3e3")
+    assert rerun not in RESULTS.glob("exp0_horizon_cpu_*")
+    with pytest.raises(ConfigError, match="also in"):
+        horizon_cells.collect([RESULTS / "exp0_horizon_cpu_td_e34", rerun])
 
 
 def test_horizon_cells_refuses_a_trial_held_twice_and_an_empty_folder(tmp_path):
