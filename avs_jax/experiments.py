@@ -28,6 +28,7 @@ from pathlib import Path
 import jax
 import numpy as np
 
+from avs_jax import provenance
 from avs_jax.attention.saliency import (
     HostAim,
     check_camera_fits,
@@ -495,6 +496,8 @@ def run_experiment(
     elsewhere = _chunks_of_other_shards(root, k, n, len(chunks))
     todo = [i for i in mine if not _chunk_path(out, i).exists() and i not in elsewhere]
     total = len(rows) + sum(len(chunks[i]) for i in todo)
+    made_in = {row["chunk"]: row for row in provenance.read(out)}
+    env = provenance.environment() if todo else {}
     started = time.perf_counter()
     ran_trials = 0
     for i in todo:
@@ -517,7 +520,8 @@ def run_experiment(
             chunk[0].method,
             math.inf if checkpoint_s is None else checkpoint_s,
         )
-        if checkpoint.path.exists():  # said even without progress: a log shows the resume
+        resumed = checkpoint.path.exists()
+        if resumed:  # said even without progress: a log shows the resume
             print(f"  chunk {i + 1}/{len(chunks)}: from its checkpoint", file=sys.stderr)
         new = runner.run_trials(
             chunk,
@@ -530,6 +534,11 @@ def run_experiment(
         if trace is not None:  # before the chunk file, whose presence marks the chunk done
             write_atomic(_trace_path(out, i), rows_to_csv(trace, TRACE_FIELDS))
         write_atomic(_chunk_path(out, i), rows_to_csv(new))
+        made_in[str(i)] = provenance.chunk_row(i, chunk[0].method, len(chunk), resumed, env)
+        write_atomic(
+            out / provenance.FILE,
+            provenance.to_csv(sorted(made_in.values(), key=lambda r: int(r["chunk"]))),
+        )
         checkpoint.remove()
         rows.update((r["trial_id"], r) for r in new)
         write_atomic(out / "trials.csv", rows_to_csv(sorted(rows.values(), key=_trial_id)))

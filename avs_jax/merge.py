@@ -21,7 +21,11 @@ keep, indented, the notes of runs that were merges) and ``OUT/trials.csv`` (ever
 method with NOSAL, and ``avs-jax replay OUT --trial K`` re-runs a merged trial with the key it
 ran with. A run made in shards (``--process-count``, its shard-K-of-N folders) counts
 as one run, read as ``avs-jax report`` reads it. Where every run was traced
-(``trials.trace``), their traces, renumbered alike, go to ``OUT/trace.csv``. A method
+(``trials.trace``), their traces, renumbered alike, go to ``OUT/trace.csv``. The runs'
+``provenance.csv`` rows (one per chunk, :mod:`avs_jax.provenance`) go to
+``OUT/provenance.csv``, each with the run folder it came from; where they name more than one
+environment (code, JAX or processor), the merge says so, since a trial's records need not
+repeat across them: it checks the configs, and leaves to the user which machines to join. A method
 that some runs lack over part of the joined grid is reported with those trials missing, as
 a run stopped early is. The merged folder holds no ``chunks/``: it
 is for reports and replays, not for ``--resume``.
@@ -40,6 +44,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from avs_jax import provenance
 from avs_jax.config import Config, ConfigError, dump_toml, to_dict
 from avs_jax.experiments import (
     CSV_FIELDS,
@@ -250,6 +255,11 @@ def merge_runs(
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "config.toml", dump_toml(merged) + "\n" + note)
     write_atomic(out / "trials.csv", rows_to_csv(rows, columns))
+    made_in = [
+        row for run in runs for row in run.provenance if row["method"] in run.config.trials.methods
+    ]
+    if made_in:
+        write_atomic(out / provenance.FILE, provenance.to_csv(made_in, ("run", *provenance.FIELDS)))
     if trace is not None:  # the columns every run's trace has (older traces have fewer)
         fields = [f for f in TRACE_FIELDS if all(f in r for r in trace)]
         common = ({f: r[f] for f in fields} for r in trace)
@@ -289,4 +299,13 @@ def main(argv: list[str]) -> int:
         return 2
     methods = sorted({r["method"] for r in rows})
     print(f"{len(rows)} trials of {', '.join(methods)} in {Path(args.out) / 'trials.csv'}")
+    envs = provenance.environments(provenance.read(Path(args.out)))
+    if len(envs) > 1:
+        print(
+            f"note: the runs' chunks were made in {len(envs)} environments (code, JAX or "
+            f"processor; {Path(args.out) / provenance.FILE}), so a trial's records need not "
+            "repeat from one to another:",
+            *(f"  {provenance.describe(e)}: {c} chunks, {t} trials" for e, c, t in envs),
+            sep="\n",
+        )
     return 0

@@ -41,6 +41,7 @@ from pathlib import Path
 
 import numpy as np
 
+from avs_jax import provenance
 from avs_jax.config import Config, ConfigError, load_config
 from avs_jax.experiments import ID_FIELDS, expected_trials, read_rows, trial_grid
 from avs_jax.figures import MatplotlibMissingError, require_matplotlib, write_figures
@@ -129,6 +130,15 @@ class Run:
     def trace(self) -> list[dict] | None:
         """The trace rows, read once on first use; None for an untraced run."""
         return read_trace(self.path) if trace_files(self.path) else None
+
+    @functools.cached_property
+    def provenance(self) -> list[dict[str, str]]:
+        """The ``provenance.csv`` rows of the folders that hold the run's trials (one per
+        finished chunk, :mod:`avs_jax.provenance`), each with the ``run`` folder it belongs
+        to (a merged run's rows keep theirs); none for a run made before the file."""
+        return [
+            {"run": str(f.parent), **row} for f in self.sources for row in provenance.read(f.parent)
+        ]
 
     @property
     def methods(self) -> list[str]:
@@ -400,10 +410,24 @@ def build_report(run: Run, n_boot: int = 2000, seed: int = 0, n_perm: int = 10_0
         "scopes": report_scopes,
         "notes": notes,
     }
+    if run.provenance:
+        report["provenance"] = provenance_block(run.provenance, len(run.rows))
     if run.trace is not None:  # a traced run (trials.trace = true)
         summary = decision_summary(run.trace, run.methods_by_trial)
         report["decisions"] = {m: summary[m] for m in methods if m in summary}
     return report
+
+
+def provenance_block(rows: list[dict[str, str]], trials: int) -> dict:
+    """The distinct environments of a run's provenance rows
+    (:func:`avs_jax.provenance.environments`), each with its chunks and trials, and the
+    number of the run's ``trials`` that no row accounts for."""
+    envs = provenance.environments(rows)
+    counted = sum(t for _, _, t in envs)
+    return {
+        "environments": [{**env, "chunks": c, "trials": t} for env, c, t in envs],
+        "trials_without": max(trials - counted, 0),
+    }
 
 
 # ----------------------------------------------------------------------------- writing
@@ -527,11 +551,34 @@ def to_markdown(report: dict) -> str:
         "the configurations both methods ran, resampled in pairs. std: population (ddof 0).",
     ]
     lines += ["", *(f"*{n}*" for n in report["notes"])] if report["notes"] else []
+    if report.get("provenance"):
+        lines += ["", *_provenance_markdown(report["provenance"])]
     for title, scope in titled_scopes(report["scopes"]):
         lines += ["", f"## {title}", "", *_scope_markdown(scope)]
     if report.get("decisions"):
         lines += ["", *_decisions_markdown(report["decisions"])]
     return "\n".join(lines) + "\n"
+
+
+def _provenance_markdown(block: dict) -> list[str]:
+    envs = block["environments"]
+    counts = [f"{e['chunks']} chunks, {e['trials']} trials" for e in envs]
+    if len(envs) == 1:
+        lines = [f"Made in one environment: {provenance.describe(envs[0])} ({counts[0]})."]
+    else:
+        lines = [
+            f"**Made in {len(envs)} environments** (code, JAX or processor differ, so a "
+            "trial's records need not repeat from one to another):",
+            "",
+            *(f"- {provenance.describe(e)}: {n}" for e, n in zip(envs, counts, strict=True)),
+        ]
+    if block["trials_without"]:
+        lines += [
+            "",
+            f"{block['trials_without']} trials have no provenance row (made by a version "
+            "without provenance.csv, or cut between a chunk's file and its row).",
+        ]
+    return lines
 
 
 def _decisions_markdown(decisions: dict) -> list[str]:

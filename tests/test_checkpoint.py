@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from avs_jax import experiments
+from avs_jax import experiments, provenance
 from avs_jax.checkpoint import ChunkCheckpoint
 from avs_jax.config import ConfigError, load_config
 from avs_jax.experiments import chunk_trials, read_csv, run_experiment, trial_grid
@@ -113,7 +113,8 @@ def test_a_run_killed_mid_chunk_resumes_from_the_checkpoint_and_removes_it(
 ):
     """``run_experiment`` end to end: the killed chunk's file is there after the kill, the
     resumed run's rows equal an unbroken run's, the resume is said even without progress
-    (so a quiet run's log shows it), and no checkpoint is left."""
+    (so a quiet run's log shows it), no checkpoint is left, and provenance.csv has a row per
+    chunk, the resumed chunk's saying it went on from a checkpoint."""
     config = load_config(
         "paper.toml", TINY + ["trials.layouts=1", "trials.starts=2", "trials.seeds=1"]
     )
@@ -143,6 +144,7 @@ def test_a_run_killed_mid_chunk_resumes_from_the_checkpoint_and_removes_it(
     assert states == [f"chunk_{second:05d}.state.npz"]
     first = chunks[experiments.run_order(chunks)[0]]
     assert [r["trial_id"] for r in read_csv(out / "trials.csv")] == [t.trial_id for t in first]
+    assert [int(r["chunk"]) for r in provenance.read(out)] == [experiments.run_order(chunks)[0]]
 
     capsys.readouterr()
     rows = run_experiment(config, out, resume=True, progress=False, checkpoint_s=0)
@@ -151,6 +153,13 @@ def test_a_run_killed_mid_chunk_resumes_from_the_checkpoint_and_removes_it(
     assert rows == whole
     assert read_csv(out / "trials.csv") == read_csv(tmp_path / "whole" / "trials.csv")
     assert not list((out / "chunks").glob("*.npz"))
+    made_in = {int(r["chunk"]): r for r in provenance.read(out)}
+    assert sorted(made_in) == list(range(len(chunks)))
+    assert made_in[second]["from_checkpoint"] == "yes"
+    assert {r["from_checkpoint"] for c, r in made_in.items() if c != second} == {"no"}
+    assert {int(r["chunk"]): r["from_checkpoint"] for r in provenance.read(tmp_path / "whole")} == {
+        c: "no" for c in range(len(chunks))
+    }
 
 
 @pytest.mark.parametrize("value", [-0.5, float("nan"), float("inf")])

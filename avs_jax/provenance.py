@@ -1,0 +1,202 @@
+"""Where a run's records came from: the code, the packages and the machine of each chunk.
+
+A search's records repeat bit for bit only on the same code, the same JAX and XLA, and the
+same kind of processor: XLA compiles for the CPU it runs on (an AVX-512 and an AVX2 machine
+round differently) and a GPU's card sets its own rounding. ``avs-jax run`` therefore writes,
+beside ``trials.csv``, a ``provenance.csv`` with one row per finished chunk (this module's
+:data:`FIELDS`), and ``avs-jax report`` and ``avs-jax merge`` say when a run's chunks came
+from more than one environment.
+
+``source`` is a digest of the package's own files (its Python modules, configs and scenes),
+so two installs of the same code agree on it without a git checkout.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import os
+import platform
+from collections import Counter
+from collections.abc import Iterable
+from datetime import UTC, datetime
+from importlib import metadata
+from pathlib import Path
+
+import jax
+
+from avs_jax.config_files import package_dir
+
+PACKAGES = (
+    "avs-jax",
+    "jax",
+    "jaxlib",
+    "mujoco",
+    "mujoco-mjx",
+    "numpy",
+    "opencv-python-headless",
+    "optax",
+    "scipy",
+)
+"""The distributions whose versions a row records (a column each, named as here)."""
+
+RECORD_FIELDS = ("source", "jax", "jaxlib", "backend", "devices", "cpu", "cpu_isa")
+"""The fields that can change a search's records: rows that differ in any of them need not
+give the same records for the same trial."""
+
+ENVIRONMENT_FIELDS = (
+    "source",
+    *PACKAGES,
+    "python",
+    "backend",
+    "devices",
+    "cpu",
+    "cpu_isa",
+    "xla_flags",
+    "matmul_precision",
+)
+"""The columns of one environment (:func:`environment`)."""
+
+FIELDS = ("chunk", "method", "trials", "from_checkpoint", "finished_utc", *ENVIRONMENT_FIELDS)
+"""The columns of ``provenance.csv``: the chunk's index in the run, its method and number of
+trials, whether it went on from a checkpoint (``yes``: an earlier process, perhaps on another
+machine, ran its first cycles), when it finished (ISO 8601, UTC, seconds) and the
+environment that finished it. ``avs-jax merge`` writes a ``run`` column before them: the
+run folder the chunk belongs to."""
+
+FILE = "provenance.csv"
+
+
+def source_digest() -> str:
+    """The first 16 hex digits of a SHA-256 over the package's ``*.py`` files and its
+    ``configs`` and ``scenes`` folders, each file's relative path and bytes in path order."""
+    here = Path(__file__).resolve().parent
+    files = [(f"avs_jax/{p.relative_to(here)}", p) for p in here.rglob("*.py")]
+    for name in ("configs", "scenes"):
+        folder = package_dir(name)
+        files += [(f"{name}/{p.relative_to(folder)}", p) for p in folder.rglob("*") if p.is_file()]
+    digest = hashlib.sha256()
+    for rel, path in sorted(files):
+        if "__pycache__" in rel:
+            continue
+        digest.update(rel.encode() + b"\0" + path.read_bytes() + b"\0")
+    return digest.hexdigest()[:16]
+
+
+def _version(name: str) -> str:
+    try:
+        return metadata.version(name)
+    except metadata.PackageNotFoundError:
+        return "-"
+
+
+def cpu_model(cpuinfo: str | None = None) -> str:
+    """The processor's model name (``/proc/cpuinfo``'s first ``model name``, else
+    ``platform.processor()``, else ``"-"``)."""
+    text = cpuinfo if cpuinfo is not None else _read_cpuinfo()
+    for line in text.splitlines():
+        key, _, value = line.partition(":")
+        if key.strip() == "model name":
+            return value.strip()
+    return platform.processor() or "-"
+
+
+def cpu_isa(cpuinfo: str | None = None) -> str:
+    """The widest x86 vector extension the processor lists (``avx512f``, ``avx2``, ``avx``,
+    ``sse4_2``), what XLA's CPU code is compiled for; else the machine's architecture."""
+    text = cpuinfo if cpuinfo is not None else _read_cpuinfo()
+    flags: set[str] = set()
+    for line in text.splitlines():
+        key, _, value = line.partition(":")
+        if key.strip() in ("flags", "Features"):
+            flags = set(value.split())
+            break
+    for isa in ("avx512f", "avx2", "avx", "sse4_2"):
+        if isa in flags:
+            return isa
+    return platform.machine() or "-"
+
+
+def _read_cpuinfo() -> str:
+    try:
+        return Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return ""
+
+
+def devices_text(devices: Iterable[jax.Device] | None = None) -> str:
+    """``"<count> x <device kind>"`` for each kind among ``devices`` (default: JAX's local
+    devices), joined by ``"; "``, e.g. ``"1 x NVIDIA H100 80GB HBM3"`` or ``"1 x cpu"``."""
+    kinds = Counter(d.device_kind for d in (devices or jax.local_devices()))
+    return "; ".join(f"{n} x {kind}" for kind, n in sorted(kinds.items()))
+
+
+def environment() -> dict[str, str]:
+    """This process's environment as :data:`ENVIRONMENT_FIELDS` -> text."""
+    env = {"source": source_digest()}
+    env.update({name: _version(name) for name in PACKAGES})
+    env.update(
+        python=platform.python_version(),
+        backend=jax.default_backend(),
+        devices=devices_text(),
+        cpu=cpu_model(),
+        cpu_isa=cpu_isa(),
+        xla_flags=os.environ.get("XLA_FLAGS", ""),
+        matmul_precision=str(jax.config.jax_default_matmul_precision or "default"),
+    )
+    return env
+
+
+def chunk_row(
+    chunk: int, method: str, trials: int, from_checkpoint: bool, env: dict[str, str]
+) -> dict[str, str]:
+    """A ``provenance.csv`` row for chunk ``chunk`` (``trials`` trials of ``method``)
+    finished now in ``env``."""
+    return {
+        "chunk": str(chunk),
+        "method": method,
+        "trials": str(trials),
+        "from_checkpoint": "yes" if from_checkpoint else "no",
+        "finished_utc": datetime.now(UTC).replace(microsecond=0).isoformat(),
+        **env,
+    }
+
+
+def read(folder: Path) -> list[dict[str, str]]:
+    """The rows of ``folder/provenance.csv`` (none when it is absent)."""
+    path = Path(folder) / FILE
+    if not path.is_file():
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def to_csv(rows: Iterable[dict[str, str]], fields: tuple[str, ...] = FIELDS) -> str:
+    """``rows`` as CSV text with a header of ``fields`` (missing values empty)."""
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=fields, extrasaction="ignore", lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    return buffer.getvalue()
+
+
+def environments(rows: Iterable[dict[str, str]]) -> list[tuple[dict[str, str], int, int]]:
+    """The distinct environments of ``rows`` by :data:`RECORD_FIELDS`, in first-seen
+    order: (those fields -> value, chunks, trials)."""
+    seen: dict[tuple, list] = {}
+    for row in rows:
+        key = tuple(row.get(f, "") for f in RECORD_FIELDS)
+        entry = seen.setdefault(key, [dict(zip(RECORD_FIELDS, key, strict=True)), 0, 0])
+        entry[1] += 1
+        entry[2] += int(row.get("trials") or 0)
+    return [tuple(e) for e in seen.values()]
+
+
+def describe(env: dict[str, str]) -> str:
+    """One line naming an environment's record fields, e.g. ``source 1a2b..., jax 0.10.2,
+    jaxlib 0.10.2, cpu, 1 x cpu, AMD EPYC (avx2)``."""
+    return (
+        f"source {env['source']}, jax {env['jax']}, jaxlib {env['jaxlib']}, {env['backend']}, "
+        f"{env['devices']}, {env['cpu']} ({env['cpu_isa']})"
+    )

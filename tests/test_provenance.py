@@ -1,0 +1,128 @@
+"""provenance.csv: which code, packages and processor made each chunk of a run, what the
+report says of it, and how a merge carries it."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import jax
+import pytest
+
+from avs_jax import cli, provenance, report
+from avs_jax.config import load_config
+
+from .test_merge import one_method_run
+from .test_report import SYNTHETIC, synthetic_rows
+
+INTEL = (
+    "processor\t: 0\nmodel name\t: Intel(R) Xeon(R)\nflags\t\t: fpu sse4_2 avx avx2 fma avx512f\n"
+)
+EPYC = "processor\t: 0\nmodel name\t: AMD EPYC\nflags\t\t: fpu sse4_2 avx avx2 fma\n"
+ARM = "processor\t: 0\nFeatures\t: fp asimd\n"
+
+
+def test_the_processor_and_its_widest_vector_extension_are_read_from_cpuinfo():
+    assert provenance.cpu_model(INTEL) == "Intel(R) Xeon(R)"
+    assert provenance.cpu_isa(INTEL) == "avx512f"
+    assert provenance.cpu_model(EPYC) == "AMD EPYC"
+    assert provenance.cpu_isa(EPYC) == "avx2"
+    assert provenance.cpu_isa(ARM) not in ("avx512f", "avx2", "avx", "sse4_2")
+
+
+def test_the_environment_names_this_process_s_packages_and_devices():
+    env = provenance.environment()
+    assert tuple(env) == provenance.ENVIRONMENT_FIELDS
+    assert env["jax"] == jax.__version__
+    assert env["backend"] == jax.default_backend()
+    assert env["devices"] == f"{jax.local_device_count()} x {jax.local_devices()[0].device_kind}"
+    assert len(env["source"]) == 16 and int(env["source"], 16) >= 0
+
+
+def test_the_source_digest_follows_every_file_of_the_configs_and_scenes(tmp_path, monkeypatch):
+    folders = {name: tmp_path / name for name in ("configs", "scenes")}
+    for folder in folders.values():
+        folder.mkdir()
+        (folder / "a.txt").write_text("one")
+    monkeypatch.setattr(provenance, "package_dir", lambda name: folders[name])
+    first = provenance.source_digest()
+    assert provenance.source_digest() == first
+    (folders["scenes"] / "a.txt").write_text("two")
+    second = provenance.source_digest()
+    assert second != first
+    (folders["configs"] / "b.toml").write_text("")
+    assert provenance.source_digest() not in (first, second)
+
+
+def _row(chunk: int, method: str, trials: int, **env) -> dict[str, str]:
+    base = dict.fromkeys(provenance.ENVIRONMENT_FIELDS, "x")
+    return provenance.chunk_row(chunk, method, trials, False, {**base, **env})
+
+
+def test_environments_group_chunks_by_the_fields_that_change_records():
+    rows = [
+        _row(0, "NOSAL", 6),
+        _row(1, "TD", 9, xla_flags="--other", python="3.12"),  # changes no record
+        _row(2, "TD", 5, cpu_isa="avx512f"),
+    ]
+    envs = provenance.environments(rows)
+    assert [(e["cpu_isa"], chunks, trials) for e, chunks, trials in envs] == [
+        ("x", 2, 15),
+        ("avx512f", 1, 5),
+    ]
+    assert set(envs[0][0]) == set(provenance.RECORD_FIELDS)
+
+
+def _write(folder: Path, rows: list[dict[str, str]]) -> None:
+    (folder / provenance.FILE).write_text(provenance.to_csv(rows))
+
+
+@pytest.fixture
+def parts(tmp_path, monkeypatch):
+    """NOSAL and TD of the synthetic grid as runs of their own, each with provenance rows
+    for its 24 trials (4 chunks of 6)."""
+    monkeypatch.chdir(tmp_path)
+    rows = synthetic_rows(load_config("paper.toml", SYNTHETIC))
+    nosal, td = (one_method_run(tmp_path / m, m, rows) for m in ("NOSAL", "TD"))
+    _write(nosal, [_row(c, "NOSAL", 6) for c in range(4)])
+    return nosal, td
+
+
+def test_the_report_names_one_environment_and_the_trials_without_a_row(parts):
+    nosal, td = parts
+    built = report.build_report(report.load_run(nosal), n_boot=50, n_perm=50)
+    block = json.loads(report.to_json(built))["provenance"]
+    assert block["trials_without"] == 0
+    assert [(e["chunks"], e["trials"]) for e in block["environments"]] == [(4, 24)]
+    assert "Made in one environment: source x, jax x" in report.to_markdown(built)
+    _write(nosal, [_row(c, "NOSAL", 6) for c in range(3)])
+    built = report.build_report(report.load_run(nosal), n_boot=50, n_perm=50)
+    assert built["provenance"]["trials_without"] == 6
+    assert "6 trials have no provenance row" in report.to_markdown(built)
+    assert "provenance" not in report.build_report(report.load_run(td), n_boot=50, n_perm=50)
+    assert "Made in" not in report.to_markdown(
+        report.build_report(report.load_run(td), n_boot=50, n_perm=50)
+    )
+
+
+def test_a_merge_carries_the_rows_with_their_runs_and_says_when_environments_differ(parts, capsys):
+    nosal, td = parts
+    assert cli.main(["merge", str(nosal), str(td), "--out", "same"]) == 0
+    assert "environments" not in capsys.readouterr().out
+    merged = provenance.read(Path("same"))
+    assert [(r["run"], r["chunk"]) for r in merged] == [(str(nosal), str(c)) for c in range(4)]
+    built = report.build_report(report.load_run("same"), n_boot=50, n_perm=50)
+    assert built["provenance"]["trials_without"] == 24  # TD's, made without the file
+
+    _write(td, [_row(c, "TD", 6, cpu_isa="avx512f") for c in range(4)])
+    assert cli.main(["merge", str(nosal), str(td), "--out", "two"]) == 0
+    out = capsys.readouterr().out
+    assert "made in 2 environments" in out
+    assert "AMD" not in out and "(avx512f): 4 chunks, 24 trials" in out
+    markdown = report.to_markdown(report.build_report(report.load_run("two"), n_boot=50, n_perm=50))
+    assert "**Made in 2 environments**" in markdown
+    assert "(x): 4 chunks, 24 trials" in markdown and "(avx512f): 4 chunks, 24 trials" in markdown
+
+    assert cli.main(["merge", "two", "--methods", "TD", "--out", "td_only"]) == 0
+    kept = provenance.read(Path("td_only"))
+    assert {r["method"] for r in kept} == {"TD"} and {r["run"] for r in kept} == {str(td)}
