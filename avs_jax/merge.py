@@ -305,7 +305,7 @@ def main(argv: list[str]) -> int:
             f"note: the runs' chunks were made in {len(envs)} environments (code, JAX or "
             f"processor; {Path(args.out) / provenance.FILE}), so a trial's records need not "
             "repeat from one to another:",
-            *(f"  {provenance.describe(e)}: {c} chunks, {t} trials" for e, c, t in envs),
+            *(f"  {provenance.describe(e)}: {provenance.counted(c, t)}" for e, c, t in envs),
             sep="\n",
         )
     return 0

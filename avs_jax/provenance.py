@@ -41,9 +41,20 @@ PACKAGES = (
 )
 """The distributions whose versions a row records (a column each, named as here)."""
 
-RECORD_FIELDS = ("source", "jax", "jaxlib", "backend", "devices", "cpu", "cpu_isa")
+RECORD_FIELDS = (
+    "source",
+    "jax",
+    "jaxlib",
+    "backend",
+    "devices",
+    "cpu",
+    "cpu_isa",
+    "xla_flags",
+    "matmul_precision",
+)
 """The fields that can change a search's records: rows that differ in any of them need not
-give the same records for the same trial."""
+give the same records for the same trial (``XLA_FLAGS=--xla_cpu_max_isa=AVX`` alone changed
+every record of a 9-trial TD run on an AVX2 machine)."""
 
 ENVIRONMENT_FIELDS = (
     "source",
@@ -195,8 +206,19 @@ def environments(rows: Iterable[dict[str, str]]) -> list[tuple[dict[str, str], i
 
 def describe(env: dict[str, str]) -> str:
     """One line naming an environment's record fields, e.g. ``source 1a2b..., jax 0.10.2,
-    jaxlib 0.10.2, cpu, 1 x cpu, AMD EPYC (avx2)``."""
-    return (
+    jaxlib 0.10.2, cpu, 1 x cpu, AMD EPYC (avx2)`` (then XLA_FLAGS and the matmul precision
+    where set)."""
+    text = (
         f"source {env['source']}, jax {env['jax']}, jaxlib {env['jaxlib']}, {env['backend']}, "
         f"{env['devices']}, {env['cpu']} ({env['cpu_isa']})"
     )
+    if env.get("xla_flags"):
+        text += f", XLA_FLAGS {env['xla_flags']}"
+    if env.get("matmul_precision", "default") != "default":
+        text += f", matmul precision {env['matmul_precision']}"
+    return text
+
+
+def counted(chunks: int, trials: int) -> str:
+    """``"1 chunk, 9 trials"``: how much of a run one environment made."""
+    return f"{chunks} chunk{'s' * (chunks != 1)}, {trials} trial{'s' * (trials != 1)}"

@@ -562,7 +562,7 @@ def to_markdown(report: dict) -> str:
 
 def _provenance_markdown(block: dict) -> list[str]:
     envs = block["environments"]
-    counts = [f"{e['chunks']} chunks, {e['trials']} trials" for e in envs]
+    counts = [provenance.counted(e["chunks"], e["trials"]) for e in envs]
     if len(envs) == 1:
         lines = [f"Made in one environment: {provenance.describe(envs[0])} ({counts[0]})."]
     else:

@@ -55,14 +55,15 @@ def test_the_source_digest_follows_every_file_of_the_configs_and_scenes(tmp_path
 
 
 def _row(chunk: int, method: str, trials: int, **env) -> dict[str, str]:
-    base = dict.fromkeys(provenance.ENVIRONMENT_FIELDS, "x")
+    base = {**dict.fromkeys(provenance.ENVIRONMENT_FIELDS, "x"), "xla_flags": ""}
+    base["matmul_precision"] = "default"
     return provenance.chunk_row(chunk, method, trials, False, {**base, **env})
 
 
 def test_environments_group_chunks_by_the_fields_that_change_records():
     rows = [
         _row(0, "NOSAL", 6),
-        _row(1, "TD", 9, xla_flags="--other", python="3.12"),  # changes no record
+        _row(1, "TD", 9, python="3.12", numpy="2.0"),  # changes no record
         _row(2, "TD", 5, cpu_isa="avx512f"),
     ]
     envs = provenance.environments(rows)
@@ -71,6 +72,11 @@ def test_environments_group_chunks_by_the_fields_that_change_records():
         ("avx512f", 1, 5),
     ]
     assert set(envs[0][0]) == set(provenance.RECORD_FIELDS)
+    assert provenance.counted(1, 9) == "1 chunk, 9 trials"
+    assert provenance.counted(2, 1) == "2 chunks, 1 trial"
+    flagged = provenance.environments([_row(0, "TD", 9, xla_flags="--xla_cpu_max_isa=AVX")])
+    assert provenance.describe(flagged[0][0]).endswith(", XLA_FLAGS --xla_cpu_max_isa=AVX")
+    assert "XLA_FLAGS" not in provenance.describe(envs[0][0])
 
 
 def _write(folder: Path, rows: list[dict[str, str]]) -> None:
