@@ -41,32 +41,15 @@ PACKAGES = (
 )
 """The distributions whose versions a row records (a column each, named as here)."""
 
-RECORD_FIELDS = (
-    "source",
-    "jax",
-    "jaxlib",
-    "backend",
-    "devices",
-    "cpu",
-    "cpu_isa",
-    "xla_flags",
-    "matmul_precision",
-)
+MACHINE_FIELDS = ("backend", "devices", "cpu", "cpu_isa", "xla_flags", "matmul_precision")
+"""What of the machine and of XLA's settings a row records."""
+
+RECORD_FIELDS = ("source", "jax", "jaxlib", *MACHINE_FIELDS)
 """The fields that can change a search's records: rows that differ in any of them need not
 give the same records for the same trial (``XLA_FLAGS=--xla_cpu_max_isa=AVX`` alone changed
 every record of a 9-trial TD run on an AVX2 machine)."""
 
-ENVIRONMENT_FIELDS = (
-    "source",
-    *PACKAGES,
-    "python",
-    "backend",
-    "devices",
-    "cpu",
-    "cpu_isa",
-    "xla_flags",
-    "matmul_precision",
-)
+ENVIRONMENT_FIELDS = ("source", *PACKAGES, "python", *MACHINE_FIELDS)
 """The columns of one environment (:func:`environment`)."""
 
 FIELDS = ("chunk", "method", "trials", "from_checkpoint", "finished_utc", *ENVIRONMENT_FIELDS)
