@@ -498,6 +498,17 @@ def run_experiment(
     total = len(rows) + sum(len(chunks[i]) for i in todo)
     made_in = {row["chunk"]: row for row in provenance.read(out)}
     env = provenance.environment() if todo else {}
+    here = provenance.record_fields(env)
+    others = [e for e in provenance.environments(made_in.values()) if todo and e[0] != here]
+    if others:  # said even without progress: the run's records will come from two environments
+        print(
+            f"note: {out}'s finished chunks were made in another environment than this one "
+            f"({provenance.describe(env)}), so the chunks run now need not repeat their "
+            "records:",
+            *(f"  {provenance.describe(e)}: {provenance.counted(c, t)}" for e, c, t in others),
+            sep="\n",
+            file=sys.stderr,
+        )
     started = time.perf_counter()
     ran_trials = 0
     for i in todo:

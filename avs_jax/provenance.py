@@ -175,13 +175,18 @@ def to_csv(rows: Iterable[dict[str, str]], fields: tuple[str, ...] = FIELDS) -> 
     return buffer.getvalue()
 
 
+def record_fields(row: dict[str, str]) -> dict[str, str]:
+    """The :data:`RECORD_FIELDS` of a row or an environment ("" where it lacks one)."""
+    return {f: row.get(f, "") for f in RECORD_FIELDS}
+
+
 def environments(rows: Iterable[dict[str, str]]) -> list[tuple[dict[str, str], int, int]]:
     """The distinct environments of ``rows`` by :data:`RECORD_FIELDS`, in first-seen
-    order: (those fields -> value, chunks, trials)."""
+    order: (:func:`record_fields`, chunks, trials)."""
     seen: dict[tuple, list] = {}
     for row in rows:
-        key = tuple(row.get(f, "") for f in RECORD_FIELDS)
-        entry = seen.setdefault(key, [dict(zip(RECORD_FIELDS, key, strict=True)), 0, 0])
+        fields = record_fields(row)
+        entry = seen.setdefault(tuple(fields.values()), [fields, 0, 0])
         entry[1] += 1
         entry[2] += int(row.get("trials") or 0)
     return [tuple(e) for e in seen.values()]

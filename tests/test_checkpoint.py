@@ -114,7 +114,8 @@ def test_a_run_killed_mid_chunk_resumes_from_the_checkpoint_and_removes_it(
     """``run_experiment`` end to end: the killed chunk's file is there after the kill, the
     resumed run's rows equal an unbroken run's, the resume is said even without progress
     (so a quiet run's log shows it), no checkpoint is left, and provenance.csv has a row per
-    chunk, the resumed chunk's saying it went on from a checkpoint."""
+    chunk, the resumed chunk's saying it went on from a checkpoint; a resume in another
+    environment than the finished chunks' says so."""
     config = load_config(
         "paper.toml", TINY + ["trials.layouts=1", "trials.starts=2", "trials.seeds=1"]
     )
@@ -146,9 +147,14 @@ def test_a_run_killed_mid_chunk_resumes_from_the_checkpoint_and_removes_it(
     assert [r["trial_id"] for r in read_csv(out / "trials.csv")] == [t.trial_id for t in first]
     assert [int(r["chunk"]) for r in provenance.read(out)] == [experiments.run_order(chunks)[0]]
 
+    made_elsewhere = [{**r, "cpu_isa": "avx512f"} for r in provenance.read(out)]
+    (out / provenance.FILE).write_text(provenance.to_csv(made_elsewhere))
     capsys.readouterr()
     rows = run_experiment(config, out, resume=True, progress=False, checkpoint_s=0)
-    assert f"chunk {second + 1}/{len(chunks)}: from its checkpoint" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert f"chunk {second + 1}/{len(chunks)}: from its checkpoint" in err
+    assert "finished chunks were made in another environment than this one" in err
+    assert "(avx512f): 1 chunk," in err
     assert resumed_cycles[0] == 2
     assert rows == whole
     assert read_csv(out / "trials.csv") == read_csv(tmp_path / "whole" / "trials.csv")

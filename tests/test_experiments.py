@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from avs_jax import experiments
+from avs_jax import experiments, provenance
 from avs_jax.config import ConfigError, load_config
 from avs_jax.experiments import expected_trials, read_csv, run_experiment
 
@@ -16,7 +16,7 @@ def small_config(*extra):
     )
 
 
-def test_killed_run_resumes_with_every_trial_exactly_once(tmp_path, monkeypatch, runner):
+def test_killed_run_resumes_with_every_trial_exactly_once(tmp_path, monkeypatch, runner, capsys):
     config = small_config()
     monkeypatch.setattr(experiments, "Runner", lambda c: runner)  # reuse compiled functions
     calls = {"n": 0}
@@ -45,7 +45,11 @@ def test_killed_run_resumes_with_every_trial_exactly_once(tmp_path, monkeypatch,
     with pytest.raises(ConfigError, match="made with another config"):
         run_experiment(small_config("sensor.sigma=0.5"), tmp_path, resume=True, progress=False)
 
+    assert [r["chunk"] for r in provenance.read(tmp_path)] == [str(i) for i in (0, 2)]
+    capsys.readouterr()
     rows = run_experiment(config, tmp_path, resume=True, progress=False)
+    assert "another environment" not in capsys.readouterr().err  # the same one
+    assert [r["chunk"] for r in provenance.read(tmp_path)] == ["0", "1", "2", "3"]
     ids = [r["trial_id"] for r in rows]
     assert len(rows) == expected_trials(config) == 32
     assert sorted(ids) == list(range(32)) and len(set(ids)) == 32
