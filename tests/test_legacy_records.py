@@ -12,12 +12,12 @@ The CSV was written by the pre-stages search (commit f14c985's parent) on the ma
 from __future__ import annotations
 
 import csv
-import platform
 from pathlib import Path
 
 import jaxlib
 import pytest
 
+from avs_jax import provenance
 from avs_jax.config import load_config
 from avs_jax.experiments import Runner, chunk_trials, trial_grid
 
@@ -26,16 +26,9 @@ LEGACY = ["nav.enabled=false", "sensor.range_cutoff=false"]
 
 
 def machine() -> str:
-    """``model | widest vector extension | jaxlib version`` of this machine."""
-    info = {}
-    cpuinfo = Path("/proc/cpuinfo")
-    for line in cpuinfo.read_text().splitlines() if cpuinfo.exists() else []:
-        key, _, value = line.partition(":")
-        info.setdefault(key.strip(), value.strip())  # the first processor's
-    model = info.get("model name") or platform.processor() or platform.machine()
-    flags = set(info.get("flags", "").split())
-    isa = next((x for x in ("avx512f", "avx2", "avx") if x in flags), "other")
-    return f"{model} | {isa} | jaxlib {jaxlib.__version__}"
+    """``model | widest vector extension | jaxlib version`` of this machine, as
+    :mod:`avs_jax.provenance` reads them."""
+    return f"{provenance.cpu_model()} | {provenance.cpu_isa()} | jaxlib {jaxlib.__version__}"
 
 
 def test_records_without_navigation_equal_the_earlier_search():
