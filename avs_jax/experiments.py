@@ -498,17 +498,8 @@ def run_experiment(
     total = len(rows) + sum(len(chunks[i]) for i in todo)
     made_in = {row["chunk"]: row for row in provenance.read(out)}
     env = provenance.environment() if todo else {}
-    here = provenance.record_fields(env)
-    others = [e for e in provenance.environments(made_in.values()) if todo and e[0] != here]
-    if others:  # said even without progress: the run's records will come from two environments
-        print(
-            f"note: {out}'s finished chunks were made in another environment than this one "
-            f"({provenance.describe(env)}), so the chunks run now need not repeat their "
-            "records:",
-            *(f"  {provenance.describe(e)}: {provenance.counted(c, t)}" for e, c, t in others),
-            sep="\n",
-            file=sys.stderr,
-        )
+    if todo:
+        _say_other_environments(out, list(made_in.values()), env)
     started = time.perf_counter()
     ran_trials = 0
     for i in todo:
@@ -548,7 +539,7 @@ def run_experiment(
         made_in[str(i)] = provenance.chunk_row(i, chunk[0].method, len(chunk), resumed, env)
         write_atomic(
             out / provenance.FILE,
-            provenance.to_csv(sorted(made_in.values(), key=lambda r: int(r["chunk"]))),
+            rows_to_csv(sorted(made_in.values(), key=lambda r: int(r["chunk"])), provenance.FIELDS),
         )
         checkpoint.remove()
         rows.update((r["trial_id"], r) for r in new)
@@ -567,6 +558,23 @@ def run_experiment(
     if not todo:
         write_atomic(out / "trials.csv", rows_to_csv(ordered))
     return ordered
+
+
+def _say_other_environments(out: Path, made_in: list[dict[str, str]], env: dict[str, str]) -> None:
+    """On stderr (even without progress), the environments other than ``env`` that the
+    provenance rows ``made_in`` of ``out``'s finished chunks name, if any: the run's records
+    will then come from more than one."""
+    here = provenance.record_fields(env)
+    others = [e for e in provenance.environments(made_in) if e[0] != here]
+    if others:
+        print(
+            f"note: {out}'s finished chunks were made in another environment than this one "
+            f"({provenance.describe(env)}), so the chunks run now need not repeat their "
+            "records:",
+            *provenance.listed(others, "  "),
+            sep="\n",
+            file=sys.stderr,
+        )
 
 
 def _chunks_of_other_shards(root: Path, k: int, n: int, n_chunks: int) -> set[int]:

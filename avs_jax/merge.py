@@ -259,7 +259,7 @@ def merge_runs(
         row for run in runs for row in run.provenance if row["method"] in run.config.trials.methods
     ]
     if made_in:
-        write_atomic(out / provenance.FILE, provenance.to_csv(made_in, ("run", *provenance.FIELDS)))
+        write_atomic(out / provenance.FILE, rows_to_csv(made_in, ("run", *provenance.FIELDS)))
     if trace is not None:  # the columns every run's trace has (older traces have fewer)
         fields = [f for f in TRACE_FIELDS if all(f in r for r in trace)]
         common = ({f: r[f] for f in fields} for r in trace)
@@ -305,7 +305,7 @@ def main(argv: list[str]) -> int:
             f"note: the runs' chunks were made in {len(envs)} environments (code, JAX or "
             f"processor; {Path(args.out) / provenance.FILE}), so a trial's records need not "
             "repeat from one to another:",
-            *(f"  {provenance.describe(e)}: {provenance.counted(c, t)}" for e, c, t in envs),
+            *provenance.listed(envs, "  "),
             sep="\n",
         )
     return 0

@@ -4,8 +4,8 @@ A search's records repeat bit for bit only on the same code, the same JAX and XL
 same kind of processor: XLA compiles for the CPU it runs on (an AVX-512 and an AVX2 machine
 round differently) and a GPU's card sets its own rounding. ``avs-jax run`` therefore writes,
 beside ``trials.csv``, a ``provenance.csv`` with one row per finished chunk (this module's
-:data:`FIELDS`), and ``avs-jax report`` and ``avs-jax merge`` say when a run's chunks came
-from more than one environment.
+:data:`FIELDS`, written with :func:`avs_jax.experiments.rows_to_csv`), and ``avs-jax report``
+and ``avs-jax merge`` say when a run's chunks came from more than one environment.
 
 ``source`` is a digest of the package's own files (its Python modules, configs and scenes),
 so two installs of the same code agree on it without a git checkout.
@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import csv
 import hashlib
-import io
 import os
 import platform
 from collections import Counter
@@ -166,15 +165,6 @@ def read(folder: Path) -> list[dict[str, str]]:
         return list(csv.DictReader(f))
 
 
-def to_csv(rows: Iterable[dict[str, str]], fields: tuple[str, ...] = FIELDS) -> str:
-    """``rows`` as CSV text with a header of ``fields`` (missing values empty)."""
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=fields, extrasaction="ignore", lineterminator="\n")
-    writer.writeheader()
-    writer.writerows(rows)
-    return buffer.getvalue()
-
-
 def record_fields(row: dict[str, str]) -> dict[str, str]:
     """The :data:`RECORD_FIELDS` of a row or an environment ("" where it lacks one)."""
     return {f: row.get(f, "") for f in RECORD_FIELDS}
@@ -210,3 +200,9 @@ def describe(env: dict[str, str]) -> str:
 def counted(chunks: int, trials: int) -> str:
     """``"1 chunk, 9 trials"``: how much of a run one environment made."""
     return f"{chunks} chunk{'s' * (chunks != 1)}, {trials} trial{'s' * (trials != 1)}"
+
+
+def listed(envs: Iterable[tuple[dict[str, str], int, int]], bullet: str) -> list[str]:
+    """One line per environment of :func:`environments`: ``bullet``, :func:`describe`, then
+    ``": "`` and :func:`counted`."""
+    return [f"{bullet}{describe(env)}: {counted(c, t)}" for env, c, t in envs]

@@ -561,16 +561,19 @@ def to_markdown(report: dict) -> str:
 
 
 def _provenance_markdown(block: dict) -> list[str]:
-    envs = block["environments"]
-    counts = [provenance.counted(e["chunks"], e["trials"]) for e in envs]
+    envs = [(e, e["chunks"], e["trials"]) for e in block["environments"]]
     if len(envs) == 1:
-        lines = [f"Made in one environment: {provenance.describe(envs[0])} ({counts[0]})."]
+        env, chunks, trials = envs[0]
+        lines = [
+            f"Made in one environment: {provenance.describe(env)} "
+            f"({provenance.counted(chunks, trials)})."
+        ]
     else:
         lines = [
             f"**Made in {len(envs)} environments** (code, JAX or processor differ, so a "
             "trial's records need not repeat from one to another):",
             "",
-            *(f"- {provenance.describe(e)}: {n}" for e, n in zip(envs, counts, strict=True)),
+            *provenance.listed(envs, "- "),
         ]
     if block["trials_without"]:
         lines += [

@@ -12,7 +12,7 @@ import pytest
 from avs_jax import experiments, provenance
 from avs_jax.checkpoint import ChunkCheckpoint
 from avs_jax.config import ConfigError, load_config
-from avs_jax.experiments import chunk_trials, read_csv, run_experiment, trial_grid
+from avs_jax.experiments import chunk_trials, read_csv, rows_to_csv, run_experiment, trial_grid
 
 from .conftest import TINY
 from .test_cli_errors import fails
@@ -148,7 +148,7 @@ def test_a_run_killed_mid_chunk_resumes_from_the_checkpoint_and_removes_it(
     assert [int(r["chunk"]) for r in provenance.read(out)] == [experiments.run_order(chunks)[0]]
 
     made_elsewhere = [{**r, "cpu_isa": "avx512f"} for r in provenance.read(out)]
-    (out / provenance.FILE).write_text(provenance.to_csv(made_elsewhere))
+    (out / provenance.FILE).write_text(rows_to_csv(made_elsewhere, provenance.FIELDS))
     capsys.readouterr()
     rows = run_experiment(config, out, resume=True, progress=False, checkpoint_s=0)
     err = capsys.readouterr().err

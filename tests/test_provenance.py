@@ -11,6 +11,7 @@ import pytest
 
 from avs_jax import cli, provenance, report
 from avs_jax.config import load_config
+from avs_jax.experiments import rows_to_csv
 
 from .test_merge import one_method_run
 from .test_report import SYNTHETIC, synthetic_rows
@@ -80,7 +81,7 @@ def test_environments_group_chunks_by_the_fields_that_change_records():
 
 
 def _write(folder: Path, rows: list[dict[str, str]]) -> None:
-    (folder / provenance.FILE).write_text(provenance.to_csv(rows))
+    (folder / provenance.FILE).write_text(rows_to_csv(rows, provenance.FIELDS))
 
 
 @pytest.fixture
