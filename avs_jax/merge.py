@@ -252,12 +252,12 @@ def merge_runs(
         + _earlier_notes(run.config_text)
         for run in runs
     )
+    made_in = [  # read before anything is written: a bad provenance.csv refuses the merge
+        row for run in runs for row in run.provenance if row["method"] in run.config.trials.methods
+    ]
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "config.toml", dump_toml(merged) + "\n" + note)
     write_atomic(out / "trials.csv", rows_to_csv(rows, columns))
-    made_in = [
-        row for run in runs for row in run.provenance if row["method"] in run.config.trials.methods
-    ]
     if made_in:
         write_atomic(out / provenance.FILE, rows_to_csv(made_in, ("run", *provenance.FIELDS)))
     if trace is not None:  # the columns every run's trace has (older traces have fewer)

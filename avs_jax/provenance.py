@@ -25,6 +25,7 @@ from pathlib import Path
 
 import jax
 
+from avs_jax.config import ConfigError
 from avs_jax.config_files import package_dir
 
 PACKAGES = (
@@ -157,12 +158,23 @@ def chunk_row(
 
 
 def read(folder: Path) -> list[dict[str, str]]:
-    """The rows of ``folder/provenance.csv`` (none when it is absent)."""
+    """The rows of ``folder/provenance.csv`` (none when it is absent).
+
+    Raises ConfigError naming the file, line and column for a ``chunk`` or ``trials`` that is
+    not a whole number >= 0 (a file edited by hand: the run writes it atomically)."""
     path = Path(folder) / FILE
     if not path.is_file():
         return []
     with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+        rows = list(csv.DictReader(f))
+    for line, row in enumerate(rows, start=2):
+        for column in ("chunk", "trials"):
+            value = row.get(column)
+            if value is None or not value.isdigit():
+                raise ConfigError(
+                    f"{path}, line {line}: {column} = {value!r} is not allowed: a whole number >= 0"
+                )
+    return rows
 
 
 def record_fields(row: dict[str, str]) -> dict[str, str]:

@@ -10,7 +10,7 @@ import jax
 import pytest
 
 from avs_jax import cli, provenance, report
-from avs_jax.config import load_config
+from avs_jax.config import ConfigError, load_config
 from avs_jax.experiments import rows_to_csv
 
 from .test_merge import one_method_run
@@ -133,3 +133,23 @@ def test_a_merge_carries_the_rows_with_their_runs_and_says_when_environments_dif
     assert cli.main(["merge", "two", "--methods", "TD", "--out", "td_only"]) == 0
     kept = provenance.read(Path("td_only"))
     assert {r["method"] for r in kept} == {"TD"} and {r["run"] for r in kept} == {str(td)}
+
+
+@pytest.mark.parametrize("column, value", [("chunk", "x"), ("trials", "-1"), ("trials", "")])
+def test_a_provenance_row_with_a_bad_count_is_refused_naming_file_line_and_column(
+    tmp_path, column, value
+):
+    rows = [_row(0, "TD", 9), {**_row(1, "TD", 9), column: value}]
+    _write(tmp_path, rows)
+    with pytest.raises(
+        ConfigError, match=rf"provenance.csv, line 3: {column} = '{value}' is not allowed"
+    ):
+        provenance.read(tmp_path)
+
+
+def test_a_merge_with_a_bad_provenance_row_writes_nothing(parts, capsys):
+    nosal, td = parts
+    _write(td, [{**_row(0, "TD", 6), "trials": "six"}])
+    assert cli.main(["merge", str(nosal), str(td), "--out", "bad"]) == 2
+    assert "trials = 'six' is not allowed: a whole number >= 0" in capsys.readouterr().err
+    assert not Path("bad").exists()
