@@ -30,6 +30,7 @@ Standard deviations are population ones (``ddof = 0``), as in ``avs-jax run``'s 
 from __future__ import annotations
 
 import argparse
+import collections
 import csv
 import functools
 import io
@@ -411,22 +412,28 @@ def build_report(run: Run, n_boot: int = 2000, seed: int = 0, n_perm: int = 10_0
         "notes": notes,
     }
     if run.provenance:
-        report["provenance"] = provenance_block(run.provenance, len(run.rows))
+        report["provenance"] = provenance_block(run.provenance, run.rows)
     if run.trace is not None:  # a traced run (trials.trace = true)
         summary = decision_summary(run.trace, run.methods_by_trial)
         report["decisions"] = {m: summary[m] for m in methods if m in summary}
     return report
 
 
-def provenance_block(rows: list[dict[str, str]], trials: int) -> dict:
+def provenance_block(rows: list[dict[str, str]], trials: list[dict]) -> dict:
     """The distinct environments of a run's provenance rows
     (:func:`avs_jax.provenance.environments`), each with its chunks and trials, and the
-    number of the run's ``trials`` that no row accounts for."""
+    number of the run's finished ``trials`` (trials.csv rows) that no row accounts for, in
+    all and per method (methods with none left out)."""
     envs = provenance.environments(rows)
-    counted = sum(t for _, _, t in envs)
+    with_row: collections.Counter[str] = collections.Counter()
+    for row in rows:
+        with_row[row["method"]] += int(row["trials"])
+    finished = collections.Counter(t["method"] for t in trials)
+    without = {m: n - with_row[m] for m, n in finished.items() if n > with_row[m]}
     return {
         "environments": [{**env, "chunks": c, "trials": t} for env, c, t in envs],
-        "trials_without": max(trials - counted, 0),
+        "trials_without": sum(without.values()),
+        "trials_without_by_method": without,
     }
 
 
@@ -576,10 +583,11 @@ def _provenance_markdown(block: dict) -> list[str]:
             *provenance.listed(envs, "- "),
         ]
     if block["trials_without"]:
+        by_method = ", ".join(f"{m} {n}" for m, n in block["trials_without_by_method"].items())
         lines += [
             "",
-            f"{block['trials_without']} trials have no provenance row (made by a version "
-            "without provenance.csv, or cut between a chunk's file and its row).",
+            f"{block['trials_without']} trials have no provenance row ({by_method}; made by a "
+            "version without provenance.csv, or cut between a chunk's file and its row).",
         ]
     return lines
 

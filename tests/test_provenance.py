@@ -105,7 +105,8 @@ def test_the_report_names_one_environment_and_the_trials_without_a_row(parts):
     _write(nosal, [_row(c, "NOSAL", 6) for c in range(3)])
     built = report.build_report(report.load_run(nosal), n_boot=50, n_perm=50)
     assert built["provenance"]["trials_without"] == 6
-    assert "6 trials have no provenance row" in report.to_markdown(built)
+    assert built["provenance"]["trials_without_by_method"] == {"NOSAL": 6}
+    assert "6 trials have no provenance row (NOSAL 6;" in report.to_markdown(built)
     assert "provenance" not in report.build_report(report.load_run(td), n_boot=50, n_perm=50)
     assert "Made in" not in report.to_markdown(
         report.build_report(report.load_run(td), n_boot=50, n_perm=50)
@@ -120,6 +121,7 @@ def test_a_merge_carries_the_rows_with_their_runs_and_says_when_environments_dif
     assert [(r["run"], r["chunk"]) for r in merged] == [(str(nosal), str(c)) for c in range(4)]
     built = report.build_report(report.load_run("same"), n_boot=50, n_perm=50)
     assert built["provenance"]["trials_without"] == 24  # TD's, made without the file
+    assert built["provenance"]["trials_without_by_method"] == {"TD": 24}
 
     _write(td, [_row(c, "TD", 6, cpu_isa="avx512f") for c in range(4)])
     assert cli.main(["merge", str(nosal), str(td), "--out", "two"]) == 0
