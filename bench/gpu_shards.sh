@@ -12,7 +12,9 @@
 # no packing, for a caller that packs). Unpack both into the folder above $RUN
 # (`cat NAME.checkpoints.tar.part* | tar xf -`; no parts where no chunk was in flight) and
 # carry it to go on elsewhere. The card's name and each shard's count of finished and
-# checkpointed chunks go to $OUT/shards.txt. Arguments after the script go to `avs-jax run` (the same ones on every call, or --resume refuses the changed config):
+# checkpointed chunks go to $OUT/shards.txt, and with packing each shard's log too (without:
+# $OUT/shard<K>.log). Arguments after the script go to `avs-jax run` (the same ones on every
+# call, or --resume refuses the changed config):
 #   CONFIG=configs/exp2_disaster.toml RUN=runs/gpu/exp2_seeds20 BUDGET_S=540 \
 #     bash bench/gpu_shards.sh --set trials.seeds=20 --set trials.chunk_size=70
 # then: avs-jax report $RUN. WORKERS is attention.workers (AIM host threads per process),
@@ -61,6 +63,12 @@ for k in $(seq 0 $((P - 1))); do
     "$(grep -c '\.state\.npz$' <<< "$chunks") checkpointed" | tee -a "$OUT/shards.txt"
 done
 if (( PACK == 1 )); then
+  # Each shard's log goes into shards.txt, so that a call returns three kinds of file
+  # (shards.txt, the run's tar file, the checkpoints' parts) however many shards ran: a
+  # machine that returns a limited number of files drops the extra ones.
+  for k in $(seq 0 $((P - 1))); do
+    { echo "== shard $k log"; cat "$OUT/shard$k.log"; } >> "$OUT/shards.txt" && rm -f "$OUT/shard$k.log"
+  done
   # The checkpoints go in a tar file of their own: the finished chunks come back even where
   # a machine's limit on the size of a returned file keeps the checkpoints there.
   name=$(basename "$RUN")

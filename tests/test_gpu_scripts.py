@@ -20,6 +20,7 @@ BENCH = ROOT / "bench"
 
 FAKE_PYTHON = """#!/bin/bash
 echo "$*" >> "$FAKE_CALLS"
+echo "stand-in run: $*"
 if [ -n "${FAKE_CACHES:-}" ]; then echo "${AVS_JAX_COMPILE_CACHE:-}" >> "$FAKE_CACHES"; fi
 while [ $# -gt 0 ]; do [ "$1" = --out ] && out=$2; shift; done
 mkdir -p "$out/chunks"
@@ -159,7 +160,11 @@ def test_gpu_shards_packs_its_run_unless_told_not_to(fake_env, tmp_path):
     assert (tmp_path / "packed" / "one.tar.gz").exists()
     assert not list((tmp_path / "packed").glob("*.checkpoints.tar.part*"))  # none in flight
     assert not list((tmp_path / "unpacked").glob("*.tar.gz"))
-    assert (tmp_path / "unpacked" / "shard0.log").exists()
+    assert "stand-in run: " in (tmp_path / "unpacked" / "shard0.log").read_text()
+    # packed, the log is in shards.txt, so that the call returns fewer files
+    assert not (tmp_path / "packed" / "shard0.log").exists()
+    shards = (tmp_path / "packed" / "shards.txt").read_text()
+    assert "== shard 0 log\nstand-in run: " in shards
 
 
 def test_gpu_shards_packs_checkpoints_apart_in_parts_and_counts_them(fake_env, tmp_path):
