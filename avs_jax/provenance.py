@@ -170,7 +170,7 @@ def read(folder: Path) -> list[dict[str, str]]:
     for line, row in enumerate(rows, start=2):
         for column in ("chunk", "trials"):
             value = row.get(column)
-            if value is None or not value.isdigit():
+            if value is None or not value.isdecimal():
                 raise ConfigError(
                     f"{path}, line {line}: {column} = {value!r} is not allowed: a whole number >= 0"
                 )

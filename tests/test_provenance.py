@@ -137,7 +137,9 @@ def test_a_merge_carries_the_rows_with_their_runs_and_says_when_environments_dif
     assert {r["method"] for r in kept} == {"TD"} and {r["run"] for r in kept} == {str(td)}
 
 
-@pytest.mark.parametrize("column, value", [("chunk", "x"), ("trials", "-1"), ("trials", "")])
+@pytest.mark.parametrize(
+    "column, value", [("chunk", "x"), ("chunk", "²"), ("trials", "-1"), ("trials", "")]
+)
 def test_a_provenance_row_with_a_bad_count_is_refused_naming_file_line_and_column(
     tmp_path, column, value
 ):
