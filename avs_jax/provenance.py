@@ -8,11 +8,15 @@ beside ``trials.csv``, a ``provenance.csv`` with one row per finished chunk (thi
 and ``avs-jax merge`` say when a run's chunks came from more than one environment.
 
 ``source`` is a digest of the package's own files (its Python modules, configs and scenes),
-so two installs of the same code agree on it without a git checkout.
+so two installs of the same code agree on it without a git checkout. ``search_source`` is a
+digest of the part of them that makes the records (:func:`record_modules`): the reports
+group chunks by it, so that a change to, say, the report alone does not split a run into
+two environments. Rows written before that column group by ``source``.
 """
 
 from __future__ import annotations
 
+import ast
 import csv
 import hashlib
 import os
@@ -44,12 +48,17 @@ PACKAGES = (
 MACHINE_FIELDS = ("backend", "devices", "cpu", "cpu_isa", "xla_flags", "matmul_precision")
 """What of the machine and of XLA's settings a row records."""
 
-RECORD_FIELDS = ("source", "jax", "jaxlib", *MACHINE_FIELDS)
+RECORD_FIELDS = ("search_source", "jax", "jaxlib", *MACHINE_FIELDS)
 """The fields that can change a search's records: rows that differ in any of them need not
 give the same records for the same trial (``XLA_FLAGS=--xla_cpu_max_isa=AVX`` alone changed
-every record of a 9-trial TD run on an AVX2 machine)."""
+every record of a 9-trial TD run on an AVX2 machine). A row without ``search_source``
+(written before the column) stands for its code by ``source``, :func:`record_fields`."""
 
-ENVIRONMENT_FIELDS = ("source", *PACKAGES, "python", *MACHINE_FIELDS)
+RECORDS_MODULE = "avs_jax.experiments"
+"""The module that runs the trials and writes their records: :func:`record_modules` starts
+from it."""
+
+ENVIRONMENT_FIELDS = ("source", "search_source", *PACKAGES, "python", *MACHINE_FIELDS)
 """The columns of one environment (:func:`environment`)."""
 
 FIELDS = ("chunk", "method", "trials", "from_checkpoint", "finished_utc", *ENVIRONMENT_FIELDS)
@@ -62,20 +71,103 @@ run folder the chunk belongs to."""
 FILE = "provenance.csv"
 
 
-def source_digest() -> str:
-    """The first 16 hex digits of a SHA-256 over the package's ``*.py`` files and its
-    ``configs`` and ``scenes`` folders, each file's relative path and bytes in path order."""
-    here = Path(__file__).resolve().parent
-    files = [(f"avs_jax/{p.relative_to(here)}", p) for p in here.rglob("*.py")]
-    for name in ("configs", "scenes"):
-        folder = package_dir(name)
-        files += [(f"{name}/{p.relative_to(folder)}", p) for p in folder.rglob("*") if p.is_file()]
+def _package_root() -> Path:
+    return Path(__file__).resolve().parent
+
+
+def _module_files(root: Path) -> dict[str, Path]:
+    """Module name (``avs_jax.sensing.camera``; a package by its ``__init__``) -> its file,
+    for every ``*.py`` under ``root``, the folder of the ``avs_jax`` package."""
+    modules = {}
+    for path in root.rglob("*.py"):
+        if "__pycache__" in path.parts:
+            continue
+        parts = ("avs_jax", *path.relative_to(root).with_suffix("").parts)
+        if parts[-1] == "__init__":
+            parts = parts[:-1]
+        modules[".".join(parts)] = path
+    return modules
+
+
+def _imported(name: str, path: Path, known: set[str]) -> set[str]:
+    """The modules of ``known`` that module ``name`` (file ``path``) imports, by its source
+    text (absolute and relative imports, ``from package import submodule`` too), each with
+    the packages above it, whose ``__init__`` runs first."""
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+        if isinstance(node, ast.Import):
+            found.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                anchor = package.split(".")[: len(package.split(".")) - node.level + 1]
+                base = ".".join([*anchor, *([base] if base else [])])
+            found.add(base)
+            found.update(f"{base}.{alias.name}" for alias in node.names)
+    with_parents = set()
+    for module in found:
+        parts = module.split(".")
+        with_parents.update(".".join(parts[:i]) for i in range(1, len(parts) + 1))
+    return with_parents & known
+
+
+def record_modules(root: Path | None = None) -> list[str]:
+    """The package's modules that make a run's records: :data:`RECORDS_MODULE` and every
+    package module it imports, directly or not, except this one (which only describes the
+    records); sorted. ``root`` is the folder of the ``avs_jax`` package (default: this
+    install's)."""
+    modules = _module_files(root or _package_root())
+    known = set(modules)
+    seen, todo = set(), [RECORDS_MODULE]
+    while todo:
+        name = todo.pop()
+        if name in seen or name == __name__:
+            continue
+        seen.add(name)
+        todo.extend(_imported(name, modules[name], known) - seen)
+    return sorted(seen)
+
+
+def _digest(files: Iterable[tuple[str, Path]]) -> str:
     digest = hashlib.sha256()
     for rel, path in sorted(files):
-        if "__pycache__" in rel:
-            continue
         digest.update(rel.encode() + b"\0" + path.read_bytes() + b"\0")
     return digest.hexdigest()[:16]
+
+
+def _data_files() -> list[tuple[str, Path]]:
+    files = []
+    for name in ("configs", "scenes"):
+        folder = package_dir(name)
+        files += [
+            (f"{name}/{p.relative_to(folder)}", p)
+            for p in folder.rglob("*")
+            if p.is_file() and "__pycache__" not in p.parts
+        ]
+    return files
+
+
+def source_digest(root: Path | None = None) -> str:
+    """The first 16 hex digits of a SHA-256 over the package's ``*.py`` files and its
+    ``configs`` and ``scenes`` folders, each file's relative path and bytes in path order.
+    ``root``: as :func:`record_modules`."""
+    root = root or _package_root()
+    modules = _module_files(root)
+    return _digest(
+        [(f"avs_jax/{p.relative_to(root)}", p) for p in modules.values()] + _data_files()
+    )
+
+
+def search_source_digest(root: Path | None = None) -> str:
+    """As :func:`source_digest`, over the files of :func:`record_modules` only (and the
+    configs and scenes)."""
+    root = root or _package_root()
+    modules = _module_files(root)
+    return _digest(
+        [(f"avs_jax/{modules[m].relative_to(root)}", modules[m]) for m in record_modules(root)]
+        + _data_files()
+    )
 
 
 def _version(name: str) -> str:
@@ -128,7 +220,7 @@ def devices_text(devices: Iterable[jax.Device] | None = None) -> str:
 
 def environment() -> dict[str, str]:
     """This process's environment as :data:`ENVIRONMENT_FIELDS` -> text."""
-    env = {"source": source_digest()}
+    env = {"source": source_digest(), "search_source": search_source_digest()}
     env.update({name: _version(name) for name in PACKAGES})
     env.update(
         python=platform.python_version(),
@@ -178,28 +270,36 @@ def read(folder: Path) -> list[dict[str, str]]:
 
 
 def record_fields(row: dict[str, str]) -> dict[str, str]:
-    """The :data:`RECORD_FIELDS` of a row or an environment ("" where it lacks one)."""
-    return {f: row.get(f, "") for f in RECORD_FIELDS}
+    """The :data:`RECORD_FIELDS` of a row or an environment ("" where it lacks one), with
+    ``source`` in place of ``search_source`` for a row without one (written before it)."""
+    code = "search_source" if row.get("search_source") else "source"
+    return {code: row.get(code, ""), **{f: row.get(f, "") for f in RECORD_FIELDS[1:]}}
 
 
 def environments(rows: Iterable[dict[str, str]]) -> list[tuple[dict[str, str], int, int]]:
-    """The distinct environments of ``rows`` by :data:`RECORD_FIELDS`, in first-seen
+    """The distinct environments of ``rows`` by :func:`record_fields`, in first-seen
     order: (:func:`record_fields`, chunks, trials)."""
     seen: dict[tuple, list] = {}
     for row in rows:
         fields = record_fields(row)
-        entry = seen.setdefault(tuple(fields.values()), [fields, 0, 0])
+        entry = seen.setdefault(tuple(fields.items()), [fields, 0, 0])
         entry[1] += 1
         entry[2] += int(row.get("trials") or 0)
     return [tuple(e) for e in seen.values()]
 
 
 def describe(env: dict[str, str]) -> str:
-    """One line naming an environment's record fields, e.g. ``source 1a2b..., jax 0.10.2,
-    jaxlib 0.10.2, cpu, 1 x cpu, AMD EPYC (avx2)`` (then XLA_FLAGS and the matmul precision
-    where set)."""
+    """One line naming an environment's record fields, e.g. ``search code 1a2b..., jax
+    0.10.2, jaxlib 0.10.2, cpu, 1 x cpu, AMD EPYC (avx2)`` (``source 1a2b...`` for rows
+    without ``search_source``; then XLA_FLAGS and the matmul precision where set)."""
+    env = record_fields(env)
+    code = (
+        f"search code {env['search_source']}"
+        if "search_source" in env
+        else f"source {env['source']}"
+    )
     text = (
-        f"source {env['source']}, jax {env['jax']}, jaxlib {env['jaxlib']}, {env['backend']}, "
+        f"{code}, jax {env['jax']}, jaxlib {env['jaxlib']}, {env['backend']}, "
         f"{env['devices']}, {env['cpu']} ({env['cpu_isa']})"
     )
     if env.get("xla_flags"):

@@ -147,8 +147,12 @@ def test_a_run_killed_mid_chunk_resumes_from_the_checkpoint_and_removes_it(
     assert [r["trial_id"] for r in read_csv(out / "trials.csv")] == [t.trial_id for t in first]
     assert [int(r["chunk"]) for r in provenance.read(out)] == [experiments.run_order(chunks)[0]]
 
-    made_elsewhere = [{**r, "cpu_isa": "avx512f"} for r in provenance.read(out)]
-    (out / provenance.FILE).write_text(rows_to_csv(made_elsewhere, provenance.FIELDS))
+    # Made on another processor, by a version whose provenance.csv had no search_source.
+    before_column = [f for f in provenance.FIELDS if f != "search_source"]
+    made_elsewhere = [
+        {**{f: r[f] for f in before_column}, "cpu_isa": "avx512f"} for r in provenance.read(out)
+    ]
+    (out / provenance.FILE).write_text(rows_to_csv(made_elsewhere, before_column))
     capsys.readouterr()
     rows = run_experiment(config, out, resume=True, progress=False, checkpoint_s=0)
     err = capsys.readouterr().err
@@ -162,6 +166,11 @@ def test_a_run_killed_mid_chunk_resumes_from_the_checkpoint_and_removes_it(
     made_in = {int(r["chunk"]): r for r in provenance.read(out)}
     assert sorted(made_in) == list(range(len(chunks)))
     assert made_in[second]["from_checkpoint"] == "yes"
+    first_index = experiments.run_order(chunks)[0]
+    here = provenance.environment()["search_source"]
+    assert {c: r["search_source"] for c, r in made_in.items()} == {
+        c: "" if c == first_index else here for c in range(len(chunks))
+    }
     assert {r["from_checkpoint"] for c, r in made_in.items() if c != second} == {"no"}
     assert {int(r["chunk"]): r["from_checkpoint"] for r in provenance.read(tmp_path / "whole")} == {
         c: "no" for c in range(len(chunks))

@@ -4,6 +4,7 @@ report says of it, and how a merge carries it."""
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 import jax
@@ -37,7 +38,8 @@ def test_the_environment_names_this_process_s_packages_and_devices():
     assert env["jax"] == jax.__version__
     assert env["backend"] == jax.default_backend()
     assert env["devices"] == f"{jax.local_device_count()} x {jax.local_devices()[0].device_kind}"
-    assert len(env["source"]) == 16 and int(env["source"], 16) >= 0
+    for code in ("source", "search_source"):
+        assert len(env[code]) == 16 and int(env[code], 16) >= 0
 
 
 def test_the_source_digest_follows_every_file_of_the_configs_and_scenes(tmp_path, monkeypatch):
@@ -53,6 +55,69 @@ def test_the_source_digest_follows_every_file_of_the_configs_and_scenes(tmp_path
     assert second != first
     (folders["configs"] / "b.toml").write_text("")
     assert provenance.source_digest() not in (first, second)
+
+
+def test_the_record_modules_are_the_search_and_what_it_imports_not_the_reports():
+    modules = provenance.record_modules()
+    for made_by in (
+        "avs_jax.experiments",
+        "avs_jax.search",
+        "avs_jax.belief",
+        "avs_jax.planner",
+        "avs_jax.sensing.camera",
+        "avs_jax.sensing.detection",
+        "avs_jax.navigation.controller",
+        "avs_jax.attention.aim",
+        "avs_jax.world.physics",
+        "avs_jax.config",
+    ):
+        assert made_by in modules
+    for describes in ("avs_jax.provenance", "avs_jax.report", "avs_jax.compare", "avs_jax.merge"):
+        assert describes not in modules
+    assert "avs_jax.figures" not in modules and "avs_jax.cli" not in modules
+
+
+def test_record_modules_follow_relative_and_submodule_imports(tmp_path):
+    root = tmp_path / "avs_jax"
+    (root / "sub").mkdir(parents=True)
+    files = {
+        "__init__.py": "",
+        "experiments.py": "from . import a\nfrom .sub import c\nimport json\n",
+        "a.py": "from avs_jax.sub.d import f\n",
+        "sub/__init__.py": "",
+        "sub/c.py": "from ..e import g\n",
+        "sub/d.py": "",
+        "e.py": "",
+        "unused.py": "from avs_jax import a\n",
+    }
+    for name, text in files.items():
+        (root / name).write_text(text)
+    assert provenance.record_modules(root) == [
+        "avs_jax",
+        "avs_jax.a",
+        "avs_jax.e",
+        "avs_jax.experiments",
+        "avs_jax.sub",
+        "avs_jax.sub.c",
+        "avs_jax.sub.d",
+    ]
+
+
+def test_a_change_to_the_reports_alone_keeps_the_search_source(tmp_path):
+    root = tmp_path / "avs_jax"
+    shutil.copytree(
+        Path(provenance.__file__).parent, root, ignore=shutil.ignore_patterns("__pycache__")
+    )
+    before = provenance.source_digest(root), provenance.search_source_digest(root)
+    assert before == (provenance.source_digest(), provenance.search_source_digest())
+    with open(root / "report.py", "a") as f:
+        f.write("\n# another line\n")
+    after_report = provenance.source_digest(root), provenance.search_source_digest(root)
+    assert after_report[0] != before[0] and after_report[1] == before[1]
+    with open(root / "belief.py", "a") as f:
+        f.write("\n# another line\n")
+    after_belief = provenance.source_digest(root), provenance.search_source_digest(root)
+    assert after_belief[0] != after_report[0] and after_belief[1] != before[1]
 
 
 def _row(chunk: int, method: str, trials: int, **env) -> dict[str, str]:
@@ -75,9 +140,29 @@ def test_environments_group_chunks_by_the_fields_that_change_records():
     assert set(envs[0][0]) == set(provenance.RECORD_FIELDS)
     assert provenance.counted(1, 9) == "1 chunk, 9 trials"
     assert provenance.counted(2, 1) == "2 chunks, 1 trial"
+    assert provenance.describe(envs[0][0]).startswith("search code x, jax x,")
     flagged = provenance.environments([_row(0, "TD", 9, xla_flags="--xla_cpu_max_isa=AVX")])
     assert provenance.describe(flagged[0][0]).endswith(", XLA_FLAGS --xla_cpu_max_isa=AVX")
     assert "XLA_FLAGS" not in provenance.describe(envs[0][0])
+
+
+def test_rows_group_by_search_code_and_rows_from_before_it_by_the_package_digest():
+    rows = [
+        _row(0, "TD", 9, source="a", search_source="s"),
+        _row(1, "TD", 9, source="b", search_source="s"),  # a report-only change
+        _row(2, "TD", 9, source="c", search_source="t"),
+        {**_row(3, "TD", 9, source="d"), "search_source": ""},  # written before the column
+        {**_row(4, "TD", 9, source="d"), "search_source": ""},
+    ]
+    rows[4].pop("search_source")
+    envs = provenance.environments(rows)
+    assert [(e.get("search_source"), e.get("source"), c) for e, c, _ in envs] == [
+        ("s", None, 2),
+        ("t", None, 1),
+        (None, "d", 2),
+    ]
+    assert provenance.describe(envs[0][0]).startswith("search code s, jax x,")
+    assert provenance.describe(envs[2][0]).startswith("source d, jax x,")
 
 
 def _write(folder: Path, rows: list[dict[str, str]]) -> None:
@@ -101,7 +186,7 @@ def test_the_report_names_one_environment_and_the_trials_without_a_row(parts):
     block = json.loads(report.to_json(built))["provenance"]
     assert block["trials_without"] == 0
     assert [(e["chunks"], e["trials"]) for e in block["environments"]] == [(4, 24)]
-    assert "Made in one environment: source x, jax x" in report.to_markdown(built)
+    assert "Made in one environment: search code x, jax x" in report.to_markdown(built)
     _write(nosal, [_row(c, "NOSAL", 6) for c in range(3)])
     built = report.build_report(report.load_run(nosal), n_boot=50, n_perm=50)
     assert built["provenance"]["trials_without"] == 6
