@@ -20,6 +20,10 @@ the seeds of a configuration give the same record (bench/seed_replicates.py) pai
 would count that configuration once per seed. Printed as markdown, all targets and then each
 target, or as JSON with ``--json``; nothing is written.
 
+``--seeds FIRST-LAST`` (or ``--seeds N``) keeps only the trials of those seeds, in both runs
+with ``--against``: a merged run's later seeds, say, tested alone as a replication of what
+its earlier seeds showed, without merging them apart.
+
 ``--against OTHER`` compares two runs instead of two methods, for an ablation: each method
 that both runs ran is paired with itself in ``OTHER`` (A: this run, B: ``OTHER``) on the
 configurations both ran, with the same statistics. The runs must agree in what a
@@ -31,7 +35,9 @@ study and any other.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
+import re
 import sys
 
 import numpy as np
@@ -163,6 +169,41 @@ def shared_methods(run: Run, other: Run, asked: list[str] | None) -> list[str]:
     return both
 
 
+def parse_seeds(text: str) -> range:
+    """``"8-11"`` -> ``range(8, 12)``, ``"5"`` -> ``range(5, 6)``. Raises ReportError naming
+    the value and what is allowed."""
+    found = re.fullmatch(r"(\d+)(?:-(\d+))?", text.strip())
+    if found is None or int(found[2] or found[1]) < int(found[1]):
+        raise ReportError(
+            f"--seeds = {text!r} is not allowed: one seed (8) or a range FIRST-LAST of whole "
+            "numbers with FIRST <= LAST (8-11)"
+        )
+    return range(int(found[1]), int(found[2] or found[1]) + 1)
+
+
+def only_seeds(run: Run, seeds: range) -> Run:
+    """``run`` with only the trial rows whose seed is in ``seeds``. Raises ReportError when
+    none is, naming the seeds the run holds."""
+    kept = [r for r in run.rows if r["seed"] in seeds]
+    if not kept:
+        raise ReportError(
+            f"{run.path} has no finished trial of seeds {seeds[0]} to {seeds[-1]} (its seeds: "
+            f"{_spans(sorted({r['seed'] for r in run.rows}))})"
+        )
+    return dataclasses.replace(run, rows=kept)
+
+
+def _spans(values: list[int]) -> str:
+    """Sorted whole numbers as runs of consecutive ones: ``"0 to 11, 14"``; ``"none"``."""
+    spans: list[list[int]] = []
+    for v in values:
+        if spans and v == spans[-1][1] + 1:
+            spans[-1][1] = v
+        else:
+            spans.append([v, v])
+    return ", ".join(f"{a} to {b}" if a != b else str(a) for a, b in spans) or "none"
+
+
 SEED_MEAN = -1
 """The ``seed`` of a row that averages a configuration's seeds (:func:`seed_means`)."""
 
@@ -209,14 +250,19 @@ def build_comparison(
     n_perm: int = 10_000,
     by_seed_means: bool = False,
     against: Run | None = None,
+    seeds: range | None = None,
 ) -> dict:
     """Every pair of ``methods`` in every scope (all targets, then each target), JSON-ready;
     with ``against``, each of ``methods`` in ``run`` (A) against the same method in
     ``against`` (B) instead, with the config values in which the runs differ
     (:func:`config_changes`, which raises first for runs whose trials are not the same).
     ``by_seed_means`` pairs configurations' seed means (:func:`seed_means`) over the seeds
-    both sides ran (:func:`common_trials`), not trials."""
+    both sides ran (:func:`common_trials`), not trials. ``seeds`` keeps only those seeds'
+    trials (:func:`only_seeds`, of runs already cut to them too) in both runs."""
     changes = None if against is None else config_changes(run, against)
+    if seeds is not None:
+        run = only_seeds(run, seeds)
+        against = None if against is None else only_seeds(against, seeds)
     scopes = []
     for scope, targets in scopes_of(run.config):
         if against is None:
@@ -237,6 +283,8 @@ def build_comparison(
     out: dict = {"run": str(run.path)}
     if against is not None:
         out.update(against_run=str(against.path), differences=changes)
+    if seeds is not None:
+        out.update(seeds=[seeds[0], seeds[-1]])
     return {
         **out,
         "methods": methods,
@@ -275,6 +323,9 @@ def to_markdown(comparison: dict) -> str:
     else:
         title = f"{comparison['run']} (A) against {against} (B)"
         who = f"each method of {comparison['run']} (A) with the same method of {against} (B)"
+    if "seeds" in comparison:
+        first, last = comparison["seeds"]
+        paired += f", of seed{'s' * (first != last)} {first}{f' to {last}' * (first != last)} only"
     lines = [
         f"# Paired comparisons: {title}",
         "",
@@ -328,6 +379,13 @@ def _parser() -> argparse.ArgumentParser:
         help="pair configurations (layout, target, start), each method's trials averaged "
         "over their seeds first, instead of trials",
     )
+    p.add_argument(
+        "--seeds",
+        default=None,
+        metavar="FIRST-LAST",
+        help="only the trials of these seeds (e.g. 8-11, or one seed: 8), in both runs with "
+        "--against",
+    )
     p.add_argument("--json", action="store_true", help="print JSON instead of markdown")
     return p
 
@@ -342,14 +400,18 @@ def main(argv: list[str]) -> int:
     try:
         if args.bootstrap < 1 or args.permutations < 1:
             raise ReportError("--bootstrap and --permutations must be >= 1")
+        seeds = None if args.seeds is None else parse_seeds(args.seeds)
         run = load_run(args.run_dir)
-        stats = (args.bootstrap, args.seed, args.permutations, args.seed_means)
-        if args.against is None:
-            comparison = build_comparison(run, chosen_methods(run, args.methods), *stats)
+        other = None if args.against is None else load_run(args.against)
+        if seeds is not None:  # first, so that the methods are those with trials of the seeds
+            run = only_seeds(run, seeds)
+            other = None if other is None else only_seeds(other, seeds)
+        if other is None:
+            methods = chosen_methods(run, args.methods)
         else:
-            other = load_run(args.against)
             methods = shared_methods(run, other, args.methods)
-            comparison = build_comparison(run, methods, *stats, against=other)
+        stats = (args.bootstrap, args.seed, args.permutations, args.seed_means)
+        comparison = build_comparison(run, methods, *stats, against=other, seeds=seeds)
     except (ConfigError, OSError) as e:
         print(error_line("compare", e), file=sys.stderr)
         return 2

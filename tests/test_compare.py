@@ -277,3 +277,56 @@ def test_runs_that_cannot_be_paired_are_refused(
     captured = capsys.readouterr()
     assert captured.out == "" and captured.err.startswith("avs-jax compare: error: ")
     assert message in captured.err
+
+
+def test_one_seed_range_gives_the_numbers_of_a_run_of_those_seeds_alone(
+    run_dir, config, tmp_path, capsys
+):
+    alone = write_run(
+        tmp_path / "seed1", config, [r for r in synthetic_rows(config) if r["seed"] == 1]
+    )
+    cut = compare_json(run_dir, capsys, "--seeds", "1")
+    whole = compare_json(alone, capsys)
+    assert cut["seeds"] == [1, 1] and "seeds" not in whole
+    assert cut["scopes"] == whole["scopes"]
+    assert pairs_of(cut, "all targets")[("TD", "NOSAL")]["pairs"] == 12
+    assert (
+        compare_json(run_dir, capsys, "--seeds", "0-1")["scopes"]
+        == (compare_json(run_dir, capsys)["scopes"])
+    )
+    assert compare.main([str(run_dir), "--seeds", "1", "--seed-means"]) == 0
+    assert "averaged over the seeds of a configuration first, of seed 1 only." in (
+        capsys.readouterr().out
+    )
+    assert compare.main([str(run_dir), "--seeds", "0-1"]) == 0
+    assert "(layout, target, start, seed) both ran, of seeds 0 to 1 only." in (
+        capsys.readouterr().out
+    )
+
+
+def test_a_seed_range_cuts_both_runs_of_an_ablation(ablated_dir, run_dir, capsys):
+    ours = compare_json(ablated_dir, capsys, "--against", str(run_dir), "--seeds", "0")
+    assert ours["seeds"] == [0, 0]
+    assert pairs_of(ours, "all targets")[("TD", "TD")]["pairs"] == 12
+
+
+@pytest.mark.parametrize(
+    ("value", "message"),
+    [
+        ("2-1", "--seeds = '2-1' is not allowed: one seed (8) or a range FIRST-LAST"),
+        ("a", "--seeds = 'a' is not allowed"),
+        ("-1", "--seeds = '-1' is not allowed"),
+        ("1-", "--seeds = '1-' is not allowed"),
+        ("5-9", "has no finished trial of seeds 5 to 9 (its seeds: 0 to 1)"),
+    ],
+)
+def test_a_bad_seed_range_is_refused(run_dir, capsys, value, message):
+    assert compare.main([str(run_dir), "--seeds", value]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.startswith("avs-jax compare: error: ")
+    assert message in captured.err
+
+
+def test_seeds_are_named_in_spans_of_consecutive_ones():
+    assert compare._spans([0, 1, 2, 5, 7, 8]) == "0 to 2, 5, 7 to 8"
+    assert compare._spans([3]) == "3" and compare._spans([]) == "none"
