@@ -1,5 +1,5 @@
-"""bench/gpu_methods.sh, bench/gpu_shards.sh and bench/gpu_exp1_shards.sh with stand-ins for
-`python` and `nvidia-smi`.
+"""bench/gpu_methods.sh, bench/gpu_shards.sh, bench/gpu_exp1_shards.sh and
+bench/gpu_exp1_seeds.sh with stand-ins for `python` and `nvidia-smi`.
 
 The stand-in `python` writes the run folder that `avs-jax run --out DIR` would (a config, one
 chunk, trials.csv) and logs its arguments, so that the scripts' packing, resuming and input
@@ -230,6 +230,71 @@ def test_gpu_exp1_shards_passes_its_arguments_to_the_run(fake_env, tmp_path):
     assert "--set trials.seeds=3" in call
     assert "--set trials.start_turn_deg=180" in call
     assert (tmp_path / "out" / "turned.tar.gz").exists()
+
+
+def _seeds(env: dict[str, str], tmp_path: Path, **extra: str) -> subprocess.CompletedProcess:
+    env = {
+        **env,
+        "ROOT": str(tmp_path / "runs"),
+        "OUT": str(tmp_path / "out"),
+        "FIRST": "12",
+        "LAST": "15",
+        "BUDGET_S": "100",
+        "AVS_JAX_COMPILE_CACHE": str(tmp_path / "cache"),
+        **extra,
+    }
+    return _bash("gpu_exp1_seeds.sh", env)
+
+
+def _first_seeds(fake_env: dict[str, str]) -> list[str]:
+    calls = Path(fake_env["FAKE_CALLS"])
+    lines = calls.read_text().splitlines() if calls.exists() else []
+    return [next(w for w in line.split() if w.startswith("trials.first_seed=")) for line in lines]
+
+
+def test_gpu_exp1_seeds_stops_after_a_pair_left_unfinished(fake_env, tmp_path):
+    """The stand-in run leaves one chunk of the pair's 12, as a run cut at its budget would:
+    the next pair is not begun."""
+    result = _seeds(fake_env, tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert _first_seeds(fake_env) == ["trials.first_seed=12"] * 4  # four shards
+    assert "seeds 12 and 13: 1 of 12 chunks after this call; stopping" in result.stdout
+    assert (tmp_path / "out" / "s12" / "exp1_turn_s12_13.tar.gz").exists()
+    assert not (tmp_path / "out" / "s14").exists()
+
+
+def test_gpu_exp1_seeds_skips_finished_pairs_and_goes_on_to_the_next(fake_env, tmp_path):
+    done = tmp_path / "runs" / "exp1_turn_s12_13" / "shard-0-of-4" / "chunks"
+    done.mkdir(parents=True)
+    (done / "chunk_00000.csv").write_text("chunk\n")
+    result = _seeds(fake_env, tmp_path, CHUNKS="1", LAST="17")
+    assert result.returncode == 0, result.stderr
+    assert "seeds 12 and 13: finished" in result.stdout
+    assert _first_seeds(fake_env) == ["trials.first_seed=14"] * 4 + ["trials.first_seed=16"] * 4
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["s14", "s16"]
+
+
+def test_gpu_exp1_seeds_begins_no_pair_with_too_little_time_left(fake_env, tmp_path):
+    result = _seeds(fake_env, tmp_path, BUDGET_S="30", MIN_S="60")
+    assert result.returncode == 0, result.stderr
+    assert "seeds 12 and 13: not begun, 30 s left (MIN_S = 60)" in result.stdout
+    assert _first_seeds(fake_env) == []
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        ({"FIRST": "-2"}, "FIRST = '-2', LAST = '15': FIRST must be a whole number"),
+        ({"FIRST": "15"}, "LAST >= FIRST + 1 (pairs of seeds)"),
+        ({"BUDGET_S": "0"}, "gpu_exp1_seeds.sh: BUDGET_S = '0': must be an integer >= 1"),
+        ({"CHUNKS": "x"}, "gpu_exp1_seeds.sh: CHUNKS = 'x': must be an integer >= 1"),
+    ],
+)
+def test_gpu_exp1_seeds_rejects_bad_input_before_running(fake_env, tmp_path, extra, message):
+    result = _seeds(fake_env, tmp_path, **extra)
+    assert result.returncode == 2
+    assert message in result.stderr
+    assert not Path(fake_env["FAKE_CALLS"]).exists()
 
 
 def test_gpu_determinism_rejects_an_unknown_mode_before_running(fake_env, tmp_path):

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Experiment 1's seeds two at a time on one GPU, each pair a run of its own made by
+# bench/gpu_exp1_shards.sh (start headings drawn, $ROOT/exp1_turn_s<A>_<A+1>, P processes),
+# on from where those run folders stand: in seed order from FIRST to LAST, a pair whose
+# folder holds all its CHUNKS chunks (six methods x two seeds in chunks of 27 worlds: 12) is
+# skipped, a pair begun is resumed, a pair not begun is begun, until BUDGET_S seconds have
+# passed. No pair is begun with less than MIN_S seconds left, and none after a pair that is
+# still unfinished when its run stops (its budget ran out, or it failed). Each pair run in
+# this call packs into $OUT/s<A>/ (its tar file, its checkpoints' parts, shards.txt): unpack
+# each into $ROOT (`tar xzf`, `cat *.checkpoints.tar.part* | tar xf -`) and call again to go
+# on. The seeds of each pair are `--set trials.first_seed=<A>`, so the pairs merge with
+# `avs-jax merge` into one run of all the seeds (REPRODUCTION.md, "How to run them"):
+#   FIRST=12 LAST=39 BUDGET_S=560 OUT=$OUT bash bench/gpu_exp1_seeds.sh
+set -uo pipefail
+FIRST=${FIRST:-12}
+LAST=${LAST:-39}
+ROOT=${ROOT:-runs/gpu}
+OUT=${OUT:-runs/gpu/out}
+BUDGET_S=${BUDGET_S:-560}
+MIN_S=${MIN_S:-60}
+CHUNKS=${CHUNKS:-12}
+# shellcheck source=bench/lib.sh
+source "$(dirname "$0")/lib.sh"
+require_positive_ints gpu_exp1_seeds.sh LAST BUDGET_S MIN_S CHUNKS
+if [[ ! "$FIRST" =~ ^[0-9]+$ ]] || (( 10#$LAST < 10#$FIRST + 1 )); then
+  echo "gpu_exp1_seeds.sh: FIRST = '$FIRST', LAST = '$LAST': FIRST must be a whole number" \
+    "and LAST >= FIRST + 1 (pairs of seeds)" >&2
+  exit 2
+fi
+finished_chunks() {  # chunk files of a run folder, of one process or of shards
+  find "$1" -path '*/chunks/chunk_*.csv' 2>/dev/null | wc -l
+}
+started=$(date +%s)
+for (( a = 10#$FIRST; a + 1 <= 10#$LAST; a += 2 )); do
+  run="$ROOT/exp1_turn_s${a}_$((a + 1))"
+  (( $(finished_chunks "$run") >= CHUNKS )) && { echo "seeds $a and $((a + 1)): finished"; continue; }
+  left=$(( BUDGET_S - ($(date +%s) - started) ))
+  if (( left < MIN_S )); then
+    echo "seeds $a and $((a + 1)): not begun, ${left} s left (MIN_S = $MIN_S)"
+    break
+  fi
+  echo "seeds $a and $((a + 1)): running, ${left} s left"
+  RUN=$run SEEDS=2 BUDGET_S=$left OUT="$OUT/s$a" bash "$(dirname "$0")/gpu_exp1_shards.sh" \
+    --set trials.first_seed="$a" --set trials.start_turn_deg=180
+  done_now=$(finished_chunks "$run")
+  if (( done_now < CHUNKS )); then
+    echo "seeds $a and $((a + 1)): $done_now of $CHUNKS chunks after this call; stopping"
+    break
+  fi
+done
