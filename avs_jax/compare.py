@@ -187,8 +187,8 @@ def only_seeds(run: Run, seeds: range) -> Run:
     kept = [r for r in run.rows if r["seed"] in seeds]
     if not kept:
         raise ReportError(
-            f"{run.path} has no finished trial of seeds {seeds[0]} to {seeds[-1]} (its seeds: "
-            f"{_spans(sorted({r['seed'] for r in run.rows}))})"
+            f"{run.path} has no finished trial of seed{'s' * (len(seeds) > 1)} "
+            f"{_spans(list(seeds))} (its seeds: {_spans(sorted({r['seed'] for r in run.rows}))})"
         )
     return dataclasses.replace(run, rows=kept)
 

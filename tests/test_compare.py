@@ -318,6 +318,7 @@ def test_a_seed_range_cuts_both_runs_of_an_ablation(ablated_dir, run_dir, capsys
         ("-1", "--seeds = '-1' is not allowed"),
         ("1-", "--seeds = '1-' is not allowed"),
         ("5-9", "has no finished trial of seeds 5 to 9 (its seeds: 0 to 1)"),
+        ("7", "has no finished trial of seed 7 (its seeds: 0 to 1)"),
     ],
 )
 def test_a_bad_seed_range_is_refused(run_dir, capsys, value, message):
