@@ -325,7 +325,7 @@ def to_markdown(comparison: dict) -> str:
         who = f"each method of {comparison['run']} (A) with the same method of {against} (B)"
     if "seeds" in comparison:
         first, last = comparison["seeds"]
-        paired += f", of seed{'s' * (first != last)} {first}{f' to {last}' * (first != last)} only"
+        paired += f", of seed{'s' * (first != last)} {_spans(list(range(first, last + 1)))} only"
     lines = [
         f"# Paired comparisons: {title}",
         "",

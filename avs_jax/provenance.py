@@ -117,7 +117,11 @@ def record_modules(root: Path | None = None) -> list[str]:
     package module it imports, directly or not, except this one (which only describes the
     records); sorted. ``root`` is the folder of the ``avs_jax`` package (default: this
     install's)."""
-    modules = _module_files(root or _package_root())
+    return _closure(_module_files(root or _package_root()))
+
+
+def _closure(modules: dict[str, Path]) -> list[str]:
+    """:func:`record_modules` over the listing ``modules`` (:func:`_module_files`)."""
     known = set(modules)
     seen, todo = set(), [RECORDS_MODULE]
     while todo:
@@ -129,45 +133,31 @@ def record_modules(root: Path | None = None) -> list[str]:
     return sorted(seen)
 
 
-def _digest(files: Iterable[tuple[str, Path]]) -> str:
+def _digest(files: Iterable[tuple[str, bytes]]) -> str:
     digest = hashlib.sha256()
-    for rel, path in sorted(files):
-        digest.update(rel.encode() + b"\0" + path.read_bytes() + b"\0")
+    for rel, content in sorted(files):
+        digest.update(rel.encode() + b"\0" + content + b"\0")
     return digest.hexdigest()[:16]
 
 
-def _data_files() -> list[tuple[str, Path]]:
-    files = []
+def source_digests(root: Path | None = None) -> tuple[str, str]:
+    """(``source``, ``search_source``): the first 16 hex digits of a SHA-256 over the
+    package's ``*.py`` files and its ``configs`` and ``scenes`` folders, each file's relative
+    path and bytes in path order; and the same over the files of :func:`record_modules` only
+    (with the configs and scenes). Each file is listed and read once. ``root``: as
+    :func:`record_modules`."""
+    root = root or _package_root()
+    modules = _module_files(root)
+    code = {m: (f"avs_jax/{p.relative_to(root)}", p.read_bytes()) for m, p in modules.items()}
+    data = []
     for name in ("configs", "scenes"):
         folder = package_dir(name)
-        files += [
-            (f"{name}/{p.relative_to(folder)}", p)
+        data += [
+            (f"{name}/{p.relative_to(folder)}", p.read_bytes())
             for p in folder.rglob("*")
             if p.is_file() and "__pycache__" not in p.parts
         ]
-    return files
-
-
-def source_digest(root: Path | None = None) -> str:
-    """The first 16 hex digits of a SHA-256 over the package's ``*.py`` files and its
-    ``configs`` and ``scenes`` folders, each file's relative path and bytes in path order.
-    ``root``: as :func:`record_modules`."""
-    root = root or _package_root()
-    modules = _module_files(root)
-    return _digest(
-        [(f"avs_jax/{p.relative_to(root)}", p) for p in modules.values()] + _data_files()
-    )
-
-
-def search_source_digest(root: Path | None = None) -> str:
-    """As :func:`source_digest`, over the files of :func:`record_modules` only (and the
-    configs and scenes)."""
-    root = root or _package_root()
-    modules = _module_files(root)
-    return _digest(
-        [(f"avs_jax/{modules[m].relative_to(root)}", modules[m]) for m in record_modules(root)]
-        + _data_files()
-    )
+    return _digest([*code.values(), *data]), _digest([*(code[m] for m in _closure(modules)), *data])
 
 
 def _version(name: str) -> str:
@@ -220,7 +210,8 @@ def devices_text(devices: Iterable[jax.Device] | None = None) -> str:
 
 def environment() -> dict[str, str]:
     """This process's environment as :data:`ENVIRONMENT_FIELDS` -> text."""
-    env = {"source": source_digest(), "search_source": search_source_digest()}
+    source, search_source = source_digests()
+    env = {"source": source, "search_source": search_source}
     env.update({name: _version(name) for name in PACKAGES})
     env.update(
         python=platform.python_version(),

@@ -48,13 +48,13 @@ def test_the_source_digest_follows_every_file_of_the_configs_and_scenes(tmp_path
         folder.mkdir()
         (folder / "a.txt").write_text("one")
     monkeypatch.setattr(provenance, "package_dir", lambda name: folders[name])
-    first = provenance.source_digest()
-    assert provenance.source_digest() == first
+    first = provenance.source_digests()[0]
+    assert provenance.source_digests()[0] == first
     (folders["scenes"] / "a.txt").write_text("two")
-    second = provenance.source_digest()
+    second = provenance.source_digests()[0]
     assert second != first
     (folders["configs"] / "b.toml").write_text("")
-    assert provenance.source_digest() not in (first, second)
+    assert provenance.source_digests()[0] not in (first, second)
 
 
 def test_the_record_modules_are_the_search_and_what_it_imports_not_the_reports():
@@ -108,15 +108,15 @@ def test_a_change_to_the_reports_alone_keeps_the_search_source(tmp_path):
     shutil.copytree(
         Path(provenance.__file__).parent, root, ignore=shutil.ignore_patterns("__pycache__")
     )
-    before = provenance.source_digest(root), provenance.search_source_digest(root)
-    assert before == (provenance.source_digest(), provenance.search_source_digest())
+    before = provenance.source_digests(root)
+    assert before == provenance.source_digests()
     with open(root / "report.py", "a") as f:
         f.write("\n# another line\n")
-    after_report = provenance.source_digest(root), provenance.search_source_digest(root)
+    after_report = provenance.source_digests(root)
     assert after_report[0] != before[0] and after_report[1] == before[1]
     with open(root / "belief.py", "a") as f:
         f.write("\n# another line\n")
-    after_belief = provenance.source_digest(root), provenance.search_source_digest(root)
+    after_belief = provenance.source_digests(root)
     assert after_belief[0] != after_report[0] and after_belief[1] != before[1]
 
 
