@@ -93,10 +93,10 @@ def _asked_methods(asked: list[str], present: list[str], where: str) -> list[str
     return list(asked)
 
 
-def chosen_methods(run: Run, asked: list[str] | None) -> list[str]:
+def chosen_methods(run: Run, asked: list[str] | None, command: str = "compare") -> list[str]:
     """The methods to pair: ``asked`` (checked against the run's), else the run's methods
     that have finished trials (:func:`finished_methods`). Raises ReportError for an unknown
-    or repeated method, or fewer than two."""
+    or repeated method, or fewer than two (the message names ``command``)."""
     present = finished_methods(run)
     methods = present
     if asked is not None:
@@ -106,7 +106,7 @@ def chosen_methods(run: Run, asked: list[str] | None) -> list[str]:
         )
     if len(methods) < 2:
         raise ReportError(
-            f"{run.path}: compare needs two methods with finished trials, "
+            f"{run.path}: {command} needs two methods with finished trials, "
             f"found {', '.join(methods) or 'none'}"
         )
     return methods

@@ -193,7 +193,7 @@ def test_a_corrupt_basis_file(workdir, capsys):
     assert "key 'basis' holds Python objects" in msg and "allow_pickle" not in msg
 
 
-@pytest.mark.parametrize("command", ["report", "compare"])
+@pytest.mark.parametrize("command", ["report", "compare", "power"])
 def test_report_errors_have_one_prefix(workdir, capsys, command):
     assert fails(capsys, [command, "nowhere"]) == "nowhere does not exist"
     (workdir / "empty").mkdir()

@@ -1,0 +1,302 @@
+"""``avs-jax power DIR``: how often would ``avs-jax compare``'s Wilcoxon tests reach a level
+with more seeds, if new seeds behaved like the run's?
+
+A seed changes only a trial's random draws, so a run's seeds are the random part of its
+design and its configurations ``(layout, target, start)`` the fixed part. For each pair
+(A, B) of the run's methods and each number of seeds S, ``--resamples`` times: S seeds are
+drawn with replacement from each configuration's seeds that both methods ran (the same draw
+for A and B, so that trials stay paired), and the two-sided Wilcoxon signed-rank test of
+A − B in actions is made on the configuration means (as ``compare --seed-means``) and on the
+trial pairs (as ``compare``). The power at S is the fraction of resamples whose p is below
+``--alpha``.
+
+This is a bootstrap of the run's own per-configuration differences: it estimates how often
+the tests would reach the level if the lead were what the run measured, not the power
+against a true lead of given size, and with S beyond a configuration's seeds its trials
+repeat. What it can show is which test more seeds can settle: more seeds sharpen each
+configuration's mean, while the configuration-mean test stays bounded by how the lead is
+spread over the configurations. Printed as markdown, all targets and then each target, or
+as JSON with ``--json``; nothing is written.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+import numpy as np
+
+from avs_jax.compare import chosen_methods, method_pairs
+from avs_jax.config import ConfigError
+from avs_jax.report import (
+    ReportError,
+    Run,
+    load_run,
+    pair_key,
+    scopes_of,
+    titled_scopes,
+    to_json,
+)
+from avs_jax.statistics import rng_for, wilcoxon_signed_rank
+
+DESCRIPTION = (
+    "For each pair of a run's methods: how often the Wilcoxon tests of avs-jax compare (on "
+    "configuration means and on trial pairs) would reach --alpha with S seeds per "
+    "configuration, resampling the run's own seeds (printed; nothing is written)."
+)
+"""The ``--help`` text."""
+
+MIN_SEEDS = 2
+"""Seeds a configuration needs, in both methods, for its seeds to be resampled."""
+
+
+def configuration_differences(
+    rows_a: list[dict], rows_b: list[dict]
+) -> tuple[list[np.ndarray], np.ndarray]:
+    """A − B in actions per configuration ``(layout, target, start)``, over the seeds both
+    ran.
+
+    Returns:
+      (differences, mean_differences): per configuration in key order a float64 (seeds,)
+      array of the trial pairs' differences in seed order, and float64 (configurations,)
+      of mean(A) − mean(B) over those seeds (``compare --seed-means``'s pairing).
+    """
+    a = {pair_key(r): float(r["actions"]) for r in rows_a}
+    b = {pair_key(r): float(r["actions"]) for r in rows_b}
+    groups: dict[tuple, list[tuple]] = {}
+    for key in sorted(a.keys() & b.keys()):
+        groups.setdefault(key[:-1], []).append(key)
+    differences, means = [], []
+    for _, keys in sorted(groups.items()):
+        va = np.array([a[k] for k in keys], np.float64)
+        vb = np.array([b[k] for k in keys], np.float64)
+        differences.append(va - vb)
+        means.append(float(np.mean(va)) - float(np.mean(vb)))
+    return differences, np.array(means, np.float64)
+
+
+def resampled_p_values(
+    differences: list[np.ndarray], seeds: int, resamples: int, rng: np.random.Generator
+) -> tuple[np.ndarray, np.ndarray]:
+    """Wilcoxon p-values of ``resamples`` draws of ``seeds`` seeds per configuration, with
+    replacement from each configuration's ``differences`` (float64 (n_c,) each, n_c >= 1).
+
+    Returns:
+      (configuration-mean p, trial-pair p): float64 (resamples,) each; NaN where every
+      difference of a draw is 0.
+    """
+    draws = np.stack(
+        [d[rng.integers(0, d.size, size=(resamples, seeds))] for d in differences], axis=1
+    )  # (resamples, configurations, seeds)
+    p_means = np.array([wilcoxon_signed_rank(x.mean(axis=1))["p"] for x in draws], np.float64)
+    p_trials = np.array([wilcoxon_signed_rank(x.ravel())["p"] for x in draws], np.float64)
+    return p_means, p_trials
+
+
+def rejection_rate(p_values: np.ndarray, alpha: float) -> float:
+    """Fraction of ``p_values`` below ``alpha``; a NaN p (no nonzero difference) counts as
+    not below."""
+    p = np.asarray(p_values, np.float64)
+    return float(np.mean(np.nan_to_num(p, nan=1.0) < alpha))
+
+
+def pair_power(
+    rows_a: list[dict],
+    rows_b: list[dict],
+    seed_counts: list[int],
+    resamples: int,
+    alpha: float,
+    rng: np.random.Generator,
+) -> dict:
+    """One pair's ``configurations``, ``seeds_now`` ([fewest, most] seeds a configuration
+    has), ``p_now`` (the run's own Wilcoxon p on configuration means and on trial pairs) and,
+    per S of ``seed_counts``, the power and median p of each test (JSON-ready)."""
+    differences, means = configuration_differences(rows_a, rows_b)
+    if not differences:
+        return {"configurations": 0, "seeds_now": None, "p_now": None, "by_seeds": []}
+    counts = [d.size for d in differences]
+    out = {
+        "configurations": len(differences),
+        "seeds_now": [min(counts), max(counts)],
+        "p_now": {
+            "configuration_means": wilcoxon_signed_rank(means)["p"],
+            "trials": wilcoxon_signed_rank(np.concatenate(differences))["p"],
+        },
+        "by_seeds": [],
+    }
+    for seeds in seed_counts:
+        p_means, p_trials = resampled_p_values(differences, seeds, resamples, rng)
+        out["by_seeds"].append(
+            {
+                "seeds": seeds,
+                "power_configuration_means": rejection_rate(p_means, alpha),
+                "power_trials": rejection_rate(p_trials, alpha),
+                "median_p_configuration_means": float(np.nanmedian(p_means)),
+                "median_p_trials": float(np.nanmedian(p_trials)),
+            }
+        )
+    return out
+
+
+def _rows(run: Run, method: str, targets: list[int]) -> list[dict]:
+    return [r for r in run.rows if r["method"] == method and r["target"] in targets]
+
+
+def check_resamplable(run: Run, methods: list[str]) -> None:
+    """Raises ReportError unless every configuration of every pair of ``methods`` has
+    :data:`MIN_SEEDS` seeds that both methods ran."""
+    targets = scopes_of(run.config)[0][1]
+    for a, b in method_pairs(methods):
+        differences, _ = configuration_differences(_rows(run, a, targets), _rows(run, b, targets))
+        few = sum(d.size < MIN_SEEDS for d in differences)
+        if few or not differences:
+            raise ReportError(
+                f"{run.path}: {a} and {b} have fewer than {MIN_SEEDS} common seeds in {few} of "
+                f"{len(differences)} configurations; resampling seeds needs at least "
+                f"{MIN_SEEDS} in each"
+            )
+
+
+def default_seed_counts(run: Run) -> list[int]:
+    """The run's most seeds in a configuration, twice and four times that."""
+    per_configuration: dict[tuple, set] = {}
+    for r in run.rows:
+        per_configuration.setdefault(pair_key(r)[:-1], set()).add(r["seed"])
+    most = max((len(s) for s in per_configuration.values()), default=1)
+    return [most, 2 * most, 4 * most]
+
+
+def build_power(
+    run: Run,
+    methods: list[str],
+    seed_counts: list[int],
+    resamples: int = 1000,
+    alpha: float = 0.05,
+    seed: int = 0,
+) -> dict:
+    """Every pair of ``methods`` (:func:`~avs_jax.compare.method_pairs`) in every scope (all
+    targets, then each target), JSON-ready; each pair's draws are seeded by ``seed``, the
+    scope and the pair (:func:`~avs_jax.statistics.rng_for`)."""
+    scopes = []
+    for scope, targets in scopes_of(run.config):
+        pairs = []
+        for a, b in method_pairs(methods):
+            rng = rng_for(seed, "power", scope, a, b)
+            result = pair_power(
+                _rows(run, a, targets), _rows(run, b, targets), seed_counts, resamples, alpha, rng
+            )
+            pairs.append({"method": a, "against": b, **result})
+        scopes.append({"scope": scope, "targets": targets, "pairs": pairs})
+    return {
+        "run": str(run.path),
+        "methods": methods,
+        "seeds_per_configuration": seed_counts,
+        "resamples": resamples,
+        "alpha": alpha,
+        "seed": seed,
+        "scopes": scopes,
+    }
+
+
+def _p(value: float | None) -> str:
+    return "-" if value is None or value != value else f"{value:.3g}"
+
+
+def to_markdown(power: dict) -> str:
+    """One table per scope: per pair the run's own p and, per S, the power of each test."""
+    counts = power["seeds_per_configuration"]
+    lines = [
+        f"# Seed-resampling power: {power['run']}",
+        "",
+        f"Each row pairs method A with method B. For S seeds per configuration, "
+        f"{power['resamples']} times (seed {power['seed']}): S seeds drawn with replacement "
+        "from each configuration's seeds that both ran (the same draw for A and B), then the "
+        "Wilcoxon signed-rank test of A − B in actions on the configuration means and on the "
+        f"trial pairs. Power = fraction of draws with p < {power['alpha']:g}, given as "
+        "configuration means \\ trial pairs. This resamples the run's own differences: it "
+        "says how often the tests would reach the level if new seeds behaved like these, not "
+        "the power against a true lead of given size.",
+    ]
+    for heading, scope in titled_scopes(power["scopes"]):
+        header = ["A", "B", "configurations", "seeds now", "p now"]
+        header += [f"power, {s} seeds" for s in counts]
+        lines += ["", f"## {heading}", "", "| " + " | ".join(header) + " |"]
+        lines.append("| " + " | ".join("---" for _ in header) + " |")
+        for pair in scope["pairs"]:
+            if pair["configurations"] == 0:
+                cells = ["0", "-", "-"] + ["-" for _ in counts]
+            else:
+                lo, hi = pair["seeds_now"]
+                now = pair["p_now"]
+                cells = [
+                    str(pair["configurations"]),
+                    str(lo) if lo == hi else f"{lo} to {hi}",
+                    f"{_p(now['configuration_means'])} \\ {_p(now['trials'])}",
+                ]
+                cells += [
+                    f"{b['power_configuration_means']:.2f} \\ {b['power_trials']:.2f}"
+                    for b in pair["by_seeds"]
+                ]
+            lines.append("| " + " | ".join([pair["method"], pair["against"], *cells]) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="avs-jax power", description=DESCRIPTION)
+    p.add_argument("run_dir", help="folder of a run (config.toml, trials.csv or shard-*-of-*/)")
+    p.add_argument(
+        "--methods",
+        nargs="+",
+        default=None,
+        metavar="METHOD",
+        help="the methods to pair, in this order (default: the run's, in config order)",
+    )
+    p.add_argument(
+        "--seeds-per-configuration",
+        nargs="+",
+        type=int,
+        default=None,
+        metavar="S",
+        help="numbers of seeds to resample (default: the run's, twice and four times that)",
+    )
+    p.add_argument("--resamples", type=int, default=1000, help="draws per number of seeds")
+    p.add_argument("--alpha", type=float, default=0.05, help="the level a p must be below")
+    p.add_argument("--seed", type=int, default=0, help="seed of the draws")
+    p.add_argument("--json", action="store_true", help="print JSON instead of markdown")
+    return p
+
+
+def check_options(args: argparse.Namespace) -> None:
+    """Raises ReportError for a value out of range, naming the option and what is allowed."""
+    if args.resamples < 1:
+        raise ReportError(f"--resamples = {args.resamples}: must be >= 1")
+    if not 0.0 < args.alpha < 1.0:
+        raise ReportError(f"--alpha = {args.alpha:g}: must be between 0 and 1 (exclusive)")
+    bad = [s for s in args.seeds_per_configuration or [] if s < 1]
+    if bad:
+        raise ReportError(f"--seeds-per-configuration: {bad[0]} is not a count; each must be >= 1")
+
+
+def main(argv: list[str]) -> int:
+    """``avs-jax power DIR [--methods M ...] [--seeds-per-configuration S ...]
+    [--resamples N] [--alpha A] [--seed S] [--json]``; returns 0, or 2 with one
+    ``avs-jax power: error: ...`` line on stderr."""
+    from avs_jax.cli import error_line
+
+    args = _parser().parse_args(argv)
+    try:
+        check_options(args)
+        run = load_run(args.run_dir)
+        methods = chosen_methods(run, args.methods, command="power")
+        check_resamplable(run, methods)
+        counts = args.seeds_per_configuration or default_seed_counts(run)
+        result = build_power(run, methods, counts, args.resamples, args.alpha, args.seed)
+    except (ConfigError, OSError) as e:
+        print(error_line("power", e), file=sys.stderr)
+        return 2
+    print(to_json(result) if args.json else to_markdown(result), end="")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
