@@ -43,6 +43,7 @@ import dataclasses
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import NamedTuple
 
 from avs_jax import provenance
 from avs_jax.config import Config, ConfigError, dump_toml, to_dict
@@ -148,11 +149,19 @@ def _only_methods(runs: list[Run], keep: Sequence[str]) -> list[Run]:
     return kept
 
 
+class Merged(NamedTuple):
+    """What :func:`merge_runs` wrote: the trial rows of ``trials.csv`` and the rows of
+    ``provenance.csv`` (none where no run had one)."""
+
+    rows: list[dict]
+    provenance: list[dict]
+
+
 def merge_runs(
     out: str | Path, run_dirs: Sequence[str | Path], methods: Sequence[str] | None = None
-) -> list[dict]:
-    """Write the merged run of ``run_dirs`` into ``out`` (see the module); returns its rows.
-    ``methods``: keep only these methods of the runs, in this order (None: all of them).
+) -> Merged:
+    """Write the merged run of ``run_dirs`` into ``out`` (see the module); returns what it
+    wrote. ``methods``: keep only these methods of the runs, in this order (None: all of them).
 
     Raises:
       ConfigError, before anything is written: fewer than two runs (one is enough with
@@ -264,7 +273,7 @@ def merge_runs(
         fields = [f for f in TRACE_FIELDS if all(f in r for r in trace)]
         common = ({f: r[f] for f in fields} for r in trace)
         write_atomic(out / "trace.csv", rows_to_csv(common, fields))
-    return rows
+    return Merged(rows, made_in)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -293,13 +302,13 @@ def main(argv: list[str]) -> int:
 
     args = _parser().parse_args(argv)
     try:
-        rows = merge_runs(args.out, args.run_dirs, args.methods)
+        merged = merge_runs(args.out, args.run_dirs, args.methods)
     except (ConfigError, OSError) as e:
         print(error_line("merge", e), file=sys.stderr)
         return 2
-    methods = sorted({r["method"] for r in rows})
-    print(f"{len(rows)} trials of {', '.join(methods)} in {Path(args.out) / 'trials.csv'}")
-    envs = provenance.environments(provenance.read(Path(args.out)))
+    methods = sorted({r["method"] for r in merged.rows})
+    print(f"{len(merged.rows)} trials of {', '.join(methods)} in {Path(args.out) / 'trials.csv'}")
+    envs = provenance.environments(merged.provenance)
     if len(envs) > 1:
         print(
             f"note: the runs' chunks were made in {len(envs)} environments (code, JAX or "
