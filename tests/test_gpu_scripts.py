@@ -346,3 +346,76 @@ def test_gpu_determinism_shares_or_separates_the_two_runs_compile_caches(
     assert len(set(used)) == caches_used
     runs = (tmp_path / "out" / "determinism" / "runs.txt").read_text()
     assert f"(compiles {compiles})" in runs
+
+
+def _pack(call: Path, name: str, chunks: list[int], states: dict[int, bytes]) -> None:
+    """What bench/gpu_shards.sh returns for run NAME: NAME.tar.gz with the chunks' files and,
+    for the chunks in flight, their checkpoints in NAME.checkpoints.tar.part00, part01."""
+    call.mkdir(parents=True, exist_ok=True)
+    src = call.parent / f"{call.name}_{name}_src"
+    (src / name / "shard-0-of-1" / "chunks").mkdir(parents=True)
+    for k in chunks:
+        (src / name / "shard-0-of-1" / "chunks" / f"chunk_{k:05d}.csv").write_text(f"chunk {k}\n")
+    with tarfile.open(call / f"{name}.tar.gz", "w:gz") as tar:
+        tar.add(src / name, arcname=name)
+    if states:
+        for k, data in states.items():
+            path = src / "state" / name / "shard-0-of-1" / "chunks" / f"chunk_{k:05d}.state.npz"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_bytes(data)
+        joined = call / "joined.tar"
+        with tarfile.open(joined, "w") as tar:
+            tar.add(src / "state" / name, arcname=name)
+        whole = joined.read_bytes()
+        half = len(whole) // 2
+        (call / f"{name}.checkpoints.tar.part00").write_bytes(whole[:half])
+        (call / f"{name}.checkpoints.tar.part01").write_bytes(whole[half:])
+        joined.unlink()
+
+
+def test_gpu_unpack_joins_the_parts_and_keeps_only_the_latest_checkpoints(fake_env, tmp_path):
+    """Two calls of one run, then a call of a pair packed one level down (gpu_exp1_seeds.sh's
+    s<A>/): the second call's pack finishes chunk 1, so its checkpoint from the first call
+    goes, chunk 2's new one comes from the joined parts; each run's counts are printed."""
+    first, second = tmp_path / "call1", tmp_path / "call2"
+    _pack(first, "exp_a", [0], {1: b"old 1"})
+    _pack(second, "exp_a", [0, 1], {2: b"new 2"})
+    _pack(second / "s16", "exp_b", [], {0: b"b 0"})
+    root = tmp_path / "runs" / "gpu"
+    result = _bash("gpu_unpack.sh", {**fake_env, "ROOT": str(root)}, args=(str(first), str(second)))
+    assert result.returncode == 0, result.stderr
+    chunks = root / "exp_a" / "shard-0-of-1" / "chunks"
+    assert sorted(p.name for p in chunks.iterdir()) == [
+        "chunk_00000.csv",
+        "chunk_00001.csv",
+        "chunk_00002.state.npz",
+    ]
+    assert (chunks / "chunk_00002.state.npz").read_bytes() == b"new 2"
+    b_state = root / "exp_b" / "shard-0-of-1" / "chunks" / "chunk_00000.state.npz"
+    assert b_state.read_bytes() == b"b 0"
+    assert result.stdout.splitlines() == [
+        f"{root}/exp_a: 2 chunks finished, 1 checkpointed",
+        f"{root}/exp_b: 0 chunks finished, 1 checkpointed",
+    ]
+
+
+@pytest.mark.parametrize(
+    ("make", "message"),
+    [
+        (None, "give the folders the GPU calls returned"),
+        ("missing", "is not a folder"),
+        ("empty", "holds no NAME.tar.gz"),
+    ],
+)
+def test_gpu_unpack_rejects_what_is_not_a_returned_call(fake_env, tmp_path, make, message):
+    args: tuple[str, ...] = ()
+    if make is not None:
+        path = tmp_path / make
+        if make == "empty":
+            path.mkdir()
+        args = (str(path),)
+    root = tmp_path / "root"
+    result = _bash("gpu_unpack.sh", {**fake_env, "ROOT": str(root)}, args=args)
+    assert result.returncode == 2
+    assert message in result.stderr
+    assert not root.exists()
