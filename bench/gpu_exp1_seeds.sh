@@ -11,6 +11,12 @@
 # on. The seeds of each pair are `--set trials.first_seed=<A>`, so the pairs merge with
 # `avs-jax merge` into one run of all the seeds (REPRODUCTION.md, "How to run them"):
 #   FIRST=12 LAST=39 BUDGET_S=560 OUT=$OUT bash bench/gpu_exp1_seeds.sh
+# P (processes, default 4) goes to gpu_exp1_shards.sh; CHUNK_SIZE, where set, to the runs as
+# trials.chunk_size (the config's 27 otherwise), and CHUNKS then defaults to the chunks a pair
+# has at that size (6 methods x ceil(54 / CHUNK_SIZE)). A pair must be resumed with the P and
+# CHUNK_SIZE it was begun with (--resume refuses a changed config), e.g. fewer processes with
+# larger chunks for the next pairs:
+#   FIRST=18 LAST=39 P=2 CHUNK_SIZE=54 BUDGET_S=560 OUT=$OUT bash bench/gpu_exp1_seeds.sh
 set -uo pipefail
 FIRST=${FIRST:-12}
 LAST=${LAST:-39}
@@ -18,9 +24,15 @@ ROOT=${ROOT:-runs/gpu}
 OUT=${OUT:-runs/gpu/out}
 BUDGET_S=${BUDGET_S:-560}
 MIN_S=${MIN_S:-60}
-CHUNKS=${CHUNKS:-12}
 # shellcheck source=bench/lib.sh
 source "$(dirname "$0")/lib.sh"
+chunk_args=()
+if [ -n "${CHUNK_SIZE:-}" ]; then
+  require_positive_ints gpu_exp1_seeds.sh CHUNK_SIZE
+  chunk_args=(--set trials.chunk_size="$CHUNK_SIZE")
+  CHUNKS=${CHUNKS:-$(( 6 * ((54 + 10#$CHUNK_SIZE - 1) / 10#$CHUNK_SIZE) ))}
+fi
+CHUNKS=${CHUNKS:-12}
 require_positive_ints gpu_exp1_seeds.sh LAST BUDGET_S MIN_S CHUNKS
 if [[ ! "$FIRST" =~ ^[0-9]+$ ]] || (( 10#$LAST < 10#$FIRST + 1 )); then
   echo "gpu_exp1_seeds.sh: FIRST = '$FIRST', LAST = '$LAST': FIRST must be a whole number" \
@@ -41,7 +53,7 @@ for (( a = 10#$FIRST; a + 1 <= 10#$LAST; a += 2 )); do
   fi
   echo "seeds $a and $((a + 1)): running, ${left} s left"
   RUN=$run SEEDS=2 BUDGET_S=$left OUT="$OUT/s$a" bash "$(dirname "$0")/gpu_exp1_shards.sh" \
-    --set trials.first_seed="$a" --set trials.start_turn_deg=180
+    --set trials.first_seed="$a" --set trials.start_turn_deg=180 ${chunk_args[@]+"${chunk_args[@]}"}
   done_now=$(finished_chunks "$run")
   if (( done_now < CHUNKS )); then
     echo "seeds $a and $((a + 1)): $done_now of $CHUNKS chunks after this call; stopping"

@@ -274,6 +274,18 @@ def test_gpu_exp1_seeds_skips_finished_pairs_and_goes_on_to_the_next(fake_env, t
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["s14", "s16"]
 
 
+def test_gpu_exp1_seeds_passes_a_chunk_size_and_counts_a_pair_s_chunks_at_it(fake_env, tmp_path):
+    result = _seeds(fake_env, tmp_path, CHUNK_SIZE="54", P="2")
+    assert result.returncode == 0, result.stderr
+    calls = Path(fake_env["FAKE_CALLS"]).read_text().splitlines()
+    assert len(calls) == 2  # P = 2 shards
+    assert all("trials.chunk_size=54" in c and "trials.first_seed=12" in c for c in calls)
+    assert "seeds 12 and 13: 1 of 6 chunks after this call; stopping" in result.stdout
+    unset = _seeds(fake_env, tmp_path / "plain")
+    assert "trials.chunk_size" not in Path(fake_env["FAKE_CALLS"]).read_text().splitlines()[-1]
+    assert "1 of 12 chunks" in unset.stdout
+
+
 def test_gpu_exp1_seeds_begins_no_pair_with_too_little_time_left(fake_env, tmp_path):
     result = _seeds(fake_env, tmp_path, BUDGET_S="30", MIN_S="60")
     assert result.returncode == 0, result.stderr
@@ -288,6 +300,7 @@ def test_gpu_exp1_seeds_begins_no_pair_with_too_little_time_left(fake_env, tmp_p
         ({"FIRST": "15"}, "LAST >= FIRST + 1 (pairs of seeds)"),
         ({"BUDGET_S": "0"}, "gpu_exp1_seeds.sh: BUDGET_S = '0': must be an integer >= 1"),
         ({"CHUNKS": "x"}, "gpu_exp1_seeds.sh: CHUNKS = 'x': must be an integer >= 1"),
+        ({"CHUNK_SIZE": "0"}, "gpu_exp1_seeds.sh: CHUNK_SIZE = '0': must be an integer >= 1"),
     ],
 )
 def test_gpu_exp1_seeds_rejects_bad_input_before_running(fake_env, tmp_path, extra, message):
