@@ -353,8 +353,9 @@ def to_markdown(comparison: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="avs-jax compare", description=DESCRIPTION)
+def add_run_and_methods(p: argparse.ArgumentParser) -> None:
+    """The run folder and ``--methods`` arguments of the commands that pair a run's methods
+    (compare, power)."""
     p.add_argument("run_dir", help="folder of a run (config.toml, trials.csv or shard-*-of-*/)")
     p.add_argument(
         "--methods",
@@ -363,6 +364,11 @@ def _parser() -> argparse.ArgumentParser:
         metavar="METHOD",
         help="the methods to pair, in this order (default: the run's, in config order)",
     )
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="avs-jax compare", description=DESCRIPTION)
+    add_run_and_methods(p)
     p.add_argument(
         "--against",
         default=None,

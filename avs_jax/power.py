@@ -26,7 +26,7 @@ import sys
 
 import numpy as np
 
-from avs_jax.compare import chosen_methods, method_pairs
+from avs_jax.compare import add_run_and_methods, chosen_methods, method_pairs
 from avs_jax.config import ConfigError
 from avs_jax.report import (
     ReportError,
@@ -243,14 +243,7 @@ def to_markdown(power: dict) -> str:
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="avs-jax power", description=DESCRIPTION)
-    p.add_argument("run_dir", help="folder of a run (config.toml, trials.csv or shard-*-of-*/)")
-    p.add_argument(
-        "--methods",
-        nargs="+",
-        default=None,
-        metavar="METHOD",
-        help="the methods to pair, in this order (default: the run's, in config order)",
-    )
+    add_run_and_methods(p)
     p.add_argument(
         "--seeds-per-configuration",
         nargs="+",
