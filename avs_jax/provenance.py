@@ -145,13 +145,19 @@ def source_digests(root: Path | None = None) -> tuple[str, str]:
     package's ``*.py`` files and its ``configs`` and ``scenes`` folders, each file's relative
     path and bytes in path order; and the same over the files of :func:`record_modules` only
     (with the configs and scenes). Each file is listed and read once. ``root``: as
-    :func:`record_modules`."""
-    root = root or _package_root()
-    modules = _module_files(root)
-    code = {m: (f"avs_jax/{p.relative_to(root)}", p.read_bytes()) for m, p in modules.items()}
+    :func:`record_modules`; the configs and scenes of a ``root`` given are those inside it or
+    beside it (a source tree's), else this install's."""
+    modules = _module_files(root or _package_root())
+    code = {
+        m: (f"avs_jax/{p.relative_to(root or _package_root())}", p.read_bytes())
+        for m, p in modules.items()
+    }
     data = []
     for name in ("configs", "scenes"):
-        folder = package_dir(name)
+        beside = (
+            [] if root is None else [d for d in (root / name, root.parent / name) if d.is_dir()]
+        )
+        folder = beside[0] if beside else package_dir(name)
         data += [
             (f"{name}/{p.relative_to(folder)}", p.read_bytes())
             for p in folder.rglob("*")
@@ -260,11 +266,27 @@ def read(folder: Path) -> list[dict[str, str]]:
     return rows
 
 
+SEARCH_SOURCE_OF = {
+    "3a9ce851466e5f9f": "9dca1c0500bc6e99",  # the tree of b7ce12a
+    "cc4f9a3352bbc33f": "9dca1c0500bc6e99",  # of 211b719
+    "1b7ffe52ae991937": "9dca1c0500bc6e99",  # of e968f53
+}
+"""``source`` -> ``search_source`` of the package versions that wrote ``provenance.csv``
+rows before the ``search_source`` column, each computed by :func:`source_digests` over the
+tree of the commit named (tests/test_provenance.py computes them again where the repository's
+history is at hand). Their rows stand for their search code by it."""
+
+
 def record_fields(row: dict[str, str]) -> dict[str, str]:
-    """The :data:`RECORD_FIELDS` of a row or an environment ("" where it lacks one), with
-    ``source`` in place of ``search_source`` for a row without one (written before it)."""
-    code = "search_source" if row.get("search_source") else "source"
-    return {code: row.get(code, ""), **{f: row.get(f, "") for f in RECORD_FIELDS[1:]}}
+    """The :data:`RECORD_FIELDS` of a row or an environment ("" where it lacks one). A row
+    without ``search_source`` (written before the column) takes it from
+    :data:`SEARCH_SOURCE_OF` where its ``source`` is there, else has ``source`` in its place."""
+    rest = {f: row.get(f, "") for f in RECORD_FIELDS[1:]}
+    if row.get("search_source"):
+        return {"search_source": row["search_source"], **rest}
+    if row.get("source") in SEARCH_SOURCE_OF:
+        return {"search_source": SEARCH_SOURCE_OF[row["source"]], **rest}
+    return {"source": row.get("source", ""), **rest}
 
 
 def environments(rows: Iterable[dict[str, str]]) -> list[tuple[dict[str, str], int, int]]:

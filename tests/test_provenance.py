@@ -3,8 +3,12 @@ report says of it, and how a merge carries it."""
 
 from __future__ import annotations
 
+import io
 import json
+import re
 import shutil
+import subprocess
+import tarfile
 from pathlib import Path
 
 import jax
@@ -163,6 +167,36 @@ def test_rows_group_by_search_code_and_rows_from_before_it_by_the_package_digest
     ]
     assert provenance.describe(envs[0][0]).startswith("search code s, jax x,")
     assert provenance.describe(envs[2][0]).startswith("source d, jax x,")
+
+
+def test_rows_from_before_the_column_of_a_known_version_group_with_its_search_code():
+    (old, code), *_ = provenance.SEARCH_SOURCE_OF.items()
+    rows = [
+        {**_row(0, "TD", 9, source=old), "search_source": ""},
+        _row(1, "TD", 9, source="newer", search_source=code),
+    ]
+    ((env, chunks, trials),) = provenance.environments(rows)
+    assert (env["search_source"], chunks, trials) == (code, 2, 18)
+    assert "source" not in env
+
+
+@pytest.mark.parametrize(("source", "search_source"), provenance.SEARCH_SOURCE_OF.items())
+def test_the_known_search_code_of_a_version_is_its_tree_s(tmp_path, source, search_source):
+    """Each entry of SEARCH_SOURCE_OF again from its commit's tree (git archive of the
+    commit its comment names), where this checkout has that history."""
+    root = Path(__file__).resolve().parents[1]
+    text = (root / "avs_jax" / "provenance.py").read_text()
+    commit = re.search(rf'"{source}": "{search_source}",  # (?:the tree )?of (\w+)', text)[1]
+    listed = subprocess.run(
+        ["git", "-C", str(root), "archive", commit, "avs_jax", "configs", "scenes"],
+        capture_output=True,
+        timeout=60,
+    )
+    if listed.returncode != 0:
+        pytest.skip(f"commit {commit} is not in this checkout's history (a shallow clone?)")
+    with tarfile.open(fileobj=io.BytesIO(listed.stdout)) as tar:
+        tar.extractall(tmp_path, filter="data")
+    assert provenance.source_digests(tmp_path / "avs_jax") == (source, search_source)
 
 
 def _write(folder: Path, rows: list[dict[str, str]]) -> None:
