@@ -49,6 +49,10 @@ DESCRIPTION = (
 MIN_SEEDS = 2
 """Seeds a configuration needs, in both methods, for its seeds to be resampled."""
 
+MAX_DRAWS = 2_000_000
+"""Most draws of one configuration's seeds at one S (``--resamples`` x S), so that the
+draws of a run's configurations fit in memory (27 configurations: 432 MB of float64)."""
+
 
 def configuration_differences(
     rows_a: list[dict], rows_b: list[dict]
@@ -93,6 +97,13 @@ def resampled_p_values(
     return p_means, p_trials
 
 
+def median_p(p_values: np.ndarray) -> float:
+    """The median of the defined p-values, NaN when none is (every draw all zeros)."""
+    p = np.asarray(p_values, np.float64)
+    p = p[~np.isnan(p)]
+    return float(np.median(p)) if p.size else float("nan")
+
+
 def rejection_rate(p_values: np.ndarray, alpha: float) -> float:
     """Fraction of ``p_values`` below ``alpha``; a NaN p (no nonzero difference) counts as
     not below."""
@@ -131,8 +142,8 @@ def pair_power(
                 "seeds": seeds,
                 "power_configuration_means": rejection_rate(p_means, alpha),
                 "power_trials": rejection_rate(p_trials, alpha),
-                "median_p_configuration_means": float(np.nanmedian(p_means)),
-                "median_p_trials": float(np.nanmedian(p_trials)),
+                "median_p_configuration_means": median_p(p_means),
+                "median_p_trials": median_p(p_trials),
             }
         )
     return out
@@ -265,9 +276,16 @@ def check_options(args: argparse.Namespace) -> None:
         raise ReportError(f"--resamples = {args.resamples}: must be >= 1")
     if not 0.0 < args.alpha < 1.0:
         raise ReportError(f"--alpha = {args.alpha:g}: must be between 0 and 1 (exclusive)")
-    bad = [s for s in args.seeds_per_configuration or [] if s < 1]
+    counts = args.seeds_per_configuration or []
+    bad = [s for s in counts if s < 1]
     if bad:
         raise ReportError(f"--seeds-per-configuration: {bad[0]} is not a count; each must be >= 1")
+    most = max(counts, default=0)
+    if args.resamples * most > MAX_DRAWS:
+        raise ReportError(
+            f"--resamples {args.resamples} x --seeds-per-configuration {most} = "
+            f"{args.resamples * most:,} draws per configuration; allowed: at most {MAX_DRAWS:,}"
+        )
 
 
 def main(argv: list[str]) -> int:

@@ -97,6 +97,14 @@ def test_draws_keep_trials_paired_and_one_seed_repeats():
 
 def test_zero_differences_count_as_not_below_the_level():
     assert power.rejection_rate(np.array([np.nan, 0.01, 0.2, 0.04]), 0.05) == 0.5
+    assert power.median_p(np.array([np.nan, 0.01, 0.2, 0.04])) == 0.04
+    same = rows_of("NOSAL", {(0, 0, 0, s): 5.0 for s in range(3)})
+    out = power.pair_power(
+        [{**r, "method": "TD"} for r in same], same, [4], 10, 0.05, np.random.default_rng(0)
+    )
+    (row,) = out["by_seeds"]
+    assert row["power_trials"] == row["power_configuration_means"] == 0.0
+    assert np.isnan(row["median_p_trials"]) and np.isnan(row["median_p_configuration_means"])
 
 
 def test_the_run_s_own_p_values_are_compare_s(run_dir, config):
@@ -158,6 +166,11 @@ def test_markdown_has_one_table_per_scope_with_a_column_per_seed_count(run_dir, 
         (["--seeds-per-configuration", "4", "0"], "--seeds-per-configuration: 0 is not a count"),
         (["--methods", "TD", "FOO"], "--methods: FOO not in"),
         (["--methods", "TD"], "power needs two methods with finished trials, found TD"),
+        (
+            ["--resamples", "1000", "--seeds-per-configuration", "40", "2001"],
+            "--resamples 1000 x --seeds-per-configuration 2001 = 2,001,000 draws per "
+            "configuration; allowed: at most 2,000,000",
+        ),
     ],
 )
 def test_refusals(run_dir, capsys, extra, message):
