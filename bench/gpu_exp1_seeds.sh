@@ -24,6 +24,8 @@ ROOT=${ROOT:-runs/gpu}
 OUT=${OUT:-runs/gpu/out}
 BUDGET_S=${BUDGET_S:-560}
 MIN_S=${MIN_S:-60}
+P=${P:-4}
+export P
 # shellcheck source=bench/lib.sh
 source "$(dirname "$0")/lib.sh"
 chunk_args=()
@@ -33,7 +35,7 @@ if [ -n "${CHUNK_SIZE:-}" ]; then
   CHUNKS=${CHUNKS:-$(( 6 * ((54 + 10#$CHUNK_SIZE - 1) / 10#$CHUNK_SIZE) ))}
 fi
 CHUNKS=${CHUNKS:-12}
-require_positive_ints gpu_exp1_seeds.sh LAST BUDGET_S MIN_S CHUNKS
+require_positive_ints gpu_exp1_seeds.sh LAST BUDGET_S MIN_S CHUNKS P
 if [[ ! "$FIRST" =~ ^[0-9]+$ ]] || (( 10#$LAST < 10#$FIRST + 1 )); then
   echo "gpu_exp1_seeds.sh: FIRST = '$FIRST', LAST = '$LAST': FIRST must be a whole number" \
     "and LAST >= FIRST + 1 (pairs of seeds)" >&2
@@ -50,6 +52,12 @@ for (( a = 10#$FIRST; a + 1 <= 10#$LAST; a += 2 )); do
   if (( left < MIN_S )); then
     echo "seeds $a and $((a + 1)): not begun, ${left} s left (MIN_S = $MIN_S)"
     break
+  fi
+  begun=$(find "$run" -maxdepth 1 -name 'shard-*-of-*' 2>/dev/null | sed 's/.*-of-//' | sort -u)
+  if [ -n "$begun" ] && [ "$begun" != "$P" ]; then
+    echo "gpu_exp1_seeds.sh: P = $P, but $run was begun with P = $(echo $begun): resume it" \
+      "with that P (shard folders of another P would run its chunks again)" >&2
+    exit 2
   fi
   echo "seeds $a and $((a + 1)): running, ${left} s left"
   RUN=$run SEEDS=2 BUDGET_S=$left OUT="$OUT/s$a" bash "$(dirname "$0")/gpu_exp1_shards.sh" \

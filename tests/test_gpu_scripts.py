@@ -286,6 +286,14 @@ def test_gpu_exp1_seeds_passes_a_chunk_size_and_counts_a_pair_s_chunks_at_it(fak
     assert "1 of 12 chunks" in unset.stdout
 
 
+def test_gpu_exp1_seeds_refuses_to_resume_a_pair_with_another_process_count(fake_env, tmp_path):
+    (tmp_path / "runs" / "exp1_turn_s12_13" / "shard-0-of-4").mkdir(parents=True)
+    result = _seeds(fake_env, tmp_path, P="2")
+    assert result.returncode == 2
+    assert "P = 2, but " in result.stderr and "was begun with P = 4" in result.stderr
+    assert not Path(fake_env["FAKE_CALLS"]).exists()
+
+
 def test_gpu_exp1_seeds_begins_no_pair_with_too_little_time_left(fake_env, tmp_path):
     result = _seeds(fake_env, tmp_path, BUDGET_S="30", MIN_S="60")
     assert result.returncode == 0, result.stderr
