@@ -237,7 +237,7 @@ def common_trials(rows_a: list[dict], rows_b: list[dict]) -> tuple[list[dict], l
     return [r for r in rows_a if pair_key(r) in both], [r for r in rows_b if pair_key(r) in both]
 
 
-def _rows(run: Run, method: str, targets: list[int]) -> list[dict]:
+def method_rows(run: Run, method: str, targets: list[int]) -> list[dict]:
     """The rows of one method of ``run`` whose target is one of ``targets``."""
     return [r for r in run.rows if r["method"] == method and r["target"] in targets]
 
@@ -274,7 +274,7 @@ def build_comparison(
             sides = [(m, run, m, against, (scope, m, "against run")) for m in methods]
         pairs = []
         for a, run_a, b, run_b, labels in sides:
-            rows_a, rows_b = _rows(run_a, a, targets), _rows(run_b, b, targets)
+            rows_a, rows_b = method_rows(run_a, a, targets), method_rows(run_b, b, targets)
             if by_seed_means:
                 rows_a, rows_b = (seed_means(r) for r in common_trials(rows_a, rows_b))
             vs = paired_comparison(rows_a, rows_b, labels, n_boot, seed, n_perm)

@@ -26,11 +26,13 @@ import sys
 
 import numpy as np
 
-from avs_jax.compare import add_run_and_methods, chosen_methods, method_pairs
+from avs_jax.compare import add_run_and_methods, chosen_methods, method_pairs, method_rows
 from avs_jax.config import ConfigError
 from avs_jax.report import (
+    CONFIGURATION_KEY,
     ReportError,
     Run,
+    fmt_p,
     load_run,
     pair_key,
     scopes_of,
@@ -69,7 +71,7 @@ def configuration_differences(
     b = {pair_key(r): float(r["actions"]) for r in rows_b}
     groups: dict[tuple, list[tuple]] = {}
     for key in sorted(a.keys() & b.keys()):
-        groups.setdefault(key[:-1], []).append(key)
+        groups.setdefault(key[: len(CONFIGURATION_KEY)], []).append(key)
     differences, means = [], []
     for _, keys in sorted(groups.items()):
         va = np.array([a[k] for k in keys], np.float64)
@@ -149,16 +151,14 @@ def pair_power(
     return out
 
 
-def _rows(run: Run, method: str, targets: list[int]) -> list[dict]:
-    return [r for r in run.rows if r["method"] == method and r["target"] in targets]
-
-
 def check_resamplable(run: Run, methods: list[str]) -> None:
     """Raises ReportError unless every configuration of every pair of ``methods`` has
     :data:`MIN_SEEDS` seeds that both methods ran."""
     targets = scopes_of(run.config)[0][1]
     for a, b in method_pairs(methods):
-        differences, _ = configuration_differences(_rows(run, a, targets), _rows(run, b, targets))
+        differences, _ = configuration_differences(
+            method_rows(run, a, targets), method_rows(run, b, targets)
+        )
         few = sum(d.size < MIN_SEEDS for d in differences)
         if few or not differences:
             raise ReportError(
@@ -172,7 +172,7 @@ def default_seed_counts(run: Run) -> list[int]:
     """The run's most seeds in a configuration, twice and four times that."""
     per_configuration: dict[tuple, set] = {}
     for r in run.rows:
-        per_configuration.setdefault(pair_key(r)[:-1], set()).add(r["seed"])
+        per_configuration.setdefault(tuple(r[k] for k in CONFIGURATION_KEY), set()).add(r["seed"])
     most = max((len(s) for s in per_configuration.values()), default=1)
     return [most, 2 * most, 4 * most]
 
@@ -194,7 +194,12 @@ def build_power(
         for a, b in method_pairs(methods):
             rng = rng_for(seed, "power", scope, a, b)
             result = pair_power(
-                _rows(run, a, targets), _rows(run, b, targets), seed_counts, resamples, alpha, rng
+                method_rows(run, a, targets),
+                method_rows(run, b, targets),
+                seed_counts,
+                resamples,
+                alpha,
+                rng,
             )
             pairs.append({"method": a, "against": b, **result})
         scopes.append({"scope": scope, "targets": targets, "pairs": pairs})
@@ -207,10 +212,6 @@ def build_power(
         "seed": seed,
         "scopes": scopes,
     }
-
-
-def _p(value: float | None) -> str:
-    return "-" if value is None or value != value else f"{value:.3g}"
 
 
 def to_markdown(power: dict) -> str:
@@ -242,7 +243,7 @@ def to_markdown(power: dict) -> str:
                 cells = [
                     str(pair["configurations"]),
                     str(lo) if lo == hi else f"{lo} to {hi}",
-                    f"{_p(now['configuration_means'])} \\ {_p(now['trials'])}",
+                    f"{fmt_p(now['configuration_means'])} \\ {fmt_p(now['trials'])}",
                 ]
                 cells += [
                     f"{b['power_configuration_means']:.2f} \\ {b['power_trials']:.2f}"
