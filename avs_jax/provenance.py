@@ -147,11 +147,9 @@ def source_digests(root: Path | None = None) -> tuple[str, str]:
     (with the configs and scenes). Each file is listed and read once. ``root``: as
     :func:`record_modules`; the configs and scenes of a ``root`` given are those inside it or
     beside it (a source tree's), else this install's."""
-    modules = _module_files(root or _package_root())
-    code = {
-        m: (f"avs_jax/{p.relative_to(root or _package_root())}", p.read_bytes())
-        for m, p in modules.items()
-    }
+    package = root or _package_root()
+    modules = _module_files(package)
+    code = {m: (f"avs_jax/{p.relative_to(package)}", p.read_bytes()) for m, p in modules.items()}
     data = []
     for name in ("configs", "scenes"):
         beside = (
