@@ -41,9 +41,6 @@ if [[ ! "$FIRST" =~ ^[0-9]+$ ]] || (( 10#$LAST < 10#$FIRST + 1 )); then
     "and LAST >= FIRST + 1 (pairs of seeds)" >&2
   exit 2
 fi
-finished_chunks() {  # chunk files of a run folder, of one process or of shards
-  find "$1" -path '*/chunks/chunk_*.csv' 2>/dev/null | wc -l
-}
 started=$(date +%s)
 for (( a = 10#$FIRST; a + 1 <= 10#$LAST; a += 2 )); do
   run="$ROOT/exp1_turn_s${a}_$((a + 1))"
@@ -54,6 +51,7 @@ for (( a = 10#$FIRST; a + 1 <= 10#$LAST; a += 2 )); do
     break
   fi
   begun=$(find "$run" -maxdepth 1 -name 'shard-*-of-*' 2>/dev/null | sed 's/.*-of-//' | sort -u)
+  [ -z "$begun" ] && [ -f "$run/config.toml" ] && begun=1  # one process writes $run itself
   if [ -n "$begun" ] && [ "$begun" != "$P" ]; then
     echo "gpu_exp1_seeds.sh: P = $P, but $run was begun with P = $(echo $begun): resume it" \
       "with that P (shard folders of another P would run its chunks again)" >&2

@@ -14,6 +14,8 @@
 #   mkdir -p results/X && tar cf - -C runs/gpu/NAME --exclude='*.state.npz' . | tar xf - -C results/X
 set -uo pipefail
 ROOT=${ROOT:-runs/gpu}
+# shellcheck source=bench/lib.sh
+source "$(dirname "$0")/lib.sh"
 if (( $# == 0 )); then
   echo "gpu_unpack.sh: give the folders the GPU calls returned, oldest first" >&2
   exit 2
@@ -48,6 +50,6 @@ for pack in "${packs[@]}"; do
 done
 for name in "${unpacked[@]}"; do
   run="$ROOT/$name"
-  echo "$run: $(find "$run" -path '*/chunks/chunk_*.csv' | wc -l) chunks finished," \
+  echo "$run: $(finished_chunks "$run") chunks finished," \
     "$(find "$run" -name '*.state.npz' | wc -l) checkpointed"
 done

@@ -13,3 +13,8 @@ require_positive_ints() {
     fi
   done
 }
+
+# finished_chunks RUN: how many chunk files a run folder holds, of one process or of shards.
+finished_chunks() {
+  find "$1" -path '*/chunks/chunk_*.csv' 2>/dev/null | wc -l
+}

@@ -291,6 +291,12 @@ def test_gpu_exp1_seeds_refuses_to_resume_a_pair_with_another_process_count(fake
     result = _seeds(fake_env, tmp_path, P="2")
     assert result.returncode == 2
     assert "P = 2, but " in result.stderr and "was begun with P = 4" in result.stderr
+    alone = tmp_path / "runs" / "exp1_turn_s14_15"  # one process: the run folder itself
+    alone.mkdir()
+    (alone / "config.toml").write_text("cfg\n")
+    result = _seeds(fake_env, tmp_path, FIRST="14", LAST="15")
+    assert result.returncode == 2
+    assert "P = 4, but " in result.stderr and "was begun with P = 1" in result.stderr
     assert not Path(fake_env["FAKE_CALLS"]).exists()
 
 
