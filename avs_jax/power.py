@@ -11,18 +11,27 @@ trial pairs (as ``compare``). The power at S is the fraction of resamples whose 
 ``--alpha``.
 
 This is a bootstrap of the run's own per-configuration differences: it estimates how often
-the tests would reach the level if the lead were what the run measured, not the power
-against a true lead of given size, and with S beyond a configuration's seeds its trials
-repeat. What it can show is which test more seeds can settle: more seeds sharpen each
-configuration's mean, while the configuration-mean test stays bounded by how the lead is
-spread over the configurations. Printed as markdown, all targets and then each target, or
-as JSON with ``--json``; nothing is written.
+the tests would reach the level if the lead were what the run measured, and with S beyond a
+configuration's seeds its trials repeat. What it can show is which test more seeds can
+settle: more seeds sharpen each configuration's mean, while the configuration-mean test
+stays bounded by how the lead is spread over the configurations.
+
+With ``--mean-difference D ...`` every nonzero difference of a pair is first shifted by one
+constant so that its configuration means average D actions (A − B), tied pairs (both trials
+cut at the cap) left tied: the power against a mean lead of D if the run's spread over
+configurations and seeds stayed as it is. At D = 0 it is how often each test rejects
+although the configurations' mean lead is nil, which exceeds ``--alpha`` where the
+differences are spread unevenly (the Wilcoxon test asks whether they are symmetric about
+zero, not whether their mean is zero). Printed as markdown, all targets and
+then each target, or as JSON with ``--json``; nothing is written.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import sys
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -81,6 +90,21 @@ def configuration_differences(
     return differences, np.array(means, np.float64)
 
 
+def shifted_to(
+    differences: list[np.ndarray], means: np.ndarray, mean_difference: float
+) -> list[np.ndarray]:
+    """``differences`` (float64 (n_c,) per configuration) with every nonzero one shifted by
+    one constant so that the configuration means (``means``, float64 (configurations,))
+    average ``mean_difference``; tied pairs (both trials cut at the cap, or the same record)
+    stay tied. Unchanged where every difference is zero."""
+    nonzero = [d != 0 for d in differences]
+    share = float(np.mean([z.mean() for z in nonzero]))
+    if share == 0.0:
+        return list(differences)
+    shift = (float(mean_difference) - float(np.mean(means))) / share
+    return [d + shift * z for d, z in zip(differences, nonzero, strict=True)]
+
+
 def resampled_p_values(
     differences: list[np.ndarray], seeds: int, resamples: int, rng: np.random.Generator
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -120,13 +144,23 @@ def pair_power(
     resamples: int,
     alpha: float,
     rng: np.random.Generator,
+    mean_differences: Sequence[float] | None = None,
 ) -> dict:
     """One pair's ``configurations``, ``seeds_now`` ([fewest, most] seeds a configuration
-    has), ``p_now`` (the run's own Wilcoxon p on configuration means and on trial pairs) and,
-    per S of ``seed_counts``, the power and median p of each test (JSON-ready)."""
+    has), ``p_now`` (the run's own Wilcoxon p on configuration means and on trial pairs),
+    ``mean_difference_now`` (the run's configuration means averaged, A − B in actions) and,
+    per S of ``seed_counts``, the power and median p of each test (JSON-ready). With
+    ``mean_differences``, one such entry per value D and S (D first), the differences shifted
+    to average D (:func:`shifted_to`); without, the run's own differences (D null)."""
     differences, means = configuration_differences(rows_a, rows_b)
     if not differences:
-        return {"configurations": 0, "seeds_now": None, "p_now": None, "by_seeds": []}
+        return {
+            "configurations": 0,
+            "seeds_now": None,
+            "p_now": None,
+            "mean_difference_now": None,
+            "by_seeds": [],
+        }
     counts = [d.size for d in differences]
     out = {
         "configurations": len(differences),
@@ -135,19 +169,24 @@ def pair_power(
             "configuration_means": wilcoxon_signed_rank(means)["p"],
             "trials": wilcoxon_signed_rank(np.concatenate(differences))["p"],
         },
+        "mean_difference_now": float(np.mean(means)),
         "by_seeds": [],
     }
-    for seeds in seed_counts:
-        p_means, p_trials = resampled_p_values(differences, seeds, resamples, rng)
-        out["by_seeds"].append(
-            {
-                "seeds": seeds,
-                "power_configuration_means": rejection_rate(p_means, alpha),
-                "power_trials": rejection_rate(p_trials, alpha),
-                "median_p_configuration_means": median_p(p_means),
-                "median_p_trials": median_p(p_trials),
-            }
-        )
+    targets = [None] if mean_differences is None else list(mean_differences)
+    for target in targets:
+        drawn_from = differences if target is None else shifted_to(differences, means, target)
+        for seeds in seed_counts:
+            p_means, p_trials = resampled_p_values(drawn_from, seeds, resamples, rng)
+            out["by_seeds"].append(
+                {
+                    "mean_difference": target,
+                    "seeds": seeds,
+                    "power_configuration_means": rejection_rate(p_means, alpha),
+                    "power_trials": rejection_rate(p_trials, alpha),
+                    "median_p_configuration_means": median_p(p_means),
+                    "median_p_trials": median_p(p_trials),
+                }
+            )
     return out
 
 
@@ -184,10 +223,12 @@ def build_power(
     resamples: int = 1000,
     alpha: float = 0.05,
     seed: int = 0,
+    mean_differences: Sequence[float] | None = None,
 ) -> dict:
     """Every pair of ``methods`` (:func:`~avs_jax.compare.method_pairs`) in every scope (all
     targets, then each target), JSON-ready; each pair's draws are seeded by ``seed``, the
-    scope and the pair (:func:`~avs_jax.statistics.rng_for`)."""
+    scope and the pair (:func:`~avs_jax.statistics.rng_for`); ``mean_differences`` as in
+    :func:`pair_power`."""
     scopes = []
     for scope, targets in scopes_of(run.config):
         pairs = []
@@ -200,6 +241,7 @@ def build_power(
                 resamples,
                 alpha,
                 rng,
+                mean_differences,
             )
             pairs.append({"method": a, "against": b, **result})
         scopes.append({"scope": scope, "targets": targets, "pairs": pairs})
@@ -210,13 +252,30 @@ def build_power(
         "resamples": resamples,
         "alpha": alpha,
         "seed": seed,
+        "mean_differences": None if mean_differences is None else list(mean_differences),
         "scopes": scopes,
     }
 
 
 def to_markdown(power: dict) -> str:
-    """One table per scope: per pair the run's own p and, per S, the power of each test."""
+    """One table per scope: per pair the run's own p and, per S, the power of each test; with
+    ``mean_differences``, a row per pair and D, beside the run's own mean A − B."""
     counts = power["seeds_per_configuration"]
+    targets = power.get("mean_differences")
+    if targets is None:
+        drawn_from = (
+            "This resamples the run's own differences: it says how often the tests would reach "
+            "the level if new seeds behaved like these, not the power against a true lead of "
+            "given size."
+        )
+    else:
+        drawn_from = (
+            "Each pair's nonzero differences are first shifted by one constant so that its "
+            "configuration means average the row's drawn mean A − B (tied pairs stay tied): "
+            "the power against that mean lead if the run's spread over configurations and "
+            "seeds stayed as it is (at 0, how often a test rejects although the mean lead is "
+            "nil)."
+        )
     lines = [
         f"# Seed-resampling power: {power['run']}",
         "",
@@ -225,32 +284,45 @@ def to_markdown(power: dict) -> str:
         "from each configuration's seeds that both ran (the same draw for A and B), then the "
         "Wilcoxon signed-rank test of A − B in actions on the configuration means and on the "
         f"trial pairs. Power = fraction of draws with p < {power['alpha']:g}, given as "
-        "configuration means \\ trial pairs. This resamples the run's own differences: it "
-        "says how often the tests would reach the level if new seeds behaved like these, not "
-        "the power against a true lead of given size.",
+        f"configuration means \\ trial pairs. {drawn_from}",
     ]
     for heading, scope in titled_scopes(power["scopes"]):
         header = ["A", "B", "configurations", "seeds now", "p now"]
+        if targets is not None:
+            header += ["mean A − B now", "drawn mean A − B"]
         header += [f"power, {s} seeds" for s in counts]
         lines += ["", f"## {heading}", "", "| " + " | ".join(header) + " |"]
         lines.append("| " + " | ".join("---" for _ in header) + " |")
         for pair in scope["pairs"]:
-            if pair["configurations"] == 0:
-                cells = ["0", "-", "-"] + ["-" for _ in counts]
-            else:
-                lo, hi = pair["seeds_now"]
-                now = pair["p_now"]
-                cells = [
-                    str(pair["configurations"]),
-                    str(lo) if lo == hi else f"{lo} to {hi}",
-                    f"{fmt_p(now['configuration_means'])} \\ {fmt_p(now['trials'])}",
-                ]
-                cells += [
-                    f"{b['power_configuration_means']:.2f} \\ {b['power_trials']:.2f}"
-                    for b in pair["by_seeds"]
-                ]
-            lines.append("| " + " | ".join([pair["method"], pair["against"], *cells]) + " |")
+            for cells in _pair_rows(pair, counts, targets):
+                lines.append("| " + " | ".join([pair["method"], pair["against"], *cells]) + " |")
     return "\n".join(lines) + "\n"
+
+
+def _pair_rows(pair: dict, counts: list[int], targets: list[float] | None) -> list[list[str]]:
+    """The cells after A and B of one pair's rows: one row, or one per drawn mean D."""
+    blocks = [None] if targets is None else targets
+    extra = [] if targets is None else ["-", "-"]
+    if pair["configurations"] == 0:
+        return [["0", "-", "-", *extra, *("-" for _ in counts)] for _ in blocks]
+    lo, hi = pair["seeds_now"]
+    now = pair["p_now"]
+    first = [
+        str(pair["configurations"]),
+        str(lo) if lo == hi else f"{lo} to {hi}",
+        f"{fmt_p(now['configuration_means'])} \\ {fmt_p(now['trials'])}",
+    ]
+    rows = []
+    for k, target in enumerate(blocks):
+        entries = pair["by_seeds"][k * len(counts) : (k + 1) * len(counts)]
+        cells = list(first)
+        if target is not None:
+            cells += [f"{pair['mean_difference_now']:.2f}", f"{target:g}"]
+        cells += [
+            f"{b['power_configuration_means']:.2f} \\ {b['power_trials']:.2f}" for b in entries
+        ]
+        rows.append(cells)
+    return rows
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -267,6 +339,16 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--resamples", type=int, default=1000, help="draws per number of seeds")
     p.add_argument("--alpha", type=float, default=0.05, help="the level a p must be below")
     p.add_argument("--seed", type=int, default=0, help="seed of the draws")
+    p.add_argument(
+        "--mean-difference",
+        nargs="+",
+        type=float,
+        default=None,
+        metavar="D",
+        help="shift each pair's nonzero differences so that its configuration means average D "
+        "actions (A − B) before drawing: the power against that mean lead with the run's spread "
+        "(default: the run's own differences)",
+    )
     p.add_argument("--json", action="store_true", help="print JSON instead of markdown")
     return p
 
@@ -281,6 +363,9 @@ def check_options(args: argparse.Namespace) -> None:
     bad = [s for s in counts if s < 1]
     if bad:
         raise ReportError(f"--seeds-per-configuration: {bad[0]} is not a count; each must be >= 1")
+    odd = [d for d in args.mean_difference or [] if not math.isfinite(d)]
+    if odd:
+        raise ReportError(f"--mean-difference: {odd[0]:g} is not a finite number of actions")
     most = max(counts, default=0)
     if args.resamples * most > MAX_DRAWS:
         raise ReportError(
@@ -291,8 +376,8 @@ def check_options(args: argparse.Namespace) -> None:
 
 def main(argv: list[str]) -> int:
     """``avs-jax power DIR [--methods M ...] [--seeds-per-configuration S ...]
-    [--resamples N] [--alpha A] [--seed S] [--json]``; returns 0, or 2 with one
-    ``avs-jax power: error: ...`` line on stderr."""
+    [--resamples N] [--alpha A] [--seed S] [--mean-difference D ...] [--json]``; returns 0,
+    or 2 with one ``avs-jax power: error: ...`` line on stderr."""
     from avs_jax.cli import error_line
 
     args = _parser().parse_args(argv)
@@ -302,7 +387,9 @@ def main(argv: list[str]) -> int:
         methods = chosen_methods(run, args.methods, command="power")
         check_resamplable(run, methods)
         counts = args.seeds_per_configuration or default_seed_counts(run)
-        result = build_power(run, methods, counts, args.resamples, args.alpha, args.seed)
+        result = build_power(
+            run, methods, counts, args.resamples, args.alpha, args.seed, args.mean_difference
+        )
     except (ConfigError, OSError) as e:
         print(error_line("power", e), file=sys.stderr)
         return 2

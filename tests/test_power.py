@@ -1,6 +1,7 @@
 """avs-jax power: the run's own p-values are compare's, constant differences give exact
-powers against a float64 reference, more seeds raise the power of a consistent lead on
-trial pairs, the draws are seeded and paired, and bad input is refused before any draw."""
+powers against a float64 reference (shifted to a given mean difference too), more seeds
+raise the power of a consistent lead on trial pairs, the draws are seeded and paired, and
+bad input is refused before any draw."""
 
 from __future__ import annotations
 
@@ -85,6 +86,73 @@ def test_a_consistent_noisy_lead_is_found_more_often_with_more_seeds_on_trial_pa
     assert endless["power_configuration_means"] == 0.0
 
 
+def test_drawing_at_the_run_s_own_mean_difference_changes_nothing():
+    td, nosal = shifted(seeds=4, noise=15.0, rng_seed=5)
+    own = power.pair_power(td, nosal, [4, 8], 60, 0.05, np.random.default_rng(2))
+    at_own = power.pair_power(
+        td, nosal, [4, 8], 60, 0.05, np.random.default_rng(2), [own["mean_difference_now"]]
+    )
+    assert own["mean_difference_now"] == pytest.approx(np.mean(SHIFTS), abs=15.0)
+    assert [b["mean_difference"] for b in own["by_seeds"]] == [None, None]
+    for a, b in zip(own["by_seeds"], at_own["by_seeds"], strict=True):
+        assert b["mean_difference"] == own["mean_difference_now"]
+        assert {k: v for k, v in a.items() if k != "mean_difference"} == {
+            k: v for k, v in b.items() if k != "mean_difference"
+        }
+
+
+def test_shifted_constant_differences_give_exact_powers_per_mean_difference():
+    stats = pytest.importorskip("scipy.stats")
+    td, nosal = shifted(seeds=3)
+    out = power.pair_power(td, nosal, [1, 4], 30, 0.05, np.random.default_rng(0), [0.0, 100.0])
+    assert out["mean_difference_now"] == pytest.approx(float(np.mean(SHIFTS)), rel=1e-12)
+    assert [(b["mean_difference"], b["seeds"]) for b in out["by_seeds"]] == [
+        (0.0, 1),
+        (0.0, 4),
+        (100.0, 1),
+        (100.0, 4),
+    ]
+    centred = SHIFTS - SHIFTS.mean()
+    means_p = stats.wilcoxon(centred, correction=False, method="approx").pvalue
+    for row in out["by_seeds"][:2]:
+        trials_p = stats.wilcoxon(
+            np.repeat(centred, row["seeds"]), correction=False, method="approx"
+        ).pvalue
+        assert row["median_p_configuration_means"] == pytest.approx(means_p, rel=1e-12)
+        assert row["median_p_trials"] == pytest.approx(trials_p, rel=1e-12)
+    for row in out["by_seeds"][2:]:  # every configuration 95 to 105 ahead: always rejected
+        assert row["power_configuration_means"] == row["power_trials"] == 1.0
+
+
+def test_a_shift_leaves_tied_pairs_tied_and_reaches_the_mean_difference():
+    differences = [np.array([0.0, -30.0, 10.0]), np.array([0.0, 0.0]), np.array([5.0])]
+    means = np.array([d.mean() for d in differences])
+    for target in (-20.0, 0.0, 12.5):
+        moved = power.shifted_to(differences, means, target)
+        assert np.mean([d.mean() for d in moved]) == pytest.approx(target, rel=1e-12, abs=1e-12)
+        for d, m in zip(differences, moved, strict=True):
+            assert np.all((m == 0) == (d == 0))
+            moved_by = m[d != 0] - d[d != 0]
+            assert np.allclose(moved_by, moved_by[0] if moved_by.size else 0.0, atol=1e-12)
+    zeros = [np.zeros(2), np.zeros(3)]
+    assert [d.tolist() for d in power.shifted_to(zeros, np.zeros(2), 5.0)] == [[0, 0], [0, 0, 0]]
+
+
+def test_an_uneven_spread_with_no_mean_lead_is_rejected_by_the_wilcoxon_test():
+    stats = pytest.importorskip("scipy.stats")
+    uneven = np.array([1.0] * 11 + [-11.0])  # mean 0, but 11 of 12 configurations ahead
+    keys = [(la, t, s) for la in range(2) for t in range(2) for s in range(3)]
+    base = {(*k, seed): 100.0 for k in keys for seed in range(2)}
+    a = rows_of("TD", {k: v + uneven[keys.index(k[:3])] for k, v in base.items()})
+    out = power.pair_power(
+        a, rows_of("NOSAL", base), [2], 20, 0.05, np.random.default_rng(0), [0.0]
+    )
+    (row,) = out["by_seeds"]
+    assert out["mean_difference_now"] == 0.0
+    assert stats.wilcoxon(uneven, correction=False, method="approx").pvalue < 0.05
+    assert row["power_configuration_means"] == 1.0
+
+
 def test_draws_keep_trials_paired_and_one_seed_repeats():
     one = [np.array([4.0]), np.array([-1.0]), np.array([2.0])]
     p_means, p_trials = power.resampled_p_values(one, 5, 20, np.random.default_rng(0))
@@ -157,6 +225,26 @@ def test_markdown_has_one_table_per_scope_with_a_column_per_seed_count(run_dir, 
     assert "\n| TD | NOSAL | 12 | 2 | " in text
 
 
+def test_markdown_has_a_row_per_mean_difference(run_dir, capsys):
+    args = [str(run_dir), "--resamples", "10", "--seeds-per-configuration", "2"]
+    assert power.main([*args, "--methods", "TD", "NOSAL", "--mean-difference", "0", "-5"]) == 0
+    text = capsys.readouterr().out
+    assert "nonzero differences are first shifted by one constant" in text
+    header = (
+        "| A | B | configurations | seeds now | p now | mean A − B now | drawn mean A − B "
+        "| power, 2 seeds |"
+    )
+    assert text.count(header) == 3
+    rows = [line for line in text.splitlines() if line.startswith("| TD | NOSAL |")]
+    assert len(rows) == 6 and [r.split(" | ")[6] for r in rows[:2]] == ["0", "-5"]
+    assert power.main([*args, "--json", "--mean-difference", "-5"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["mean_differences"] == [-5.0]
+    assert {
+        b["mean_difference"] for s in doc["scopes"] for p in s["pairs"] for b in p["by_seeds"]
+    } == {-5.0}
+
+
 @pytest.mark.parametrize(
     ("extra", "message"),
     [
@@ -164,6 +252,7 @@ def test_markdown_has_one_table_per_scope_with_a_column_per_seed_count(run_dir, 
         (["--alpha", "0"], "--alpha = 0: must be between 0 and 1"),
         (["--alpha", "1.5"], "--alpha = 1.5: must be between 0 and 1"),
         (["--seeds-per-configuration", "4", "0"], "--seeds-per-configuration: 0 is not a count"),
+        (["--mean-difference", "0", "nan"], "--mean-difference: nan is not a finite number"),
         (["--methods", "TD", "FOO"], "--methods: FOO not in"),
         (["--methods", "TD"], "power needs two methods with finished trials, found TD"),
         (
