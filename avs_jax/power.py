@@ -20,10 +20,10 @@ With ``--mean-difference D ...`` every nonzero difference of a pair is first shi
 constant so that its configuration means average D actions (A − B), tied pairs (both trials
 cut at the cap) left tied: the power against a mean lead of D if the run's spread over
 configurations and seeds stayed as it is. At D = 0 it is how often each test rejects
-although the configurations' mean lead is nil, which exceeds ``--alpha`` where the
+although the configurations' mean lead is nil, which can exceed ``--alpha`` where the
 differences are spread unevenly (the Wilcoxon test asks whether they are symmetric about
-zero, not whether their mean is zero). Printed as markdown, all targets and
-then each target, or as JSON with ``--json``; nothing is written.
+zero, not whether their mean is zero). Printed as markdown, all targets and then each
+target, or as JSON with ``--json``; nothing is written.
 """
 
 from __future__ import annotations
