@@ -13,9 +13,11 @@ everything but ``trials.methods``, ``trials.first_layout``, ``trials.layouts``,
 ``trials.first_seed`` and ``trials.seeds`` (and ``trials.chunk_size`` and ``trials.trace``,
 which change no record, and ``belief.saliency_sum``, which changes a record only as another
 card does; the merged config keeps the first run's), that the runs' layout
-ranges and seed ranges each join without a gap, and that no (method, layout, seed) is in two
-runs. It writes ``OUT/config.toml`` (the common config with the runs' methods in the order
-given and the joined layout and seed ranges; its closing notes say which run gave what and
+ranges and seed ranges each join without a gap, and that no (method, layout, seed) has
+trials in two runs (a cell that a run's config covers but that holds none of its trials, as
+in a merge of runs with unequal seeds, may come from another run). It writes
+``OUT/config.toml`` (the common config with the runs' methods in the order given and the
+joined layout and seed ranges; its closing notes say which run gave what and
 keep, indented, the notes of runs that were merges) and ``OUT/trials.csv`` (every row, its
 ``trial_id`` renumbered to the merged trial grid). ``avs-jax report OUT`` then pairs every
 method with NOSAL, and ``avs-jax replay OUT --trial K`` re-runs a merged trial with the key it
@@ -149,6 +151,22 @@ def _only_methods(runs: list[Run], keep: Sequence[str]) -> list[Run]:
     return kept
 
 
+def held_cells(run: Run) -> list[tuple[str, int, int]]:
+    """The (method, layout, seed) of ``run``'s grid that it holds trials of, in grid order.
+
+    A run's config may cover cells it holds no trial of: a merge of runs with unequal seeds
+    (its config spans every method over all the seeds) or a run stopped early. Only held cells
+    are the run's, so that another run may fill the rest."""
+    held = {(r["method"], int(r["layout"]), int(r["seed"])) for r in run.rows}
+    return [
+        (method, layout, seed)
+        for method in run.config.trials.methods
+        for layout in layout_range(run.config)
+        for seed in seed_range(run.config)
+        if (method, layout, seed) in held
+    ]
+
+
 class Merged(NamedTuple):
     """What :func:`merge_runs` wrote: the trial rows of ``trials.csv`` and the rows of
     ``provenance.csv`` (none where no run had one)."""
@@ -198,15 +216,14 @@ def merge_runs(
             )
         for method in run.config.trials.methods:
             methods[method] = None
-            for layout in layout_range(run.config):
-                for seed in seed_range(run.config):
-                    if (method, layout, seed) in owner:
-                        raise ConfigError(
-                            f"method {method} on layout {layout}, seed {seed} is in both "
-                            f"{owner[method, layout, seed]} and {run.path}; each method, "
-                            "layout and seed may come from one run"
-                        )
-                    owner[method, layout, seed] = run.path
+        for method, layout, seed in held_cells(run):
+            if (method, layout, seed) in owner:
+                raise ConfigError(
+                    f"method {method} on layout {layout}, seed {seed} is in both "
+                    f"{owner[method, layout, seed]} and {run.path}; each method, "
+                    "layout and seed may come from one run"
+                )
+            owner[method, layout, seed] = run.path
         if [k for k in CSV_FIELDS if k in run.rows[0]] != columns:
             raise ConfigError(
                 f"{run.path}/trials.csv has other columns than {first.path}/trials.csv "

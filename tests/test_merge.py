@@ -202,6 +202,23 @@ def test_methods_that_no_run_holds_are_refused(runs, capsys):
     assert not Path("merged").exists()
 
 
+def test_a_merge_of_unequal_seeds_takes_the_missing_seeds_from_another_run(runs, capsys, tmp_path):
+    config, rows, whole, (nosal, prior, td) = runs
+    td0 = part_run(tmp_path / "td0", rows, "trials.methods=['TD']", "trials.seeds=1")
+    td1 = part_run(
+        tmp_path / "td1", rows, "trials.methods=['TD']", "trials.first_seed=1", "trials.seeds=1"
+    )
+    parts = [str(nosal), str(prior), str(td0)]
+    assert cli.main(["merge", *parts, "--out", str(tmp_path / "uneven")]) == 0
+    capsys.readouterr()
+    uneven = report.load_run(tmp_path / "uneven")
+    assert uneven.config.trials.seeds == 2  # its config spans TD's seed 1, which it lacks
+    assert {r["seed"] for r in uneven.rows if r["method"] == "TD"} == {0}
+    merges_into_whole([tmp_path / "uneven", td1], config, whole, capsys)
+    msg = fails(capsys, ["merge", str(tmp_path / "uneven"), str(td), "--out", "again"])
+    assert msg.startswith("method TD on layout 0, seed 0 is in both")
+
+
 def test_runs_that_cannot_be_merged_are_refused(runs, capsys, tmp_path):
     _, rows, _, (nosal, prior, td) = runs
     msg = fails(capsys, ["merge", str(nosal), "--out", "merged"])
