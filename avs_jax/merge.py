@@ -205,6 +205,8 @@ def merge_runs(
     first = runs[0]
     columns = [k for k in CSV_FIELDS if k in first.rows[0]]
     owner: dict[tuple[str, int, int], Path] = {}
+    covered_layouts: set[int] = set()
+    covered_seeds: set[int] = set()
     methods: dict[str, None] = {}
     for run in runs:
         differ = config_differences(first.config, run.config)
@@ -216,6 +218,8 @@ def merge_runs(
             )
         for method in run.config.trials.methods:
             methods[method] = None
+        covered_layouts.update(layout_range(run.config))
+        covered_seeds.update(seed_range(run.config))
         for method, layout, seed in held_cells(run):
             if (method, layout, seed) in owner:
                 raise ConfigError(
@@ -229,8 +233,8 @@ def merge_runs(
                 f"{run.path}/trials.csv has other columns than {first.path}/trials.csv "
                 "(made by another version); runs to merge must have the same"
             )
-    layouts = sorted({layout for _, layout, _ in owner})
-    seeds = sorted({seed for _, _, seed in owner})
+    layouts = sorted(covered_layouts)
+    seeds = sorted(covered_seeds)
     for name, values in (("layout", layouts), ("seed", seeds)):
         gap = _gap(values)
         if gap is not None:
