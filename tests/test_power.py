@@ -92,7 +92,7 @@ def test_drawing_at_the_run_s_own_mean_difference_changes_nothing():
     at_own = power.pair_power(
         td, nosal, [4, 8], 60, 0.05, np.random.default_rng(2), [own["mean_difference_now"]]
     )
-    assert own["mean_difference_now"] == pytest.approx(np.mean(SHIFTS), abs=15.0)
+    assert own["mean_difference_now"] == pytest.approx(np.mean(SHIFTS), abs=7.5)  # noise: se 2.2
     assert [b["mean_difference"] for b in own["by_seeds"]] == [None, None]
     for a, b in zip(own["by_seeds"], at_own["by_seeds"], strict=True):
         assert b["mean_difference"] == own["mean_difference_now"]
@@ -120,7 +120,7 @@ def test_shifted_constant_differences_give_exact_powers_per_mean_difference():
         ).pvalue
         assert row["median_p_configuration_means"] == pytest.approx(means_p, rel=1e-12)
         assert row["median_p_trials"] == pytest.approx(trials_p, rel=1e-12)
-    for row in out["by_seeds"][2:]:  # every configuration 95 to 105 ahead: always rejected
+    for row in out["by_seeds"][2:]:  # every configuration 94 to 106 ahead: always rejected
         assert row["power_configuration_means"] == row["power_trials"] == 1.0
 
 
