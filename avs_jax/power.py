@@ -96,7 +96,9 @@ def shifted_to(
     """``differences`` (float64 (n_c,) per configuration) with every nonzero one shifted by
     one constant so that the configuration means (``means``, float64 (configurations,))
     average ``mean_difference``; tied pairs (both trials cut at the cap, or the same record)
-    stay tied. Unchanged where every difference is zero."""
+    stay tied. Unchanged where every difference is zero. ``means`` is passed, not recomputed
+    from ``differences``: it is :func:`configuration_differences`'s mean(A) − mean(B), whose
+    rounding differs, so that D equal to the reported mean shifts by exactly zero."""
     nonzero = [d != 0 for d in differences]
     share = float(np.mean([z.mean() for z in nonzero]))
     if share == 0.0:
