@@ -22,8 +22,18 @@ cut at the cap) left tied: the power against a mean lead of D if the run's sprea
 configurations and seeds stayed as it is. At D = 0 it is how often each test rejects
 although the configurations' mean lead is nil, which can exceed ``--alpha`` where the
 differences are spread unevenly (the Wilcoxon test asks whether they are symmetric about
-zero, not whether their mean is zero). Printed as markdown, all targets and then each
-target, or as JSON with ``--json``; nothing is written.
+zero, not whether their mean is zero).
+
+With ``--configurations C ...`` each draw first takes C of the run's configurations with
+replacement, then S seeds of each: the power of a grid of C configurations whose differences
+are spread as the run's are (a model of more layouts, targets or starts like the run's, not
+a run of other offices). The configuration-mean test's power is bounded by the number of
+configurations, not of seeds; this says how many would lift it. Drawn so, with no mean lead
+the trial-pair test can reject far more often than ``--alpha``: each drawn grid has a lead
+of its own, which the trial pairs, counting every seed as new evidence, find. Its p speaks
+of the run's own configurations; the configuration-mean p of configurations like them.
+Printed as markdown, all
+targets and then each target, or as JSON with ``--json``; nothing is written.
 """
 
 from __future__ import annotations
@@ -63,6 +73,10 @@ MIN_SEEDS = 2
 MAX_DRAWS = 2_000_000
 """Most draws of one configuration's seeds at one S (``--resamples`` x S), so that the
 draws of a run's configurations fit in memory (27 configurations: 432 MB of float64)."""
+
+MAX_DRAWN_TRIALS = 27 * MAX_DRAWS
+"""Most trials drawn at one S with ``--configurations`` C (``--resamples`` x C x S): the
+memory of 27 configurations at :data:`MAX_DRAWS`."""
 
 
 def configuration_differences(
@@ -107,19 +121,47 @@ def shifted_to(
     return [d + shift * z for d, z in zip(differences, nonzero, strict=True)]
 
 
+def drawn_configurations(
+    differences: list[np.ndarray],
+    configurations: int,
+    seeds: int,
+    resamples: int,
+    rng: np.random.Generator,
+) -> np.ndarray:
+    """``resamples`` draws of ``configurations`` of the run's configurations with replacement,
+    then ``seeds`` of each drawn configuration's ``differences`` (float64 (n_c,) each,
+    n_c >= 1) with replacement: float64 (resamples, configurations, seeds)."""
+    sizes = np.array([d.size for d in differences], np.int64)
+    padded = np.zeros((len(differences), int(sizes.max())), np.float64)
+    for row, d in zip(padded, differences, strict=True):
+        row[: d.size] = d
+    which = rng.integers(0, len(differences), size=(resamples, configurations))
+    picks = rng.integers(0, sizes[which][..., None], size=(resamples, configurations, seeds))
+    return padded[which[..., None], picks]
+
+
 def resampled_p_values(
-    differences: list[np.ndarray], seeds: int, resamples: int, rng: np.random.Generator
+    differences: list[np.ndarray],
+    seeds: int,
+    resamples: int,
+    rng: np.random.Generator,
+    configurations: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Wilcoxon p-values of ``resamples`` draws of ``seeds`` seeds per configuration, with
-    replacement from each configuration's ``differences`` (float64 (n_c,) each, n_c >= 1).
+    replacement from each configuration's ``differences`` (float64 (n_c,) each, n_c >= 1);
+    with ``configurations``, of that many configurations drawn first
+    (:func:`drawn_configurations`).
 
     Returns:
       (configuration-mean p, trial-pair p): float64 (resamples,) each; NaN where every
       difference of a draw is 0.
     """
-    draws = np.stack(
-        [d[rng.integers(0, d.size, size=(resamples, seeds))] for d in differences], axis=1
-    )  # (resamples, configurations, seeds)
+    if configurations is None:
+        draws = np.stack(
+            [d[rng.integers(0, d.size, size=(resamples, seeds))] for d in differences], axis=1
+        )  # (resamples, configurations, seeds)
+    else:
+        draws = drawn_configurations(differences, configurations, seeds, resamples, rng)
     p_means = np.array([wilcoxon_signed_rank(x.mean(axis=1))["p"] for x in draws], np.float64)
     p_trials = np.array([wilcoxon_signed_rank(x.ravel())["p"] for x in draws], np.float64)
     return p_means, p_trials
@@ -147,13 +189,16 @@ def pair_power(
     alpha: float,
     rng: np.random.Generator,
     mean_differences: Sequence[float] | None = None,
+    configuration_counts: Sequence[int] | None = None,
 ) -> dict:
     """One pair's ``configurations``, ``seeds_now`` ([fewest, most] seeds a configuration
     has), ``p_now`` (the run's own Wilcoxon p on configuration means and on trial pairs),
     ``mean_difference_now`` (the run's configuration means averaged, A − B in actions) and,
     per S of ``seed_counts``, the power and median p of each test (JSON-ready). With
     ``mean_differences``, one such entry per value D and S (D first), the differences shifted
-    to average D (:func:`shifted_to`); without, the run's own differences (D null)."""
+    to average D (:func:`shifted_to`); without, the run's own differences (D null). With
+    ``configuration_counts``, one entry per D, C and S (in that order), C configurations
+    drawn in each draw (:func:`drawn_configurations`); without, the run's own (C null)."""
     differences, means = configuration_differences(rows_a, rows_b)
     if not differences:
         return {
@@ -175,13 +220,15 @@ def pair_power(
         "by_seeds": [],
     }
     targets = [None] if mean_differences is None else list(mean_differences)
+    grids = [None] if configuration_counts is None else list(configuration_counts)
     for target in targets:
         drawn_from = differences if target is None else shifted_to(differences, means, target)
-        for seeds in seed_counts:
-            p_means, p_trials = resampled_p_values(drawn_from, seeds, resamples, rng)
+        for grid, seeds in ((g, s) for g in grids for s in seed_counts):
+            p_means, p_trials = resampled_p_values(drawn_from, seeds, resamples, rng, grid)
             out["by_seeds"].append(
                 {
                     "mean_difference": target,
+                    "configurations_drawn": grid,
                     "seeds": seeds,
                     "power_configuration_means": rejection_rate(p_means, alpha),
                     "power_trials": rejection_rate(p_trials, alpha),
@@ -226,11 +273,12 @@ def build_power(
     alpha: float = 0.05,
     seed: int = 0,
     mean_differences: Sequence[float] | None = None,
+    configuration_counts: Sequence[int] | None = None,
 ) -> dict:
     """Every pair of ``methods`` (:func:`~avs_jax.compare.method_pairs`) in every scope (all
     targets, then each target), JSON-ready; each pair's draws are seeded by ``seed``, the
-    scope and the pair (:func:`~avs_jax.statistics.rng_for`); ``mean_differences`` as in
-    :func:`pair_power`."""
+    scope and the pair (:func:`~avs_jax.statistics.rng_for`); ``mean_differences`` and
+    ``configuration_counts`` as in :func:`pair_power`."""
     scopes = []
     for scope, targets in scopes_of(run.config):
         pairs = []
@@ -244,6 +292,7 @@ def build_power(
                 alpha,
                 rng,
                 mean_differences,
+                configuration_counts,
             )
             pairs.append({"method": a, "against": b, **result})
         scopes.append({"scope": scope, "targets": targets, "pairs": pairs})
@@ -255,6 +304,9 @@ def build_power(
         "alpha": alpha,
         "seed": seed,
         "mean_differences": None if mean_differences is None else list(mean_differences),
+        "configurations_drawn": (
+            None if configuration_counts is None else list(configuration_counts)
+        ),
         "scopes": scopes,
     }
 
@@ -264,6 +316,7 @@ def to_markdown(power: dict) -> str:
     ``mean_differences``, a row per pair and D, beside the run's own mean A − B."""
     counts = power["seeds_per_configuration"]
     targets = power.get("mean_differences")
+    grids = power.get("configurations_drawn")
     if targets is None:
         drawn_from = (
             "This resamples the run's own differences: it says how often the tests would reach "
@@ -277,6 +330,11 @@ def to_markdown(power: dict) -> str:
             "the power against that mean lead if the run's spread over configurations and "
             "seeds stayed as it is (at 0, how often a test rejects although the mean lead is "
             "nil)."
+        )
+    if grids is not None:
+        drawn_from += (
+            " With configurations drawn, each draw first takes that many of the run's "
+            "configurations with replacement: a grid of that size spread as the run's is."
         )
     lines = [
         f"# Seed-resampling power: {power['run']}",
@@ -292,19 +350,28 @@ def to_markdown(power: dict) -> str:
         header = ["A", "B", "configurations", "seeds now", "p now"]
         if targets is not None:
             header += ["mean A − B now", "drawn mean A − B"]
+        if grids is not None:
+            header += ["configurations drawn"]
         header += [f"power, {s} seeds" for s in counts]
         lines += ["", f"## {heading}", "", "| " + " | ".join(header) + " |"]
         lines.append("| " + " | ".join("---" for _ in header) + " |")
         for pair in scope["pairs"]:
-            for cells in _pair_rows(pair, counts, targets):
+            for cells in _pair_rows(pair, counts, targets, grids):
                 lines.append("| " + " | ".join([pair["method"], pair["against"], *cells]) + " |")
     return "\n".join(lines) + "\n"
 
 
-def _pair_rows(pair: dict, counts: list[int], targets: list[float] | None) -> list[list[str]]:
-    """The cells after A and B of one pair's rows: one row, or one per drawn mean D."""
-    blocks = [None] if targets is None else targets
-    extra = [] if targets is None else ["-", "-"]
+def _pair_rows(
+    pair: dict, counts: list[int], targets: list[float] | None, grids: list[int] | None
+) -> list[list[str]]:
+    """The cells after A and B of one pair's rows: one row, or one per drawn mean D and per
+    number of configurations drawn C (D-major, as :func:`pair_power` orders its entries)."""
+    blocks = [
+        (target, grid)
+        for target in ([None] if targets is None else targets)
+        for grid in ([None] if grids is None else grids)
+    ]
+    extra = ([] if targets is None else ["-", "-"]) + ([] if grids is None else ["-"])
     if pair["configurations"] == 0:
         return [["0", "-", "-", *extra, *("-" for _ in counts)] for _ in blocks]
     lo, hi = pair["seeds_now"]
@@ -315,11 +382,13 @@ def _pair_rows(pair: dict, counts: list[int], targets: list[float] | None) -> li
         f"{fmt_p(now['configuration_means'])} \\ {fmt_p(now['trials'])}",
     ]
     rows = []
-    for k, target in enumerate(blocks):
+    for k, (target, grid) in enumerate(blocks):
         entries = pair["by_seeds"][k * len(counts) : (k + 1) * len(counts)]
         cells = list(first)
         if target is not None:
             cells += [f"{pair['mean_difference_now']:.2f}", f"{target:g}"]
+        if grid is not None:
+            cells += [str(grid)]
         cells += [
             f"{b['power_configuration_means']:.2f} \\ {b['power_trials']:.2f}" for b in entries
         ]
@@ -351,6 +420,15 @@ def _parser() -> argparse.ArgumentParser:
         "actions (A − B) before drawing: the power against that mean lead with the run's spread "
         "(default: the run's own differences)",
     )
+    p.add_argument(
+        "--configurations",
+        nargs="+",
+        type=int,
+        default=None,
+        metavar="C",
+        help="in each draw, first draw C of the run's configurations with replacement: the "
+        "power of a grid of C configurations spread as the run's are (default: the run's own)",
+    )
     p.add_argument("--json", action="store_true", help="print JSON instead of markdown")
     return p
 
@@ -368,7 +446,20 @@ def check_options(args: argparse.Namespace) -> None:
     odd = [d for d in args.mean_difference or [] if not math.isfinite(d)]
     if odd:
         raise ReportError(f"--mean-difference: {odd[0]:g} is not a finite number of actions")
+    grids = args.configurations or []
+    small = [c for c in grids if c < 2]
+    if small:
+        raise ReportError(
+            f"--configurations: {small[0]} configurations; each must be >= 2 (the test on "
+            "configuration means needs at least two)"
+        )
     most = max(counts, default=0)
+    if grids and args.resamples * max(grids) * most > MAX_DRAWN_TRIALS:
+        raise ReportError(
+            f"--resamples {args.resamples} x --configurations {max(grids)} x "
+            f"--seeds-per-configuration {most} = {args.resamples * max(grids) * most:,} drawn "
+            f"trials; allowed: at most {MAX_DRAWN_TRIALS:,}"
+        )
     if args.resamples * most > MAX_DRAWS:
         raise ReportError(
             f"--resamples {args.resamples} x --seeds-per-configuration {most} = "
@@ -378,7 +469,8 @@ def check_options(args: argparse.Namespace) -> None:
 
 def main(argv: list[str]) -> int:
     """``avs-jax power DIR [--methods M ...] [--seeds-per-configuration S ...]
-    [--resamples N] [--alpha A] [--seed S] [--mean-difference D ...] [--json]``; returns 0,
+    [--resamples N] [--alpha A] [--seed S] [--mean-difference D ...] [--configurations C ...]
+    [--json]``; returns 0,
     or 2 with one ``avs-jax power: error: ...`` line on stderr."""
     from avs_jax.cli import error_line
 
@@ -390,7 +482,14 @@ def main(argv: list[str]) -> int:
         check_resamplable(run, methods)
         counts = args.seeds_per_configuration or default_seed_counts(run)
         result = build_power(
-            run, methods, counts, args.resamples, args.alpha, args.seed, args.mean_difference
+            run,
+            methods,
+            counts,
+            args.resamples,
+            args.alpha,
+            args.seed,
+            args.mean_difference,
+            args.configurations,
         )
     except (ConfigError, OSError) as e:
         print(error_line("power", e), file=sys.stderr)

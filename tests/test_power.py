@@ -245,6 +245,68 @@ def test_markdown_has_a_row_per_mean_difference(run_dir, capsys):
     } == {-5.0}
 
 
+def test_drawn_configurations_take_whole_configurations_and_seeds_within_each():
+    differences = [np.array([1.0, 2.0, 3.0]), np.array([10.0, 20.0]), np.array([100.0])]
+    draws = power.drawn_configurations(differences, 6, 5, 400, np.random.default_rng(0))
+    assert draws.shape == (400, 6, 5) and draws.dtype == np.float64
+    owners = [{1.0, 2.0, 3.0}, {10.0, 20.0}, {100.0}]
+    which = np.array(
+        [[next(k for k, o in enumerate(owners) if set(c) <= o) for c in r] for r in draws]
+    )  # every drawn configuration's seeds come from one configuration
+    shares = np.bincount(which.ravel(), minlength=3) / which.size
+    assert np.all(np.abs(shares - 1 / 3) < 0.03)  # 2,400 draws: 3.5 standard errors
+    first = draws[which == 0].ravel()
+    assert set(first) == owners[0]
+    assert np.all(np.abs(np.bincount(first.astype(int))[1:] / first.size - 1 / 3) < 0.03)
+
+
+def test_more_configurations_lift_the_configuration_mean_test_and_none_changes_nothing():
+    # Four configurations lead by about 30 actions, two trail by 10: six configuration means
+    # with two against are never significant; sixty drawn from them nearly always are.
+    rng = np.random.default_rng(7)
+    a, b = {}, {}
+    for c, lead in enumerate([-30.0, -30.0, -30.0, -30.0, 10.0, 10.0]):
+        for seed in range(4):
+            base = float(rng.integers(100, 200))
+            b[(0, 0, c, seed)] = base
+            a[(0, 0, c, seed)] = base + lead + float(rng.normal(0.0, 3.0))
+    rows_a, rows_b = rows_of("TD", a), rows_of("BU", b)
+    out = power.pair_power(rows_a, rows_b, [4], 200, 0.05, np.random.default_rng(1), None, [6, 60])
+    six, sixty = out["by_seeds"]
+    assert (six["configurations_drawn"], sixty["configurations_drawn"]) == (6, 60)
+    assert out["p_now"]["configuration_means"] > 0.05
+    assert six["power_configuration_means"] < 0.5
+    assert sixty["power_configuration_means"] > 0.9
+    plain = power.pair_power(rows_a, rows_b, [4], 50, 0.05, np.random.default_rng(2))
+    assert plain["by_seeds"][0]["configurations_drawn"] is None
+
+
+def test_markdown_and_json_have_a_row_per_number_of_configurations_drawn(run_dir, capsys):
+    args = [str(run_dir), "--resamples", "10", "--seeds-per-configuration", "2"]
+    extra = ["--methods", "TD", "NOSAL", "--mean-difference", "0", "-5"]
+    assert power.main([*args, *extra, "--configurations", "12", "40"]) == 0
+    text = capsys.readouterr().out
+    assert "each draw first takes that many of the run's configurations" in text
+    header = (
+        "| A | B | configurations | seeds now | p now | mean A − B now | drawn mean A − B "
+        "| configurations drawn | power, 2 seeds |"
+    )
+    assert text.count(header) == 3
+    rows = [line for line in text.splitlines() if line.startswith("| TD | NOSAL |")]
+    assert [tuple(r.split(" | ")[6:8]) for r in rows[:4]] == [
+        ("0", "12"),
+        ("0", "40"),
+        ("-5", "12"),
+        ("-5", "40"),
+    ]
+    assert power.main([*args, "--json", "--configurations", "30"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["configurations_drawn"] == [30]
+    assert {
+        b["configurations_drawn"] for s in doc["scopes"] for p in s["pairs"] for b in p["by_seeds"]
+    } == {30}
+
+
 @pytest.mark.parametrize(
     ("extra", "message"),
     [
@@ -253,6 +315,12 @@ def test_markdown_has_a_row_per_mean_difference(run_dir, capsys):
         (["--alpha", "1.5"], "--alpha = 1.5: must be between 0 and 1"),
         (["--seeds-per-configuration", "4", "0"], "--seeds-per-configuration: 0 is not a count"),
         (["--mean-difference", "0", "nan"], "--mean-difference: nan is not a finite number"),
+        (["--configurations", "30", "1"], "--configurations: 1 configurations; each must be >= 2"),
+        (
+            ["--resamples", "1000", "--configurations", "2000", "--seeds-per-configuration", "28"],
+            "--resamples 1000 x --configurations 2000 x --seeds-per-configuration 28 = "
+            "56,000,000 drawn trials; allowed: at most 54,000,000",
+        ),
         (["--methods", "TD", "FOO"], "--methods: FOO not in"),
         (["--methods", "TD"], "power needs two methods with finished trials, found TD"),
         (
