@@ -450,8 +450,8 @@ def check_options(args: argparse.Namespace) -> None:
     small = [c for c in grids if c < 2]
     if small:
         raise ReportError(
-            f"--configurations: {small[0]} configurations; each must be >= 2 (the test on "
-            "configuration means needs at least two)"
+            f"--configurations {small[0]}: each must be >= 2 (the test on configuration means "
+            "needs at least two)"
         )
     most = max(counts, default=0)
     if grids and args.resamples * max(grids) * most > MAX_DRAWN_TRIALS:

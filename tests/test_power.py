@@ -315,7 +315,7 @@ def test_markdown_and_json_have_a_row_per_number_of_configurations_drawn(run_dir
         (["--alpha", "1.5"], "--alpha = 1.5: must be between 0 and 1"),
         (["--seeds-per-configuration", "4", "0"], "--seeds-per-configuration: 0 is not a count"),
         (["--mean-difference", "0", "nan"], "--mean-difference: nan is not a finite number"),
-        (["--configurations", "30", "1"], "--configurations: 1 configurations; each must be >= 2"),
+        (["--configurations", "30", "1"], "--configurations 1: each must be >= 2"),
         (
             ["--resamples", "1000", "--configurations", "2000", "--seeds-per-configuration", "28"],
             "--resamples 1000 x --configurations 2000 x --seeds-per-configuration 28 = "
