@@ -225,18 +225,25 @@ def test_markdown_has_one_table_per_scope_with_a_column_per_seed_count(run_dir, 
     assert "\n| TD | NOSAL | 12 | 2 | " in text
 
 
-def test_markdown_has_a_row_per_mean_difference(run_dir, capsys):
+def markdown_of(run_dir, capsys, *extra: str) -> tuple[str, list[str]]:
+    """``avs-jax power`` of TD against NOSAL at 2 seeds and 10 draws with ``extra``: its
+    markdown and the TD-NOSAL rows of every scope."""
     args = [str(run_dir), "--resamples", "10", "--seeds-per-configuration", "2"]
-    assert power.main([*args, "--methods", "TD", "NOSAL", "--mean-difference", "0", "-5"]) == 0
+    assert power.main([*args, "--methods", "TD", "NOSAL", *extra]) == 0
     text = capsys.readouterr().out
+    return text, [line for line in text.splitlines() if line.startswith("| TD | NOSAL |")]
+
+
+def test_markdown_has_a_row_per_mean_difference(run_dir, capsys):
+    text, rows = markdown_of(run_dir, capsys, "--mean-difference", "0", "-5")
     assert "nonzero differences are first shifted by one constant" in text
     header = (
         "| A | B | configurations | seeds now | p now | mean A − B now | drawn mean A − B "
         "| power, 2 seeds |"
     )
     assert text.count(header) == 3
-    rows = [line for line in text.splitlines() if line.startswith("| TD | NOSAL |")]
     assert len(rows) == 6 and [r.split(" | ")[6] for r in rows[:2]] == ["0", "-5"]
+    args = [str(run_dir), "--resamples", "10", "--seeds-per-configuration", "2"]
     assert power.main([*args, "--json", "--mean-difference", "-5"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["mean_differences"] == [-5.0]
@@ -282,23 +289,21 @@ def test_more_configurations_lift_the_configuration_mean_test_and_none_changes_n
 
 
 def test_markdown_and_json_have_a_row_per_number_of_configurations_drawn(run_dir, capsys):
-    args = [str(run_dir), "--resamples", "10", "--seeds-per-configuration", "2"]
-    extra = ["--methods", "TD", "NOSAL", "--mean-difference", "0", "-5"]
-    assert power.main([*args, *extra, "--configurations", "12", "40"]) == 0
-    text = capsys.readouterr().out
+    extra = ["--mean-difference", "0", "-5", "--configurations", "12", "40"]
+    text, rows = markdown_of(run_dir, capsys, *extra)
     assert "each draw first takes that many of the run's configurations" in text
     header = (
         "| A | B | configurations | seeds now | p now | mean A − B now | drawn mean A − B "
         "| configurations drawn | power, 2 seeds |"
     )
     assert text.count(header) == 3
-    rows = [line for line in text.splitlines() if line.startswith("| TD | NOSAL |")]
-    assert [tuple(r.split(" | ")[6:8]) for r in rows[:4]] == [
+    assert len(rows) == 12 and [tuple(r.split(" | ")[6:8]) for r in rows[:4]] == [
         ("0", "12"),
         ("0", "40"),
         ("-5", "12"),
         ("-5", "40"),
     ]
+    args = [str(run_dir), "--resamples", "10", "--seeds-per-configuration", "2"]
     assert power.main([*args, "--json", "--configurations", "30"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["configurations_drawn"] == [30]
