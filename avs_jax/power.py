@@ -32,8 +32,9 @@ configurations, not of seeds; this says how many would lift it. Drawn so, with n
 the trial-pair test can reject far more often than ``--alpha``: each drawn grid has a lead
 of its own, which the trial pairs, counting every seed as new evidence, find. Its p speaks
 of the run's own configurations; the configuration-mean p of configurations like them.
-Printed as markdown, all
-targets and then each target, or as JSON with ``--json``; nothing is written.
+
+Printed as markdown, all targets and then each target, or as JSON with ``--json``; nothing
+is written.
 """
 
 from __future__ import annotations
@@ -313,7 +314,8 @@ def build_power(
 
 def to_markdown(power: dict) -> str:
     """One table per scope: per pair the run's own p and, per S, the power of each test; with
-    ``mean_differences``, a row per pair and D, beside the run's own mean A − B."""
+    ``mean_differences``, a row per pair and D, beside the run's own mean A − B; with
+    ``configurations_drawn``, a row per pair (and D) and C."""
     counts = power["seeds_per_configuration"]
     targets = power.get("mean_differences")
     grids = power.get("configurations_drawn")
