@@ -39,7 +39,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import append_rows, markdown_table  # noqa: E402
 
 from avs_jax.config import ConfigError, load_config  # noqa: E402
-from avs_jax.experiments import trial_grid  # noqa: E402
+from avs_jax.experiments import expected_trials  # noqa: E402
 
 Layout = tuple[int, int]
 """(processes, worlds per chunk)."""
@@ -95,7 +95,8 @@ def run_processes(commands: list[list[str]], env: dict[str, str]) -> float:
 
 
 def device_of(run: Path) -> str:
-    """The ``backend: devices`` of a run's ``provenance.csv`` rows (one folder per shard)."""
+    """The ``backend: devices`` of the ``provenance.csv`` rows of every run under ``run``
+    (a run folder, its shard folders, or a folder of runs), distinct values joined."""
     names = set()
     for path in sorted(run.rglob("provenance.csv")):
         with open(path, newline="") as f:
@@ -181,10 +182,9 @@ def main(argv: Sequence[str] | None = None) -> None:
         config = load_config(args.config, args.overrides)
     except ConfigError as e:
         parser.error(str(e))
-    trials = len(trial_grid(config))
+    trials = expected_trials(config)
     with tempfile.TemporaryDirectory(prefix="avs_processes_") as tmp:
         root = Path(tmp)
-        runs = {}
 
         def run_layout(layout: Layout, label: str) -> float:
             processes, chunk = layout
@@ -195,12 +195,11 @@ def main(argv: Sequence[str] | None = None) -> None:
                 "XLA_PYTHON_CLIENT_MEM_FRACTION": str(round(0.9 / processes, 3)),
             }
             wall = run_processes(process_commands(args.config, args.overrides, layout, out), env)
-            runs[layout] = out
             print(f"{processes} x {chunk}, {label}: {wall:.1f} s", flush=True)
             return wall
 
         walls = time_layouts(layouts, args.repeats, run_layout)
-        device = device_of(next(iter(runs.values())))
+        device = device_of(root)
     print(f"\n{trials} trials of {args.config} {' '.join(args.overrides)} on {device}\n")
     print("\n".join(table_lines(walls, trials)))
     if not args.no_append:
