@@ -1,7 +1,8 @@
 """The statistics of ``avs-jax report``, in float64 numpy: descriptive summaries, seeded
 percentile bootstrap intervals (plain and paired), and two paired tests against zero, the
 Wilcoxon signed-rank test (normal approximation with the tie correction, zeros dropped) and
-a sign-flip permutation test (exact for few pairs, seeded Monte Carlo otherwise)."""
+a sign-flip permutation test (exact for few pairs, seeded Monte Carlo otherwise), and a
+two-sample permutation test of a difference of means (seeded Monte Carlo)."""
 
 from __future__ import annotations
 
@@ -154,6 +155,33 @@ def sign_flip_p(
         signs = rng.choice(np.array([-1.0, 1.0]), size=(k, n))
         count += int(np.sum(np.abs(signs @ d) >= observed - tol))
     return (1 + count) / (1 + n_perm), False
+
+
+def two_sample_permutation_p(
+    x: np.ndarray, y: np.ndarray, rng: np.random.Generator, n_perm: int = 10_000
+) -> float:
+    """Two-sided permutation p-value of ``mean(x) - mean(y)`` for two independent samples.
+
+    Under the null the values of both (1-D, float64) are exchangeable: each of ``n_perm``
+    draws deals the pooled values at random into groups of the sizes of ``x`` and ``y``, and
+    p = ``(1 + count) / (1 + n_perm)``, count being the draws whose |difference of means| is at
+    least the observed one. NaN when either sample is empty.
+    """
+    a = np.asarray(x, np.float64)
+    b = np.asarray(y, np.float64)
+    if a.size == 0 or b.size == 0:
+        return math.nan
+    pooled = np.concatenate([a, b])
+    observed = abs(float(a.mean() - b.mean()))
+    tol = 1e-9 * max(1.0, float(np.abs(pooled).max()))
+    count = 0
+    for start in range(0, n_perm, 1000):
+        k = min(1000, n_perm - start)
+        dealt = np.argsort(rng.random((k, pooled.size)), axis=1)
+        drawn = pooled[dealt]
+        diffs = drawn[:, : a.size].mean(axis=1) - drawn[:, a.size :].mean(axis=1)
+        count += int(np.sum(np.abs(diffs) >= observed - tol))
+    return (1 + count) / (1 + n_perm)
 
 
 # ----------------------------------------------------------------------------- the report
