@@ -248,6 +248,7 @@ class TrialsConfig:
     first_layout: int = _f(0, ge=0)  # layouts first_layout .. first_layout + layouts - 1
     targets: int = _f(1, ge=1)
     starts: int = _f(3, ge=1)
+    first_start: int = _f(0, ge=0)  # starts first_start .. first_start + starts - 1
     methods: tuple[str, ...] = _f(("NOSAL", "PRIOR"), min_len=1, each=METHODS)
     seeds: int = _f(1, ge=1)
     first_seed: int = _f(0, ge=0)  # seeds first_seed .. first_seed + seeds - 1
@@ -409,6 +410,7 @@ def _check_trials(t: Any) -> None:
         raise ConfigError(f"trials.seed = {t.seed} is not allowed: must be <= {MAX_SEED} (32 bits)")
     for name, first, count in (
         ("layout", t.first_layout, t.layouts),
+        ("start", t.first_start, t.starts),
         ("seed", t.first_seed, t.seeds),
     ):
         last = first + count - 1

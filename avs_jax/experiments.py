@@ -77,6 +77,12 @@ def layout_range(config: Config) -> range:
     return range(t.first_layout, t.first_layout + t.layouts)
 
 
+def start_range(config: Config) -> range:
+    """The start indices of a config's trial grid: ``first_start`` onwards."""
+    t = config.trials
+    return range(t.first_start, t.first_start + t.starts)
+
+
 def seed_range(config: Config) -> range:
     """The seed indices of a config's trial grid: ``first_seed`` onwards."""
     t = config.trials
@@ -99,7 +105,7 @@ def trial_grid(config: Config) -> list[Trial]:
         for seed in seed_range(config):
             for layout in layout_range(config):
                 for target in range(t.targets):
-                    for start in range(t.starts):
+                    for start in start_range(config):
                         trials.append(Trial(len(trials), method, layout, target, start, seed))
     return trials
 

@@ -1,36 +1,37 @@
 """``avs-jax merge``: one run folder from runs of one config made method by method, layout
-range by layout range, or seed range by seed range.
+range by layout range, start range by start range, or seed range by seed range.
 
 On a CPU a user often runs each method on its own (``--set 'trials.methods=["TD"]'``), and
 the report then has no method to pair with NOSAL; or runs a grid of offices in parts
-(``--set trials.first_layout=12 --set trials.layouts=18``); or adds seeds to a finished run
-(``--set trials.first_seed=2 --set trials.seeds=4``). Trials of different methods on the
-same (layout, target, start, seed) share their PRNG key (:func:`avs_jax.experiments.trial_key`
-leaves the method out, and a layout and a seed are keyed by their index, not by their place
-in the range), so such runs pair up exactly as the methods of one run do and give the rows
-one run over all layouts and seeds would. The merge checks that the runs' configs agree in
-everything but ``trials.methods``, ``trials.first_layout``, ``trials.layouts``,
-``trials.first_seed`` and ``trials.seeds`` (and ``trials.chunk_size`` and ``trials.trace``,
-which change no record, and ``belief.saliency_sum``, which changes a record only as another
-card does; the merged config keeps the first run's), that the runs' layout
-ranges and seed ranges each join without a gap, and that no (method, layout, seed) has
-trials in two runs (a cell that a run's config covers but that holds none of its trials, as
-in a merge of runs with unequal seeds, may come from another run). It writes
-``OUT/config.toml`` (the common config with the runs' methods in the order given and the
-joined layout and seed ranges; its closing notes say which run gave what and
-keep, indented, the notes of runs that were merges) and ``OUT/trials.csv`` (every row, its
-``trial_id`` renumbered to the merged trial grid). ``avs-jax report OUT`` then pairs every
-method with NOSAL, and ``avs-jax replay OUT --trial K`` re-runs a merged trial with the key it
-ran with. A run made in shards (``--process-count``, its shard-K-of-N folders) counts
-as one run, read as ``avs-jax report`` reads it. Where every run was traced
-(``trials.trace``), their traces, renumbered alike, go to ``OUT/trace.csv``. The runs'
-``provenance.csv`` rows (one per chunk, :mod:`avs_jax.provenance`) go to
-``OUT/provenance.csv``, each with the run folder it came from; where they name more than one
-environment (code, JAX or processor), the merge says so, since a trial's records need not
-repeat across them: it checks the configs, and leaves to the user which machines to join. A method
-that some runs lack over part of the joined grid is reported with those trials missing, as
-a run stopped early is. The merged folder holds no ``chunks/``: it
-is for reports and replays, not for ``--resume``.
+(``--set trials.first_layout=12 --set trials.layouts=18``), or its starts in parts (``--set
+trials.first_start=1 --set trials.starts=2``); or adds seeds to a finished run (``--set
+trials.first_seed=2 --set trials.seeds=4``). Trials of different methods on the same
+(layout, target, start, seed) share their PRNG key (:func:`avs_jax.experiments.trial_key`
+leaves the method out, and a layout, a start and a seed are keyed by their index, not by
+their place in the range), so such runs pair up exactly as the methods of one run do and
+give the rows one run over all layouts, starts and seeds would. The merge checks that the
+runs' configs agree in everything but ``trials.methods``, ``trials.first_layout``,
+``trials.layouts``, ``trials.first_start``, ``trials.starts``, ``trials.first_seed`` and
+``trials.seeds`` (and ``trials.chunk_size`` and ``trials.trace``, which change no record,
+and ``belief.saliency_sum``, which changes a record only as another card does; the merged
+config keeps the first run's), that the runs' layout, start and seed ranges each join
+without a gap, and that no (method, layout, start, seed) has trials in two runs (a cell
+that a run's config covers but that holds none of its trials, as in a merge of runs with
+unequal seeds, may come from another run). It writes ``OUT/config.toml`` (the common config
+with the runs' methods in the order given and the joined layout, start and seed ranges; its
+closing notes say which run gave what and keep, indented, the notes of runs that were
+merges) and ``OUT/trials.csv`` (every row, its ``trial_id`` renumbered to the merged trial
+grid). ``avs-jax report OUT`` then pairs every method with NOSAL, and ``avs-jax replay OUT
+--trial K`` re-runs a merged trial with the key it ran with. A run made in shards
+(``--process-count``, its shard-K-of-N folders) counts as one run, read as ``avs-jax
+report`` reads it. Where every run was traced (``trials.trace``), their traces, renumbered
+alike, go to ``OUT/trace.csv``. The runs' ``provenance.csv`` rows (one per chunk,
+:mod:`avs_jax.provenance`) go to ``OUT/provenance.csv``, each with the run folder it came
+from; where they name more than one environment (code, JAX or processor), the merge says so,
+since a trial's records need not repeat across them: it checks the configs, and leaves to
+the user which machines to join. A method that some runs lack over part of the joined grid
+is reported with those trials missing, as a run stopped early is. The merged folder holds no
+``chunks/``: it is for reports and replays, not for ``--resume``.
 
 ``--methods A B ...`` keeps only those methods of the runs, in that order (the rest of each
 run's rows and traces are left out), so that a merged run can be taken apart again and its
@@ -55,13 +56,24 @@ from avs_jax.experiments import (
     layout_range,
     rows_to_csv,
     seed_range,
+    start_range,
     trial_grid,
     write_atomic,
 )
 from avs_jax.report import Run, load_run
 from avs_jax.trace import TRACE_FIELDS
 
-MERGEABLE = ("methods", "first_layout", "layouts", "first_seed", "seeds", "chunk_size", "trace")
+MERGEABLE = (
+    "methods",
+    "first_layout",
+    "layouts",
+    "first_start",
+    "starts",
+    "first_seed",
+    "seeds",
+    "chunk_size",
+    "trace",
+)
 """The ``trials`` values in which runs to merge may differ: which trials they ran, and how
 they batched and traced them, which leaves each trial's record as it is."""
 
@@ -78,6 +90,8 @@ def _without_mergeable(config: Config) -> Config:
         methods=(),
         first_layout=0,
         layouts=1,
+        first_start=0,
+        starts=1,
         first_seed=0,
         seeds=1,
         chunk_size=1,
@@ -104,11 +118,15 @@ def config_differences(a: Config, b: Config) -> list[str]:
     ]
 
 
-def _seeds_note(config: Config) -> str:
-    """``, seeds A-B`` for a run whose seeds are not the default 0 .. seeds - 1, else ``""``
-    (so the notes of runs that only split methods or layouts read as before)."""
-    seeds = seed_range(config)
-    return "" if seeds.start == 0 else f", seeds {seeds[0]}-{seeds[-1]}"
+def _ranges_note(config: Config) -> str:
+    """``, starts A-B`` and ``, seeds A-B`` for a run whose starts or seeds are not the
+    default 0 .. n - 1, else ``""`` (so the notes of runs that only split methods or layouts
+    read as before)."""
+    note = ""
+    for name, values in (("starts", start_range(config)), ("seeds", seed_range(config))):
+        if values.start != 0:
+            note += f", {name} {values[0]}-{values[-1]}"
+    return note
 
 
 def _earlier_notes(config_text: str) -> str:
@@ -151,19 +169,21 @@ def _only_methods(runs: list[Run], keep: Sequence[str]) -> list[Run]:
     return kept
 
 
-def held_cells(run: Run) -> list[tuple[str, int, int]]:
-    """The (method, layout, seed) of ``run``'s grid that it holds trials of, in grid order.
+def held_cells(run: Run) -> list[tuple[str, int, int, int]]:
+    """The (method, layout, start, seed) of ``run``'s grid that it holds trials of, in grid
+    order.
 
     A run's config may cover cells it holds no trial of: a merge of runs with unequal seeds
     (its config spans every method over all the seeds) or a run stopped early. Only held cells
     are the run's, so that another run may fill the rest."""
-    held = {(r["method"], int(r["layout"]), int(r["seed"])) for r in run.rows}
+    held = {(r["method"], int(r["layout"]), int(r["start"]), int(r["seed"])) for r in run.rows}
     return [
-        (method, layout, seed)
+        (method, layout, start, seed)
         for method in run.config.trials.methods
         for layout in layout_range(run.config)
+        for start in start_range(run.config)
         for seed in seed_range(run.config)
-        if (method, layout, seed) in held
+        if (method, layout, start, seed) in held
     ]
 
 
@@ -186,8 +206,8 @@ def merge_runs(
         ``methods``); a folder that is not a finished run (:func:`avs_jax.report.load_run`);
         a method of ``methods`` that no run holds, or a run that holds none of them; configs
         that differ in any value but those of :data:`MERGEABLE` (naming the values); a
-        method, layout and seed in two runs; layout or seed ranges with a gap between them;
-        an ``out`` that holds a run or is one of the inputs.
+        method, layout, start and seed in two runs; layout, start or seed ranges with a gap
+        between them; an ``out`` that holds a run or is one of the inputs.
     """
     if methods is None and len(run_dirs) < 2:
         raise ConfigError(f"merge needs at least two run folders, got {len(run_dirs)}")
@@ -204,8 +224,9 @@ def merge_runs(
         runs = _only_methods(runs, methods)
     first = runs[0]
     columns = [k for k in CSV_FIELDS if k in first.rows[0]]
-    owner: dict[tuple[str, int, int], Path] = {}
+    owner: dict[tuple[str, int, int, int], Path] = {}
     covered_layouts: set[int] = set()
+    covered_starts: set[int] = set()
     covered_seeds: set[int] = set()
     methods: dict[str, None] = {}
     for run in runs:
@@ -219,23 +240,26 @@ def merge_runs(
         for method in run.config.trials.methods:
             methods[method] = None
         covered_layouts.update(layout_range(run.config))
+        covered_starts.update(start_range(run.config))
         covered_seeds.update(seed_range(run.config))
-        for method, layout, seed in held_cells(run):
-            if (method, layout, seed) in owner:
+        for cell in held_cells(run):
+            if cell in owner:
+                method, layout, start, seed = cell
                 raise ConfigError(
-                    f"method {method} on layout {layout}, seed {seed} is in both "
-                    f"{owner[method, layout, seed]} and {run.path}; each method, "
-                    "layout and seed may come from one run"
+                    f"method {method} on layout {layout}, start {start}, seed {seed} is in "
+                    f"both {owner[cell]} and {run.path}; each method, layout, start and seed "
+                    "may come from one run"
                 )
-            owner[method, layout, seed] = run.path
+            owner[cell] = run.path
         if [k for k in CSV_FIELDS if k in run.rows[0]] != columns:
             raise ConfigError(
                 f"{run.path}/trials.csv has other columns than {first.path}/trials.csv "
                 "(made by another version); runs to merge must have the same"
             )
     layouts = sorted(covered_layouts)
+    starts = sorted(covered_starts)
     seeds = sorted(covered_seeds)
-    for name, values in (("layout", layouts), ("seed", seeds)):
+    for name, values in (("layout", layouts), ("start", starts), ("seed", seeds)):
         gap = _gap(values)
         if gap is not None:
             raise ConfigError(
@@ -247,6 +271,8 @@ def merge_runs(
         methods=tuple(methods),
         first_layout=layouts[0],
         layouts=len(layouts),
+        first_start=starts[0],
+        starts=len(starts),
         first_seed=seeds[0],
         seeds=len(seeds),
     )
@@ -272,7 +298,7 @@ def merge_runs(
     note = "".join(
         f"# merged: {', '.join(run.config.trials.methods)}, layouts "
         f"{layout_range(run.config)[0]}-{layout_range(run.config)[-1]}"
-        + _seeds_note(run.config)
+        + _ranges_note(run.config)
         + (
             f", belief.{SUMMED_ALIKE} {getattr(run.config.belief, SUMMED_ALIKE)}"
             if len(sums) > 1

@@ -170,7 +170,7 @@ def test_seeds_beyond_32_bits(workdir, capsys):
         capsys, run_args("scene.seed=4294967296")
     )
     load_config("smoke.toml", [f"trials.seed={MAX_SEED}"])  # the largest is fine
-    for name in ("layout", "seed"):
+    for name in ("layout", "start", "seed"):
         msg = fails(capsys, run_args(f"trials.first_{name}={MAX_SEED}", f"trials.{name}s=2"))
         assert msg == (
             f"trials.first_{name} = {MAX_SEED} with trials.{name}s = 2 is not allowed: the "

@@ -107,6 +107,30 @@ def test_runs_of_seed_ranges_merge_into_the_run_over_all_seeds(runs, capsys):
     assert "seeds 1-1 from later" in (merged / "config.toml").read_text()
 
 
+def test_runs_of_start_ranges_merge_into_the_run_over_all_starts(runs, capsys):
+    """A grid run start draw by start draw (``trials.first_start``), with the methods split
+    differently in each part, merges into the run that had every start."""
+    config, rows, whole, _ = runs
+    first = part_run(Path("first"), rows, "trials.starts=1")
+    later_nosal = part_run(
+        Path("later_nosal"),
+        rows,
+        *("trials.first_start=1", "trials.starts=2"),
+        "trials.methods=['NOSAL']",
+    )
+    later_rest = part_run(
+        Path("later_rest"),
+        rows,
+        *("trials.first_start=1", "trials.starts=2"),
+        "trials.methods=['PRIOR', 'TD']",
+    )
+    assert {r["start"] for r in read_csv(later_nosal / "trials.csv")} == {1, 2}
+    merged = merges_into_whole([first, later_nosal, later_rest], config, whole, capsys)
+    assert "starts 1-2 from later_nosal" in (merged / "config.toml").read_text()
+    msg = fails(capsys, ["merge", str(first), str(whole), "--out", "again"])
+    assert msg.startswith("method NOSAL on layout 0, start 0, seed 0 is in both")
+
+
 def test_a_run_made_in_shards_merges_as_its_shards_together_would(runs, capsys):
     """A multi-process run (shard-K-of-N folders, no trials.csv of its own) merges with a
     run of later seeds, as ``avs-jax report`` reads it."""
@@ -216,7 +240,7 @@ def test_a_merge_of_unequal_seeds_takes_the_missing_seeds_from_another_run(runs,
     assert {r["seed"] for r in uneven.rows if r["method"] == "TD"} == {0}
     merges_into_whole([tmp_path / "uneven", td1], config, whole, capsys)
     msg = fails(capsys, ["merge", str(tmp_path / "uneven"), str(td), "--out", "again"])
-    assert msg.startswith("method TD on layout 0, seed 0 is in both")
+    assert msg.startswith("method TD on layout 0, start 0, seed 0 is in both")
 
 
 def test_runs_that_cannot_be_merged_are_refused(runs, capsys, tmp_path):
@@ -226,20 +250,27 @@ def test_runs_that_cannot_be_merged_are_refused(runs, capsys, tmp_path):
     longer = one_method_run(tmp_path / "longer", "TD", rows, "trials.max_actions=301")
     msg = fails(capsys, ["merge", str(nosal), str(longer), "--out", "merged"])
     only = (
-        "(only trials.methods, trials.first_layout, trials.layouts, trials.first_seed, "
-        "trials.seeds, trials.chunk_size, trials.trace, belief.saliency_sum may)"
+        "(only trials.methods, trials.first_layout, trials.layouts, trials.first_start, "
+        "trials.starts, trials.first_seed, trials.seeds, trials.chunk_size, trials.trace, "
+        "belief.saliency_sum may)"
     )
     assert f"trials.max_actions differ {only}" in msg
     msg = fails(capsys, ["merge", str(nosal), str(td), str(td), "--out", "merged"])
-    assert msg.startswith("method TD on layout 0, seed 0 is in both")
+    assert msg.startswith("method TD on layout 0, start 0, seed 0 is in both")
     layout1 = part_run(tmp_path / "layout1", rows, "trials.first_layout=1", "trials.layouts=1")
     msg = fails(capsys, ["merge", str(nosal), str(layout1), "--out", "merged"])
-    assert msg.startswith("method NOSAL on layout 1, seed 0 is in both")
+    assert msg.startswith("method NOSAL on layout 1, start 0, seed 0 is in both")
     seed1 = part_run(tmp_path / "seed1", rows, "trials.first_seed=1", "trials.seeds=1")
     msg = fails(capsys, ["merge", str(nosal), str(seed1), "--out", "merged"])
-    assert msg.startswith("method NOSAL on layout 0, seed 1 is in both")
+    assert msg.startswith("method NOSAL on layout 0, start 0, seed 1 is in both")
     seed0 = part_run(tmp_path / "seed0", rows, "trials.seeds=1")
-    for name, near, gap, held in (("layout", nosal, 1, "0, 1, 3"), ("seed", seed0, 0, "0, 3")):
+    start0 = part_run(tmp_path / "start0", rows, "trials.starts=1")
+    gaps = (
+        ("layout", nosal, 1, "0, 1, 3"),
+        ("start", start0, 0, "0, 3"),
+        ("seed", seed0, 0, "0, 3"),
+    )
+    for name, near, gap, held in gaps:
         far = load_config("paper.toml", [*SYNTHETIC, f"trials.first_{name}=3", f"trials.{name}s=1"])
         far_run = write_run(tmp_path / f"far_{name}", far, synthetic_rows(far))
         msg = fails(capsys, ["merge", str(near), str(far_run), "--out", "merged"])

@@ -16,7 +16,7 @@ from avs_jax.sensing.camera import camera_frame, pixel_directions
 from avs_jax.world import disaster, office
 from avs_jax.world.batch import layout_geoms, make_batch, world_mj_model
 from avs_jax.world.export import layout_xml, reference_config, reference_layout, reference_path
-from avs_jax.world.families import family_of
+from avs_jax.world.families import check_trials, family_of
 from avs_jax.world.layout import TARGET_PIECE, world_corners
 from avs_jax.world.scene import TARGET_GROUP
 
@@ -263,3 +263,14 @@ def test_bad_input_is_refused():
         Runner(load_config("paper.toml", ["scene.family=office", "trials.targets=4"]))
     with pytest.raises(ConfigError, match="the disaster family has 7 start poses"):
         disaster.make_disaster(0, 0, 0, 7, 0.3)
+    with pytest.raises(
+        ConfigError,
+        match=r"trials.first_start = 5 with trials.starts = 3: the disaster family has 7 start "
+        r"poses \(0 to 6\); allowed: first_start \+ starts <= 7",
+    ):
+        check_trials(
+            load_config(
+                "paper.toml", ["scene.family=disaster", "trials.first_start=5", "trials.starts=3"]
+            )
+        )
+    check_trials(load_config("paper.toml", ["scene.family=disaster", "trials.first_start=4"]))

@@ -93,6 +93,24 @@ def test_a_grid_of_later_layouts_gives_those_layouts_records(runner, tiny_config
         assert {**r, "trial_id": whole[key(r)]["trial_id"]} == whole[key(r)]
 
 
+def test_a_grid_of_later_starts_gives_those_starts_records(runner, tiny_config, all_rows):
+    """``trials.first_start``: a run over starts 2-3 alone gives the records the run over
+    starts 0-3 gave them (a start is keyed by its index), so a grid's start draws can be run
+    in parts and merged."""
+    later = dataclasses.replace(tiny_config.trials, first_start=2, starts=2)
+    grid = trial_grid(dataclasses.replace(tiny_config, trials=later))
+    assert {t.start for t in grid} == {2, 3} and len(grid) == len(trial_grid(tiny_config)) // 2
+    picked = [t for t in grid if t.method == "NOSAL" and t.seed == 0][:4]
+    assert {t.start for t in picked} == {2, 3}
+
+    def key(r):
+        return r["method"], r["layout"], r["target"], r["start"], r["seed"]
+
+    whole = {key(r): r for r in all_rows}
+    for r in runner.run_trials(picked):
+        assert {**r, "trial_id": whole[key(r)]["trial_id"]} == whole[key(r)]
+
+
 def test_a_grid_of_later_seeds_gives_those_seeds_records(runner, tiny_config, all_rows):
     """``trials.first_seed``: a run over seed 2 alone gives the records the run over seeds
     0-2 gave it (a seed is keyed by its index), so a finished run can be extended by seeds."""

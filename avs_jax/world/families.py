@@ -24,6 +24,7 @@ class Family:
 
     scene_file: its shipped fixed MJCF; reference_layouts: how many layouts are exported as
     ``scenes/<name>_<i>.xml``; max_targets: the largest ``trials.targets`` (None: any);
+    max_starts: how many start indices it has (None: any, each index a draw of its own);
     template_per_target: whether each target index has its own top-down colour template;
     template_label: the target parts (label prefix after ``target<t>/``) the template is
     made of ('' for all).
@@ -33,6 +34,7 @@ class Family:
     scene_file: str
     reference_layouts: int
     max_targets: int | None
+    max_starts: int | None
     template_per_target: bool
     template_label: str
     inventory: Callable[[Config], Inventory]
@@ -63,6 +65,7 @@ FAMILIES = {
         scene_file="room.xml",
         reference_layouts=0,
         max_targets=None,
+        max_starts=None,
         template_per_target=False,
         template_label="",
         inventory=lambda c: room.inventory(c.scene.furniture, c.scene.distractors),
@@ -74,6 +77,7 @@ FAMILIES = {
         scene_file="office.xml",
         reference_layouts=office.REFERENCE_LAYOUTS,
         max_targets=len(office.TARGET_PARTS),
+        max_starts=None,
         template_per_target=True,
         template_label="",
         inventory=lambda c: office.INVENTORY,
@@ -87,6 +91,7 @@ FAMILIES = {
         scene_file="disaster.xml",
         reference_layouts=disaster.REFERENCE_LAYOUTS,
         max_targets=None,
+        max_starts=disaster.START_POSES,
         template_per_target=False,
         template_label="skin",
         inventory=lambda c: disaster.INVENTORY,
@@ -118,12 +123,19 @@ def target_names(config: Config) -> tuple[str, ...]:
 
 
 def check_trials(config: Config) -> None:
-    """ConfigError if the trial grid asks for more targets than the family has."""
+    """ConfigError if the trial grid asks for more targets or starts than the family has."""
     fam = family_of(config)
-    if fam.max_targets is not None and config.trials.targets > fam.max_targets:
+    t = config.trials
+    if fam.max_targets is not None and t.targets > fam.max_targets:
         raise ConfigError(
-            f"trials.targets = {config.trials.targets}: the {fam.name} family has "
+            f"trials.targets = {t.targets}: the {fam.name} family has "
             f"{fam.max_targets} targets (allowed: 1 to {fam.max_targets})"
+        )
+    if fam.max_starts is not None and t.first_start + t.starts > fam.max_starts:
+        raise ConfigError(
+            f"trials.first_start = {t.first_start} with trials.starts = {t.starts}: the "
+            f"{fam.name} family has {fam.max_starts} start poses (0 to {fam.max_starts - 1}); "
+            f"allowed: first_start + starts <= {fam.max_starts}"
         )
 
 
