@@ -45,6 +45,18 @@ AIM_CAMERA = ["camera.width=40", "camera.height=30"]
 """The smallest camera the 21 x 21 AIM basis fits, for tests of the saliency methods."""
 
 
+RESULTS = Path(__file__).resolve().parents[1] / "results"
+"""The committed runs (absent from an installed copy of the tests)."""
+
+
+def committed_run(name: str) -> Path:
+    """``results/<name>``, or the calling test skipped where it is absent."""
+    path = RESULTS / name
+    if not path.is_dir():
+        pytest.skip(f"results/{name} is absent (an installed copy of the tests)")
+    return path
+
+
 def bench_module(name: str):
     """``bench/<name>.py`` as a module (bench/ is not a package)."""
     path = Path(__file__).resolve().parents[1] / "bench" / f"{name}.py"

@@ -15,18 +15,9 @@ from avs_jax.compare import build_comparison
 from avs_jax.report import ReportError, load_run
 from avs_jax.statistics import two_sample_permutation_p
 
-from .conftest import bench_module
-
-RESULTS = Path(__file__).resolve().parent.parent / "results"
+from .conftest import RESULTS, bench_module, committed_run
 
 lead_difference = bench_module("lead_difference")
-
-
-def _needs(name: str) -> Path:
-    path = RESULTS / name
-    if not path.is_dir():
-        pytest.skip(f"results/{name} is absent (an installed copy of the tests)")
-    return path
 
 
 def _exact_p(x: np.ndarray, y: np.ndarray) -> float:
@@ -76,7 +67,9 @@ def _configuration_leads(run_dir: Path, a: str, b: str) -> np.ndarray:
 
 @pytest.fixture(scope="module")
 def committed_runs():
-    return load_run(_needs("exp1_gpu_layouts_oos")), load_run(_needs("exp1_gpu_turn180_seeds24"))
+    return load_run(committed_run("exp1_gpu_layouts_oos")), load_run(
+        committed_run("exp1_gpu_turn180_seeds24")
+    )
 
 
 def test_lead_comparison_on_the_committed_runs(committed_runs):

@@ -3,26 +3,15 @@ committed runs whose tables REPRODUCTION.md quotes."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from avs_jax.config import ConfigError
 
-from .conftest import bench_module
-
-RESULTS = Path(__file__).resolve().parent.parent / "results"
+from .conftest import RESULTS, bench_module, committed_run
 
 find_times = bench_module("find_times")
 horizon_cells = bench_module("horizon_cells")
-
-
-def _needs(name: str) -> Path:
-    path = RESULTS / name
-    if not path.is_dir():
-        pytest.skip(f"results/{name} is absent (an installed copy of the tests)")
-    return path
 
 
 def test_find_times_agrees_with_a_loop_over_searches():
@@ -54,7 +43,7 @@ def test_found_at_rows_of_different_widths_are_refused():
 
 
 def test_find_times_of_experiment_2_at_ten_seeds():
-    summaries = find_times.summarise_run(_needs("exp2_gpu_seeds10"))
+    summaries = find_times.summarise_run(committed_run("exp2_gpu_seeds10"))
     nosal, bu = summaries["NOSAL"], summaries["BU"]
     assert nosal["searches"] == 70
     assert nosal["kth_median"] == [70.0, 110.0, 145.0, 189.0]
@@ -69,7 +58,7 @@ def test_find_times_of_experiment_2_at_ten_seeds():
 
 
 def test_find_times_command_line(capsys):
-    run = _needs("exp2_gpu_seeds10")
+    run = committed_run("exp2_gpu_seeds10")
     assert find_times.main([str(run), "--seeds", "0", "4"]) == 0
     out = capsys.readouterr().out
     assert "| NOSAL | 35 | 71 | 116 | 160.5 | 195 | 43 | 1 / 0 / 4 / 4 |" in out
@@ -109,14 +98,14 @@ def test_horizon_cells_of_the_cpu_size_study():
 
 def test_horizon_cells_leaves_out_the_rerun_of_a_cell():
     """The rerun of TD's (3, 3) cell lies outside the study's glob: it holds the same trials."""
-    rerun = _needs("rerun_exp0_horizon_td_n3e3")
+    rerun = committed_run("rerun_exp0_horizon_td_n3e3")
     assert rerun not in RESULTS.glob("exp0_horizon_cpu_*")
     with pytest.raises(ConfigError, match="also in"):
         horizon_cells.collect([RESULTS / "exp0_horizon_cpu_td_e34", rerun])
 
 
 def test_horizon_cells_refuses_a_trial_held_twice_and_an_empty_folder(tmp_path):
-    folder = _needs("exp0_horizon_cpu_td")
+    folder = committed_run("exp0_horizon_cpu_td")
     with pytest.raises(ConfigError, match="also in"):
         horizon_cells.collect([folder, folder / "horizon=3_execute=2"])
     with pytest.raises(ConfigError, match="no run folder"):
@@ -167,7 +156,9 @@ def test_seed_replicates_counts_configurations_that_repeat_for_every_seed():
 
 
 def test_seed_replicates_of_experiment_1_on_the_gpu():
-    summary = seed_replicates.replicates(seed_replicates.load_run(_needs("exp1_gpu_seeds2")).rows)
+    summary = seed_replicates.replicates(
+        seed_replicates.load_run(committed_run("exp1_gpu_seeds2")).rows
+    )
     assert summary["NOSAL"]["identical"] == 24 and summary["NOSAL"]["identical_unfound"] == 22
     assert summary["NOSAL"]["distinct"] == 30
     assert summary["BU"]["identical"] == 0 and summary["BU"]["distinct"] == 54

@@ -76,6 +76,19 @@ def test_batch_equals_single_runs_and_same_seed_same_records(runner, tiny_config
         assert b == by_id[b["trial_id"]]  # same seed, other chunk position: same record
 
 
+def assert_records_of_the_whole_run(runner, picked, all_rows):
+    """Run ``picked`` (trials of a part of the grid, with that part's trial ids) and check
+    that each record is the whole grid's record of the same (method, layout, target, start,
+    seed), its trial id aside."""
+
+    def key(r):
+        return r["method"], r["layout"], r["target"], r["start"], r["seed"]
+
+    whole = {key(r): r for r in all_rows}
+    for r in runner.run_trials(picked):
+        assert {**r, "trial_id": whole[key(r)]["trial_id"]} == whole[key(r)]
+
+
 def test_a_grid_of_later_layouts_gives_those_layouts_records(runner, tiny_config, all_rows):
     """``trials.first_layout``: a run over layouts 3-4 alone gives the records the run over
     layouts 0-4 gave them (a layout is keyed by its index), so such runs can be merged."""
@@ -84,13 +97,7 @@ def test_a_grid_of_later_layouts_gives_those_layouts_records(runner, tiny_config
     assert {t.layout for t in grid} == {3, 4} and len(grid) == len(trial_grid(tiny_config)) * 2 // 5
     picked = [t for t in grid if t.method == "NOSAL" and t.seed == 1][2:6]  # layouts 3 and 4
     assert {t.layout for t in picked} == {3, 4}
-
-    def key(r):
-        return r["method"], r["layout"], r["target"], r["start"], r["seed"]
-
-    whole = {key(r): r for r in all_rows}
-    for r in runner.run_trials(picked):
-        assert {**r, "trial_id": whole[key(r)]["trial_id"]} == whole[key(r)]
+    assert_records_of_the_whole_run(runner, picked, all_rows)
 
 
 def test_a_grid_of_later_starts_gives_those_starts_records(runner, tiny_config, all_rows):
@@ -102,13 +109,7 @@ def test_a_grid_of_later_starts_gives_those_starts_records(runner, tiny_config, 
     assert {t.start for t in grid} == {2, 3} and len(grid) == len(trial_grid(tiny_config)) // 2
     picked = [t for t in grid if t.method == "NOSAL" and t.seed == 0][:4]
     assert {t.start for t in picked} == {2, 3}
-
-    def key(r):
-        return r["method"], r["layout"], r["target"], r["start"], r["seed"]
-
-    whole = {key(r): r for r in all_rows}
-    for r in runner.run_trials(picked):
-        assert {**r, "trial_id": whole[key(r)]["trial_id"]} == whole[key(r)]
+    assert_records_of_the_whole_run(runner, picked, all_rows)
 
 
 def test_a_grid_of_later_seeds_gives_those_seeds_records(runner, tiny_config, all_rows):
@@ -118,13 +119,7 @@ def test_a_grid_of_later_seeds_gives_those_seeds_records(runner, tiny_config, al
     grid = trial_grid(dataclasses.replace(tiny_config, trials=later))
     assert {t.seed for t in grid} == {2} and len(grid) == len(trial_grid(tiny_config)) // 3
     picked = [t for t in grid if t.method == "PRIOR"][5:9]
-
-    def key(r):
-        return r["method"], r["layout"], r["target"], r["start"], r["seed"]
-
-    whole = {key(r): r for r in all_rows}
-    for r in runner.run_trials(picked):
-        assert {**r, "trial_id": whole[key(r)]["trial_id"]} == whole[key(r)]
+    assert_records_of_the_whole_run(runner, picked, all_rows)
 
 
 def test_one_world_compiled_alone_starts_exactly_like_in_a_batch(runner, tiny_config):
