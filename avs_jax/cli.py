@@ -135,8 +135,8 @@ def _parser() -> argparse.ArgumentParser:
         default=None,
         metavar="K",
         help="this process's index in a multi-process run (default: $JAX_PROCESS_ID); "
-        "it runs every N-th chunk of the run's order from position K on, into "
-        "OUT/shard-K-of-N",
+        "it runs one chunk of each round of N chunks of the run's order (each method's "
+        "chunks dealt in turn to the processes), into OUT/shard-K-of-N",
     )
     run.add_argument(
         "--process-count",
@@ -229,14 +229,25 @@ def _run(args: argparse.Namespace) -> int:
         )
     used = files_used(args.config, args.overrides, config)
     from avs_jax import sharding
-    from avs_jax.experiments import expected_trials, run_experiment, summarise
+    from avs_jax.experiments import (
+        chunk_trials,
+        expected_trials,
+        run_experiment,
+        run_order,
+        summarise,
+        trial_grid,
+    )
 
     k, n = sharding.resolve_processes(args.process_index, args.process_count, args.coordinator)
     mesh = sharding.make_world_mesh(args.devices)
     out = Path(args.out or Path("runs") / Path(args.config).stem)
     folder = sharding.shard_dir(out, k, n) if n > 1 else out
-    positions = f"{k}, {k + n}, {k + 2 * n}, ..."
-    share = f", process {k} of {n} (chunks {positions} of the run's order)" if n > 1 else ""
+    share = ""
+    if n > 1:
+        chunks = chunk_trials(trial_grid(config), config.trials.chunk_size)
+        mine = sharding.process_chunks(run_order(chunks), [c[0].method for c in chunks], k, n)
+        shown = ", ".join(map(str, mine[:6])) + (", ..." if len(mine) > 6 else "")
+        share = f", process {k} of {n} ({len(mine)} of its {len(chunks)} chunks: {shown})"
 
     def announce() -> None:  # once every input is checked, before anything is written
         print(

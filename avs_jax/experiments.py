@@ -496,7 +496,7 @@ def run_experiment(
         write_atomic(config_file, resolved + ("\n" + comment if comment else ""))
     except OSError as e:
         raise ConfigError(f"--out {out}: cannot write there: {e.strerror}") from None
-    mine = sharding.process_chunks(run_order(chunks), k, n)
+    mine = sharding.process_chunks(run_order(chunks), [c[0].method for c in chunks], k, n)
     finished = collect(out, len(chunks))
     rows = {r["trial_id"]: r for r in finished}
     elsewhere = _chunks_of_other_shards(root, k, n, len(chunks))

@@ -9,8 +9,10 @@ vmapped one-world program on every device for its own B / N worlds (:func:`per_d
 no communication between devices; a batch compiles once per (shape, mesh), and the outputs stay
 split like the inputs, so the next call does not compile again.
 
-**Processes.** Process k of n runs every n-th chunk of the run's order from position k on
-(:func:`process_chunks`), on its own local devices (no communication between processes), into
+**Processes.** The run's order of chunks is dealt out a round of n chunks at a time, one
+chunk of each round to each of the n processes, each chunk to the process that holds the
+fewest chunks of its method so far (:func:`deal_chunks`); process k runs its share on its own
+local devices (no communication between processes), into
 ``OUT/shard-{k}-of-{n}/``, a normal run folder. The process index and count come from
 ``--process-index``/``--process-count``, else from the environment variables
 ``JAX_PROCESS_ID``/``JAX_NUM_PROCESSES``, else (with ``--coordinator ADDR``) from
@@ -200,15 +202,39 @@ def resolve_processes(
     return jax.process_index(), jax.process_count()
 
 
-def process_chunks(order: Sequence[int], index: int, count: int) -> list[int]:
-    """The chunks process ``index`` of ``count`` runs, in the order it runs them: every
-    ``count``-th chunk of the run's order (``order``, chunk indices as
-    :func:`avs_jax.experiments.run_order` gives them), from position ``index`` on.
+def deal_chunks(order: Sequence[int], methods: Sequence[str], count: int) -> list[list[int]]:
+    """Each of ``count`` processes' chunks, in the order it runs them.
 
-    Dealt out in the run's order, the chunks that the processes together have finished after
-    ``r`` rounds are the run's first ``r * count`` chunks, so a sharded run stopped early
-    holds about as many trials of each method, as a single-process run does."""
-    return list(order[index::count])
+    ``order`` holds chunk indices as :func:`avs_jax.experiments.run_order` gives them,
+    ``methods[i]`` is chunk i's method. The order is dealt a round of ``count`` chunks at a
+    time, one chunk of each round to each process, so the chunks that the processes together
+    have finished after ``r`` rounds are the run's first ``r * count`` chunks: a sharded run
+    stopped early holds about as many trials of each method as a single-process run does.
+    Within a round each chunk, in the run's order, goes to the process (of those not yet
+    dealt one in this round) holding the fewest chunks of its method so far, the lowest index
+    on a tie. Where the methods are as many as the processes (two methods, two processes),
+    dealing every ``count``-th chunk would give each process one method's chunks, and the
+    process of the slowest method would finish last; this way each takes its turn at each.
+    Every process computes the same deal from the same grid."""
+    shares: list[list[int]] = [[] for _ in range(count)]
+    held: list[dict[str, int]] = [{} for _ in range(count)]
+    for first in range(0, len(order), count):
+        free = list(range(count))
+        for i in order[first : first + count]:
+            method = methods[i]
+            k = min(free, key=lambda p: (held[p].get(method, 0), p))
+            free.remove(k)
+            shares[k].append(i)
+            held[k][method] = held[k].get(method, 0) + 1
+    return shares
+
+
+def process_chunks(
+    order: Sequence[int], methods: Sequence[str], index: int, count: int
+) -> list[int]:
+    """The chunks process ``index`` of ``count`` runs, in the order it runs them: its share
+    of :func:`deal_chunks`."""
+    return deal_chunks(order, methods, count)[index]
 
 
 def shard_dir(out: Path, index: int, count: int) -> Path:

@@ -14,6 +14,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from avs_jax import sharding
@@ -36,10 +37,14 @@ GRID = [
 
 def test_every_chunk_goes_to_exactly_one_process_and_batches_divide_over_devices():
     order = [0, 2, 4, 6, 1, 3, 5]
+    methods = ["A", "B", "A", "B", "A", "B", "A"]
     for n in range(1, 5):
-        shares = [sharding.process_chunks(order, k, n) for k in range(n)]
+        shares = sharding.deal_chunks(order, methods, n)
+        assert shares == [sharding.process_chunks(order, methods, k, n) for k in range(n)]
         assert sorted(i for s in shares for i in s) == list(range(7))
-        assert all(s == order[k::n] for k, s in enumerate(shares))
+        for r in range(0, 7, n):  # each round of n chunks: one to each process
+            assert sorted(s[r // n] for s in shares if len(s) > r // n) == sorted(order[r : r + n])
+    assert sharding.deal_chunks(order, methods, 1) == [order]
     assert [sharding.padded_size(t, 6, 4) for t in (1, 6)] == [8, 8]
     assert [sharding.padded_size(t, 8, 4) for t in (3, 8, 9)] == [8, 8, 12]
     assert sharding.padded_size(5, 5, 1) == 5
@@ -145,12 +150,52 @@ def test_processes_stopped_early_hold_every_method_as_one_process_would():
         for seed in (0, 1)
     ]
     order = run_order(chunks)
-    shares = [sharding.process_chunks(order, k, 4) for k in range(4)]
+    shares = sharding.deal_chunks(order, [c[0].method for c in chunks], 4)
     first_two_rounds = [i for share in shares for i in share[:2]]
     assert sorted(first_two_rounds) == sorted(order[:8])
     held = [chunks[i][0].method for i in first_two_rounds]
     assert sorted(set(held)) == sorted(methods)
     assert max(held.count(m) for m in methods) == 2
+
+
+def _deal_by_loop(order, methods, count):
+    """The deal of :func:`sharding.deal_chunks` written as a plain loop over rounds."""
+    shares = [[] for _ in range(count)]
+    for r in range(0, len(order), count):
+        taken = set()
+        for i in order[r : r + count]:
+            best = None
+            for k in range(count):
+                if k in taken:
+                    continue
+                mine = sum(methods[j] == methods[i] for j in shares[k])
+                if best is None or mine < best[0]:
+                    best = (mine, k)
+            taken.add(best[1])
+            shares[best[1]].append(i)
+    return shares
+
+
+def test_two_methods_on_two_processes_take_turns_at_each_method():
+    """TD and BU, three chunks each, two processes: each process runs both methods (a fixed
+    every-second-chunk deal would give one process all of TD and the other all of BU)."""
+    from avs_jax.experiments import Trial, run_order
+
+    chunks = [
+        [Trial(3 * m + j, name, 0, 0, 0, j)]
+        for m, name in enumerate(["TD", "BU"])
+        for j in range(3)
+    ]
+    methods = [c[0].method for c in chunks]
+    order = run_order(chunks)
+    shares = sharding.deal_chunks(order, methods, 2)
+    assert [[methods[i] for i in s] for s in shares] == [["TD", "BU", "TD"], ["BU", "TD", "BU"]]
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        n_chunks, count = int(rng.integers(1, 20)), int(rng.integers(1, 6))
+        methods = [str(m) for m in rng.integers(0, 4, n_chunks)]
+        order = [int(i) for i in rng.permutation(n_chunks)]
+        assert sharding.deal_chunks(order, methods, count) == _deal_by_loop(order, methods, count)
 
 
 def test_resumed_shard_skips_chunks_that_another_shard_folder_holds(tmp_path):
@@ -177,7 +222,8 @@ def test_resumed_shard_skips_chunks_that_another_shard_folder_holds(tmp_path):
             (folder / "chunks" / f"chunk_{i:05d}.csv").write_text(rows_to_csv(part))
             rows += part
         (folder / "trials.csv").write_text(rows_to_csv(rows))
-    assert sharding.process_chunks([0, 2, 1, 3], 0, 2) == [0, 1]  # chunk 1 is shard 1's
+    methods = [c[0].method for c in chunks]
+    assert sharding.process_chunks([0, 2, 1, 3], methods, 0, 2) == [0, 3]  # 3 is shard 1's
     got = run_experiment(config, tmp_path, resume=True, progress=False, process=(0, 2))
     assert [r["trial_id"] for r in got] == [t.trial_id for i in held[0] for t in chunks[i]]
     assert sorted(p.name for p in (sharding.shard_dir(tmp_path, 0, 2) / "chunks").iterdir()) == [
