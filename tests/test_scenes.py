@@ -13,7 +13,7 @@ import pytest
 from avs_jax.config import ConfigError, load_config, static_of
 from avs_jax.experiments import Runner
 from avs_jax.sensing.camera import camera_frame, pixel_directions
-from avs_jax.world import disaster, office
+from avs_jax.world import disaster, office, room
 from avs_jax.world.batch import layout_geoms, make_batch, world_mj_model
 from avs_jax.world.export import layout_xml, reference_config, reference_layout, reference_path
 from avs_jax.world.families import check_trials, family_of
@@ -229,6 +229,21 @@ def test_same_seed_same_layout_and_batch_equals_single_draws(runners):
         for field, value in single.items():
             np.testing.assert_array_equal(np.asarray(getattr(batch.model, field)[i]), value)
     np.testing.assert_array_equal(np.asarray(batch.info.template_index), [0, 1, 2])
+
+
+def test_a_room_start_pose_is_drawn_from_its_index_alone():
+    """``room.make_layout`` with start indices gives the poses that a count gives at those
+    indices, and the room family's world of start 3 is that pose (drawn without 0 to 2)."""
+    args = (0, 2, 0)
+    rest = (8, 0.25, 0.3)
+    counted = room.make_layout(*args, 5, *rest)
+    listed = room.make_layout(*args, [3, 1], *rest)
+    np.testing.assert_array_equal(listed.start, counted.start[[3, 1]])
+    for field in ("geom_pos", "geom_size", "target_pos"):
+        np.testing.assert_array_equal(getattr(listed, field), getattr(counted, field))
+    config = load_config("paper.toml", [])
+    world = family_of(config).world(config, 2, 0, 3)
+    np.testing.assert_array_equal(world.start, counted.start[3:4])
 
 
 @pytest.mark.parametrize(

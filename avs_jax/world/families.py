@@ -44,19 +44,16 @@ class Family:
 
 def _room_world(config: Config, layout: int, target: int, start: int) -> Layout:
     sc = config.scene
-    lay = room.make_layout(
+    return room.make_layout(
         sc.seed,
         layout,
         target,
-        start + 1,
+        [start],
         sc.furniture,
         sc.target_size_m,
         config.robot.radius_m,
         n_distractors=sc.distractors,
     )
-    import dataclasses
-
-    return dataclasses.replace(lay, start=lay.start[start : start + 1])
 
 
 FAMILIES = {

@@ -8,6 +8,8 @@ collision-free poses at least ``min_start_distance`` from the target.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
 from avs_jax.config import ConfigError
@@ -131,16 +133,17 @@ def make_layout(
     seed: int,
     layout: int,
     target: int,
-    starts: int,
+    starts: int | Sequence[int],
     n_furniture: int,
     target_size: float,
     robot_radius: float,
     min_start_distance: float = 4.0,
     n_distractors: int = 0,
 ) -> Layout:
-    """One world's layout from (seed, layout index, target placement index), with S starts
-    and D distractors (boxes of the target's colour and size, on furniture or the floor, at
-    least 1 m from the target)."""
+    """One world's layout from (seed, layout index, target placement index), with start
+    poses and D distractors (boxes of the target's colour and size, on furniture or the
+    floor, at least 1 m from the target). ``starts``: the start indices, or S for 0 .. S - 1;
+    each pose is drawn from its own index alone, so pose s is the same in every list."""
     seed = check_seed(seed, "scene.seed")
     pos, size, rgba = furniture(seed, layout, n_furniture)
     half = target_size / 2
@@ -149,7 +152,7 @@ def make_layout(
     start = np.stack(
         [
             start_pose(seed, layout, s, pos, size, tpos[:, :2], clearance, min_start_distance)
-            for s in range(starts)
+            for s in (range(starts) if isinstance(starts, int) else starts)
         ]
     )
     dpos = []
