@@ -174,9 +174,10 @@ def two_sample_permutation_p(
     pooled = np.concatenate([a, b])
     observed = abs(float(a.mean() - b.mean()))
     tol = 1e-9 * max(1.0, float(np.abs(pooled).max()))
+    batch = max(1, min(1000, 4_000_000 // pooled.size))  # draws a batch, memory bounded
     count = 0
-    for start in range(0, n_perm, 1000):
-        k = min(1000, n_perm - start)
+    for start in range(0, n_perm, batch):
+        k = min(batch, n_perm - start)
         dealt = np.argsort(rng.random((k, pooled.size)), axis=1)
         drawn = pooled[dealt]
         diffs = drawn[:, : a.size].mean(axis=1) - drawn[:, a.size :].mean(axis=1)
