@@ -74,7 +74,8 @@ def lead_comparison(
 ) -> list[dict]:
     """Per scope of ``run`` (all targets, then each target): each run's pairs, mean lead and
     its interval, and the difference of the leads with its interval and permutation p.
-    Raises ReportError when a run lacks one of the methods or the runs' targets differ."""
+    Raises ReportError when a run lacks one of the methods or the runs' scene families or
+    numbers of targets differ."""
     for r in (run, other):
         present = {row["method"] for row in r.rows}
         for m in (a, b):
@@ -83,6 +84,11 @@ def lead_comparison(
                     f"{r.path} has no finished trial of method {m!r} "
                     f"(its methods: {', '.join(sorted(present)) or 'none'})"
                 )
+    if run.config.scene.family != other.config.scene.family:
+        raise ReportError(
+            f"scene.family: {run.path} has {run.config.scene.family!r}, {other.path} "
+            f"{other.config.scene.family!r}: the leads per target need the same targets"
+        )
     if run.config.trials.targets != other.config.trials.targets:
         raise ReportError(
             f"trials.targets: {run.path} has {run.config.trials.targets}, {other.path} "

@@ -112,6 +112,13 @@ def test_lead_comparison_refuses_a_missing_method_and_other_targets(committed_ru
     one_target = dataclasses.replace(
         reference.config, trials=dataclasses.replace(reference.config.trials, targets=1)
     )
+    disaster = dataclasses.replace(
+        reference.config, scene=dataclasses.replace(reference.config.scene, family="disaster")
+    )
+    with pytest.raises(ReportError, match="scene.family"):
+        lead_difference.lead_comparison(
+            oos, dataclasses.replace(reference, config=disaster), "TD", "BU"
+        )
     with pytest.raises(ReportError, match="trials.targets"):
         lead_difference.lead_comparison(
             oos, dataclasses.replace(reference, config=one_target), "TD", "BU"
