@@ -229,27 +229,18 @@ def _run(args: argparse.Namespace) -> int:
         )
     used = files_used(args.config, args.overrides, config)
     from avs_jax import sharding
-    from avs_jax.experiments import (
-        chunk_trials,
-        expected_trials,
-        run_experiment,
-        run_order,
-        summarise,
-        trial_grid,
-    )
+    from avs_jax.experiments import expected_trials, run_experiment, summarise
 
     k, n = sharding.resolve_processes(args.process_index, args.process_count, args.coordinator)
     mesh = sharding.make_world_mesh(args.devices)
     out = Path(args.out or Path("runs") / Path(args.config).stem)
     folder = sharding.shard_dir(out, k, n) if n > 1 else out
-    share = ""
-    if n > 1:
-        chunks = chunk_trials(trial_grid(config), config.trials.chunk_size)
-        mine = sharding.process_chunks(run_order(chunks), [c[0].method for c in chunks], k, n)
-        shown = ", ".join(map(str, mine[:6])) + (", ..." if len(mine) > 6 else "")
-        share = f", process {k} of {n} ({len(mine)} of its {len(chunks)} chunks: {shown})"
 
-    def announce() -> None:  # once every input is checked, before anything is written
+    def announce(mine: list[int], chunks: int) -> None:  # inputs checked, nothing written yet
+        share = ""
+        if n > 1:
+            shown = ", ".join(map(str, mine[:6])) + (", ..." if len(mine) > 6 else "")
+            share = f", process {k} of {n} ({len(mine)} of its {chunks} chunks: {shown})"
         print(
             f"avs-jax run: {expected_trials(config)} trials{share} on "
             f"{sharding.mesh_size(mesh)} {mesh.devices.flat[0].platform} device(s) -> {folder}"

@@ -237,6 +237,12 @@ def common_trials(rows_a: list[dict], rows_b: list[dict]) -> tuple[list[dict], l
     return [r for r in rows_a if pair_key(r) in both], [r for r in rows_b if pair_key(r) in both]
 
 
+def pair_labels(scope: str, a: str, b: str) -> tuple[str, ...]:
+    """The labels that seed a pair's statistics (:func:`avs_jax.statistics.rng_for`): those
+    of the report's pair with NOSAL for ``b`` = NOSAL, so that both give the same numbers."""
+    return (scope, a) if b == BASELINE else (scope, a, "against", b)
+
+
 def method_rows(run: Run, method: str, targets: list[int]) -> list[dict]:
     """The rows of one method of ``run`` whose target is one of ``targets``."""
     return [r for r in run.rows if r["method"] == method and r["target"] in targets]
@@ -266,10 +272,7 @@ def build_comparison(
     scopes = []
     for scope, targets in scopes_of(run.config):
         if against is None:
-            sides = [
-                (a, run, b, run, (scope, a) if b == BASELINE else (scope, a, "against", b))
-                for a, b in method_pairs(methods)
-            ]
+            sides = [(a, run, b, run, pair_labels(scope, a, b)) for a, b in method_pairs(methods)]
         else:
             sides = [(m, run, m, against, (scope, m, "against run")) for m in methods]
         pairs = []

@@ -433,7 +433,7 @@ def run_experiment(
     mesh: jax.sharding.Mesh | None = None,
     process: tuple[int, int] = (0, 1),
     note: str = "",
-    on_ready: Callable[[], None] | None = None,
+    on_ready: Callable[[list[int], int], None] | None = None,
     checkpoint_s: float | None = 60.0,
 ) -> list[dict]:
     """Run (or resume) the config's whole trial grid into ``out``; returns all rows.
@@ -453,7 +453,9 @@ def run_experiment(
         returns this process's rows. See :func:`merge_shards`.
       note: text written after the resolved config in ``config.toml``, each line made a
         TOML comment (which files the config came from, say); ignored by ``resume``.
-      on_ready: called once everything is checked, before anything is written.
+      on_ready: called once everything is checked, before anything is written, with the
+        chunk indices this process runs (all of them for one process) and the run's count of
+        chunks.
       checkpoint_s: save the chunk in flight every this many seconds of wall time (after the
         cycle that passes it; 0: after every cycle), into ``chunks/chunk_NNNNN.state.npz``,
         deleted when the chunk finishes; None: no checkpoints (a resumed run still goes on
@@ -488,15 +490,15 @@ def run_experiment(
         raise ConfigError(f"--resume: {root} {held}; there is nothing to resume")
     runner = Runner(config)  # scene, basis and template errors surface before any output
     chunks = chunk_trials(trial_grid(config), config.trials.chunk_size)
+    mine = sharding.process_chunks(run_order(chunks), [c[0].method for c in chunks], k, n)
     if on_ready is not None:
-        on_ready()
+        on_ready(mine, len(chunks))
     comment = "".join(f"# {line}".rstrip() + "\n" for line in note.splitlines())
     try:
         (out / "chunks").mkdir(parents=True, exist_ok=True)
         write_atomic(config_file, resolved + ("\n" + comment if comment else ""))
     except OSError as e:
         raise ConfigError(f"--out {out}: cannot write there: {e.strerror}") from None
-    mine = sharding.process_chunks(run_order(chunks), [c[0].method for c in chunks], k, n)
     finished = collect(out, len(chunks))
     rows = {r["trial_id"]: r for r in finished}
     elsewhere = _chunks_of_other_shards(root, k, n, len(chunks))

@@ -32,16 +32,15 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from common import markdown_table  # noqa: E402
 
-from avs_jax.compare import common_trials, method_rows, seed_means  # noqa: E402
-from avs_jax.config import ConfigError  # noqa: E402
-from avs_jax.report import (  # noqa: E402
-    BASELINE,
-    ReportError,
-    Run,
-    load_run,
-    pair_up,
-    scopes_of,
+from avs_jax.compare import (  # noqa: E402
+    chosen_methods,
+    common_trials,
+    method_rows,
+    pair_labels,
+    seed_means,
 )
+from avs_jax.config import ConfigError  # noqa: E402
+from avs_jax.report import ReportError, Run, load_run, pair_up, scopes_of  # noqa: E402
 from avs_jax.statistics import (  # noqa: E402
     bootstrap_means,
     percentile_interval,
@@ -77,13 +76,7 @@ def lead_comparison(
     Raises ReportError when a run lacks one of the methods or the runs' scene families or
     numbers of targets differ."""
     for r in (run, other):
-        present = {row["method"] for row in r.rows}
-        for m in (a, b):
-            if m not in present:
-                raise ReportError(
-                    f"{r.path} has no finished trial of method {m!r} "
-                    f"(its methods: {', '.join(sorted(present)) or 'none'})"
-                )
+        chosen_methods(r, [a, b], "lead_difference.py")
     if run.config.scene.family != other.config.scene.family:
         raise ReportError(
             f"scene.family: {run.path} has {run.config.scene.family!r}, {other.path} "
@@ -98,7 +91,7 @@ def lead_comparison(
     for scope, targets in scopes_of(run.config):
         # Each run's interval is drawn as avs-jax compare draws it (the same numbers); the
         # difference's from streams of its own, one per run, so the two are independent.
-        compare_labels = ("paired", scope, a) + (() if b == BASELINE else ("against", b))
+        compare_labels = ("paired", *pair_labels(scope, a, b))
         labels = ("lead", scope, a, b)
         sides = []
         boots = []

@@ -107,7 +107,9 @@ def test_each_runs_interval_is_the_one_compare_gives(committed_runs):
 
 def test_lead_comparison_refuses_a_missing_method_and_other_targets(committed_runs):
     oos, reference = committed_runs
-    with pytest.raises(ReportError, match="method 'NOSAL'"):
+    with pytest.raises(
+        ReportError, match=r"--methods: NOSAL not in .*exp1_gpu_layouts_oos, whose finished trials"
+    ):
         lead_difference.lead_comparison(oos, reference, "TD", "NOSAL")
     one_target = dataclasses.replace(
         reference.config, trials=dataclasses.replace(reference.config.trials, targets=1)
