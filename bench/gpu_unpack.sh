@@ -10,6 +10,9 @@
 # unpacked, its finished and checkpointed chunks:
 #   bash bench/gpu_unpack.sh /work/.device/1 /work/.device/2
 #   # runs/gpu/exp1_turn_s14_15: 12 chunks finished, 0 checkpointed
+# A pack of bench/gpu_methods.sh ($OUT/<prefix>methods.tar.gz) holds several run folders and
+# their logs: each folder at its top is taken as NAME is above, and those with chunks are
+# printed.
 # To commit a run without its checkpoints:
 #   mkdir -p results/X && tar cf - -C runs/gpu/NAME --exclude='*.state.npz' . | tar xf - -C results/X
 set -uo pipefail
@@ -37,19 +40,25 @@ mkdir -p "$ROOT"
 unpacked=()
 for pack in "${packs[@]}"; do
   name=$(basename "$pack" .tar.gz)
-  if [ -d "$ROOT/$name" ]; then
-    find "$ROOT/$name" -name '*.state.npz' -delete
-  fi
+  tops=$(tar tzf "$pack" | sed 's#^\./##' | cut -d/ -f1 | sed '/^$/d' | sort -u) \
+    || { echo "gpu_unpack.sh: cannot read $pack" >&2; exit 1; }
+  while IFS= read -r top; do
+    [ -n "$top" ] && [ -d "$ROOT/$top" ] && find "$ROOT/$top" -name '*.state.npz' -delete
+  done <<< "$tops"
   tar xzf "$pack" -C "$ROOT" || { echo "gpu_unpack.sh: cannot unpack $pack" >&2; exit 1; }
   parts=$(find "$(dirname "$pack")" -maxdepth 1 -name "$name.checkpoints.tar.part*" | sort)
   if [ -n "$parts" ]; then
     # shellcheck disable=SC2086  # the part names have no spaces: NAME is a run folder's
     cat $parts | tar xf - -C "$ROOT" || { echo "gpu_unpack.sh: cannot join $name's parts" >&2; exit 1; }
   fi
-  [[ " ${unpacked[*]} " == *" $name "* ]] || unpacked+=("$name")
+  while IFS= read -r top; do
+    [[ -z "$top" || " ${unpacked[*]} " == *" $top "* ]] || unpacked+=("$top")
+  done <<< "$tops"
 done
 for name in "${unpacked[@]}"; do
   run="$ROOT/$name"
+  # a folder of logs (gpu_methods.sh's <prefix>logs) holds no run
+  [ -n "$(find "$run" -maxdepth 2 \( -name chunks -o -name config.toml \) -print -quit)" ] || continue
   echo "$run: $(finished_chunks "$run") chunks finished," \
     "$(find "$run" -name '*.state.npz' | wc -l) checkpointed"
 done

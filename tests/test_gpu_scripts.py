@@ -426,6 +426,28 @@ def test_gpu_unpack_joins_the_parts_and_keeps_only_the_latest_checkpoints(fake_e
     ]
 
 
+def test_gpu_unpack_takes_each_run_of_a_methods_pack(fake_env, tmp_path):
+    """Two calls of bench/gpu_methods.sh: the first leaves a checkpoint in each method's run,
+    the second (its chunks since finished there) none. Unpacked oldest first, the runs carry
+    no stale checkpoint, and each run is printed, the folder of logs not."""
+    first = _methods({**fake_env, "FAKE_STATE_BYTES": "16"}, tmp_path, OUT=str(tmp_path / "c1"))
+    assert first.returncode == 0, first.stderr
+    for state in (tmp_path / "runs").rglob("*.state.npz"):
+        state.unlink()
+    second = _methods(fake_env, tmp_path, OUT=str(tmp_path / "c2"))
+    assert second.returncode == 0, second.stderr
+    root = tmp_path / "unpacked"
+    args = (str(tmp_path / "c1"), str(tmp_path / "c2"))
+    result = _bash("gpu_unpack.sh", {**fake_env, "ROOT": str(root)}, args=args)
+    assert result.returncode == 0, result.stderr
+    assert not list(root.rglob("*.state.npz"))
+    assert (root / "smoke_logs" / "NOSAL" / "shard0.log").exists()
+    assert result.stdout.splitlines() == [
+        f"{root}/smoke_BUpBUmTD: 1 chunks finished, 0 checkpointed",
+        f"{root}/smoke_NOSAL: 1 chunks finished, 0 checkpointed",
+    ]
+
+
 @pytest.mark.parametrize(
     ("make", "message"),
     [
