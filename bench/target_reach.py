@@ -1,0 +1,233 @@
+"""How far each trial's target lay from the robot's start, and how often it was found at each
+distance.
+
+Rebuilds every configuration (layout, target, start) of each run given (host only, nothing
+is compiled) and measures, on the true layout, the straight distance from the start to the
+target, the shortest free path to it (8-connected cells of ``--cell`` metres whose centres
+clear every colliding box by ``robot.radius_m + nav.inflation_m``, the navigation's lethal
+radius, to the free cell nearest the target, plus that cell's offset), and whether the target
+lies in the start's part of the building (the rectangles the report counts as rooms
+entered). It prints per run the configurations' spread and per method the share of trials
+that found the target in each band of path length, so that two runs on different offices
+can be compared at equal distances:
+
+    python bench/target_reach.py results/exp1_gpu_turn180_seeds26 results/exp1_gpu_layouts_oos
+
+``--bands`` sets the band edges in metres (default 6 10 14); ``--starts K ...`` keeps only the
+trials of those start draws (a run over one draw against another's draws). A target no free
+path reaches counts in the last band and is listed. Runs with several targets per trial
+(experiment 2) are refused: their distance is not one number.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+from pathlib import Path
+
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from avs_jax.config import ConfigError
+from avs_jax.report import load_run
+from avs_jax.world.batch import rooms_of
+from avs_jax.world.families import family_of
+from avs_jax.world.layout import SIZE_M, colliding_boxes
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import markdown_table  # noqa: E402
+
+STEPS = ((0, 1), (1, 0), (1, 1), (1, -1))
+"""Half of the 8 neighbour offsets (row, column); the graph is undirected."""
+
+
+def free_cells(boxes: list, clearance: float, cell_m: float) -> np.ndarray:
+    """(n, n) bool, n = SIZE_M / cell_m: cells (row = y, column = x) whose centre lies at
+    least ``clearance`` from every (centre (2,), half-size (2,), yaw) box and the map's edge."""
+    n = round(SIZE_M / cell_m)
+    centres = (np.arange(n) + 0.5) * cell_m
+    x, y = np.meshgrid(centres, centres)
+    free = (x >= clearance) & (x <= SIZE_M - clearance) & (y >= clearance)
+    free &= y <= SIZE_M - clearance
+    for centre, half, yaw in boxes:
+        c, s = np.cos(yaw), np.sin(yaw)
+        dx, dy = x - centre[0], y - centre[1]
+        out_x = np.maximum(np.abs(c * dx + s * dy) - half[0], 0.0)
+        out_y = np.maximum(np.abs(-s * dx + c * dy) - half[1], 0.0)
+        free &= np.hypot(out_x, out_y) >= clearance
+    return free
+
+
+def path_lengths(free: np.ndarray, source: tuple[int, int], cell_m: float) -> np.ndarray:
+    """(n, n) float64 shortest 8-connected path length in metres from cell ``source`` (row,
+    column) through free cells to every cell (inf where none, and at occupied cells)."""
+    n = free.shape[0]
+    index = np.arange(n * n).reshape(n, n)
+    rows, cols, weights = [], [], []
+    for dr, dc in STEPS:
+        r0, r1 = max(0, -dr), n - max(0, dr)
+        c0, c1 = max(0, -dc), n - max(0, dc)
+        a = (slice(r0, r1), slice(c0, c1))
+        b = (slice(r0 + dr, r1 + dr), slice(c0 + dc, c1 + dc))
+        both = free[a] & free[b]
+        rows.append(index[a][both])
+        cols.append(index[b][both])
+        weights.append(np.full(int(both.sum()), cell_m * np.hypot(dr, dc)))
+    graph = coo_matrix(
+        (np.concatenate(weights), (np.concatenate(rows), np.concatenate(cols))), shape=(n * n,) * 2
+    ).tocsr()
+    lengths = dijkstra(graph, directed=False, indices=int(index[source]))
+    return np.where(free.ravel(), lengths, np.inf).reshape(n, n)
+
+
+def nearest_free(free: np.ndarray, xy: np.ndarray, cell_m: float) -> tuple[int, int]:
+    """(row, column) of the free cell whose centre is nearest (2,) ``xy``."""
+    rows, cols = np.nonzero(free)
+    d = np.hypot((cols + 0.5) * cell_m - xy[0], (rows + 0.5) * cell_m - xy[1])
+    k = int(np.argmin(d))
+    return int(rows[k]), int(cols[k])
+
+
+def part_index(xy: np.ndarray, rooms: np.ndarray) -> int:
+    """Index of the first (x0, y0, x1, y1) rectangle of ``rooms`` that holds (2,) ``xy`` (the
+    report's half-open test), -1 for none."""
+    inside = (xy[0] >= rooms[:, 0]) & (xy[0] < rooms[:, 2])
+    inside &= (xy[1] >= rooms[:, 1]) & (xy[1] < rooms[:, 3])
+    return int(np.argmax(inside)) if inside.any() else -1
+
+
+def reach(layout, clearance: float, cell_m: float) -> dict:
+    """Start-to-target measures of one single-target layout: ``straight_m``, ``path_m`` (inf
+    where no free path reaches the target) and ``same_part``."""
+    (target,) = np.flatnonzero(layout.target_active)
+    start = layout.start[0, :2].astype(np.float64)
+    goal = layout.target_pos[target, :2].astype(np.float64)
+    free = free_cells(colliding_boxes(layout), clearance, cell_m)
+    lengths = path_lengths(free, nearest_free(free, start, cell_m), cell_m)
+    row, col = nearest_free(free, goal, cell_m)
+    offset = np.hypot((col + 0.5) * cell_m - goal[0], (row + 0.5) * cell_m - goal[1])
+    rooms = rooms_of(layout).astype(np.float64)
+    return {
+        "straight_m": float(np.hypot(*(goal - start))),
+        "path_m": float(lengths[row, col] + offset),
+        "same_part": part_index(start, rooms) == part_index(goal, rooms) >= 0,
+    }
+
+
+def band_names(edges: list[float]) -> list[str]:
+    """Labels of the bands the edges cut the path lengths into."""
+    names = [f"< {edges[0]:g} m"]
+    names += [f"{a:g} to {b:g} m" for a, b in zip(edges, edges[1:])]
+    return names + [f">= {edges[-1]:g} m"]
+
+
+def run_measures(run, cell_m: float) -> dict[tuple, dict]:
+    """:func:`reach` of each configuration (layout, target, start) of a run's trials.
+
+    Raises:
+      ValueError: the run's worlds hold more than one target each."""
+    family = family_of(run.config)
+    clearance = run.config.robot.radius_m + run.config.nav.inflation_m
+    measures = {}
+    for key in sorted({_key(r) for r in run.rows}):
+        layout = family.world(run.config, *key)
+        targets = int(np.sum(layout.target_active))
+        if targets != 1:
+            raise ValueError(
+                f"its worlds hold {targets} targets each; only runs of one target a trial "
+                "(experiment 1's) have one start-to-target distance"
+            )
+        measures[key] = reach(layout, clearance, cell_m)
+    return measures
+
+
+def run_table(name: str, run, measures: dict[tuple, dict], edges: list[float]) -> list[str]:
+    """The lines printed for one run: its configurations' spread, then per method the found
+    share in all trials, in those whose target lay in the start's part, and per band."""
+    paths = np.array([m["path_m"] for m in measures.values()])
+    finite = paths[np.isfinite(paths)]
+    same = sum(m["same_part"] for m in measures.values())
+    straight = np.median([m["straight_m"] for m in measures.values()])
+    lines = [
+        f"## {name}",
+        "",
+        f"{len(measures)} configurations: start-to-target path {np.median(finite):.1f} m median "
+        f"({np.min(finite):.1f} to {np.max(finite):.1f}), straight {straight:.1f} m median; "
+        f"target in the start's part in {same}; no free path in {paths.size - finite.size}",
+    ]
+    lines += [
+        f"- no free path: (layout, target, start) {k}"
+        for k, m in measures.items()
+        if not np.isfinite(m["path_m"])
+    ]
+    bands = band_names(edges)
+    band_of = {
+        k: int(np.searchsorted(edges, m["path_m"], side="right")) for k, m in measures.items()
+    }
+    counts = [sum(b == i for b in band_of.values()) for i in range(len(bands))]
+    head = ["method", "all", "target in the start's part", *bands]
+    rows = [["configurations", str(len(measures)), str(same), *map(str, counts)]]
+    for method in run.methods:
+        mine = [r for r in run.rows if r["method"] == method]
+        if not mine:
+            continue
+        cells = [_share(mine), _share([r for r in mine if measures[_key(r)]["same_part"]])]
+        cells += [_share([r for r in mine if band_of[_key(r)] == i]) for i in range(len(bands))]
+        rows.append([method, *cells])
+    return [*lines, "", *markdown_table(head, rows), ""]
+
+
+def _key(row: dict) -> tuple:
+    return row["layout"], row["target"], row["start"]
+
+
+def _share(rows: list[dict]) -> str:
+    """'found of trials (percent)' of trial rows; '-' for none."""
+    if not rows:
+        return "-"
+    found = sum(bool(r["found"]) for r in rows)
+    return f"{found} of {len(rows)} ({100 * found / len(rows):.0f} %)"
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("runs", nargs="+", type=Path, help="run folders")
+    ap.add_argument(
+        "--bands",
+        nargs="+",
+        type=float,
+        default=[6.0, 10.0, 14.0],
+        help="band edges of the path length, metres, increasing",
+    )
+    ap.add_argument("--cell", type=float, default=0.1, help="path grid cell, metres")
+    ap.add_argument(
+        "--starts", nargs="+", type=int, metavar="K", help="only the trials of these start draws"
+    )
+    args = ap.parse_args(argv)
+    edges = args.bands
+    if any(b <= 0 for b in edges) or any(b >= a for a, b in zip(edges[1:], edges)):
+        ap.error(f"--bands {' '.join(f'{b:g}' for b in edges)}: must be positive and increasing")
+    if args.starts is not None and min(args.starts) < 0:
+        ap.error(f"--starts {' '.join(map(str, args.starts))}: start draws are 0 or more")
+    if not 0.02 <= args.cell <= 0.5:
+        ap.error(f"--cell {args.cell:g}: must be from 0.02 to 0.5 metres")
+    for path in args.runs:
+        try:
+            run = load_run(path)
+            if args.starts is not None:
+                rows = [r for r in run.rows if int(r["start"]) in args.starts]
+                if not rows:
+                    raise ValueError(f"no trials of start draws {args.starts}")
+                run = dataclasses.replace(run, rows=rows)
+            measures = run_measures(run, args.cell)
+        except (ConfigError, ValueError) as err:
+            print(f"target_reach.py: {path}: {err}", file=sys.stderr)
+            return 2
+        print("\n".join(run_table(str(path), run, measures, edges)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
