@@ -69,14 +69,5 @@ if (( PACK == 1 )); then
   for k in $(seq 0 $((P - 1))); do
     { echo "== shard $k log"; cat "$OUT/shard$k.log"; } >> "$OUT/shards.txt" && rm -f "$OUT/shard$k.log"
   done
-  # The checkpoints go in a tar file of their own: the finished chunks come back even where
-  # a machine's limit on the size of a returned file keeps the checkpoints there.
-  name=$(basename "$RUN")
-  tar czf "$OUT/$name.tar.gz" --exclude='*.state.npz' -C "$(dirname "$RUN")" "$name"
-  # In parts of at most 15 MiB (cat them back together), for the same reason.
-  rm -f "$OUT/$name".checkpoints.tar.part*
-  if [ -n "$(find "$RUN" -name '*.state.npz' -print -quit)" ]; then
-    (cd "$(dirname "$RUN")" && find "$name" -name '*.state.npz' -print0 \
-      | tar cf - --null -T - | split -b 15M -d - "$OUT/$name.checkpoints.tar.part")
-  fi
+  pack_run "$RUN" "$OUT"
 fi

@@ -18,3 +18,19 @@ require_positive_ints() {
 finished_chunks() {
   find "$1" -path '*/chunks/chunk_*.csv' 2>/dev/null | wc -l
 }
+
+# pack_run RUN OUT: RUN (a run or sweep folder) with its finished chunks into
+# OUT/<basename of RUN>.tar.gz, and the checkpoints of the chunks in flight apart into
+# OUT/<basename>.checkpoints.tar.part00, part01, ... of at most 15 MiB each (none where no
+# chunk is in flight): the finished chunks come back even where a machine's limit on the size
+# of a returned file keeps the checkpoints there. bench/gpu_unpack.sh joins them again.
+pack_run() {
+  local run=$1 out=$2 name
+  name=$(basename "$run")
+  tar czf "$out/$name.tar.gz" --exclude='*.state.npz' -C "$(dirname "$run")" "$name"
+  rm -f "$out/$name".checkpoints.tar.part*
+  if [ -n "$(find "$run" -name '*.state.npz' -print -quit)" ]; then
+    (cd "$(dirname "$run")" && find "$name" -name '*.state.npz' -print0 \
+      | tar cf - --null -T - | split -b 15M -d - "$out/$name.checkpoints.tar.part")
+  fi
+}

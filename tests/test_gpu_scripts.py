@@ -1,4 +1,4 @@
-"""bench/gpu_methods.sh, bench/gpu_shards.sh, bench/gpu_exp1_shards.sh and
+"""bench/gpu_methods.sh, bench/gpu_shards.sh, bench/gpu_sweep.sh, bench/gpu_exp1_shards.sh and
 bench/gpu_exp1_seeds.sh with stand-ins for `python` and `nvidia-smi`.
 
 The stand-in `python` writes the run folder that `avs-jax run --out DIR` would (a config, one
@@ -30,6 +30,7 @@ echo trials > "$out/trials.csv"
 if [ -n "${FAKE_STATE_BYTES:-}" ]; then
   head -c "$FAKE_STATE_BYTES" /dev/urandom > "$out/chunks/chunk_00001.state.npz"
 fi
+if [ -n "${FAKE_SLEEP_S:-}" ]; then sleep "$FAKE_SLEEP_S"; fi
 """
 
 
@@ -191,6 +192,65 @@ def test_gpu_shards_packs_checkpoints_apart_in_parts_and_counts_them(fake_env, t
     shards = (out / "shards.txt").read_text()
     assert "card: Stand-in GPU" in shards
     assert "shard 0: 1 chunks finished, 1 checkpointed" in shards
+
+
+def _sweep(env: dict[str, str], tmp_path: Path, **extra: str) -> subprocess.CompletedProcess:
+    env = {
+        **env,
+        "CONFIG": str(ROOT / "configs" / "exp0_horizon_cpu.toml"),
+        "RUN": str(tmp_path / "runs" / "horizon"),
+        "BUDGET_S": "30",
+        "OUT": str(tmp_path / "out"),
+        **extra,
+    }
+    return _bash("gpu_sweep.sh", env, args=("--set", "trials.seeds=1"))
+
+
+def test_gpu_sweep_packs_the_sweep_and_resumes_it_on_the_next_call(fake_env, tmp_path):
+    first = _sweep({**fake_env, "FAKE_STATE_BYTES": "64"}, tmp_path)
+    assert first.returncode == 0, first.stderr
+    out = tmp_path / "out"
+    assert sorted(p.name for p in out.iterdir()) == [
+        "horizon.checkpoints.tar.part00",
+        "horizon.tar.gz",
+        "sweep.txt",
+    ]
+    with tarfile.open(out / "horizon.tar.gz") as tar:
+        names = set(tar.getnames())
+    assert "horizon/chunks/chunk_00000.csv" in names
+    assert not any(n.endswith(".state.npz") for n in names)
+    text = (out / "sweep.txt").read_text()
+    assert text.startswith("card: Stand-in GPU\n")
+    assert "sweep stopped after" in text and "(exit 0)" in text
+    assert "stand-in run: -m avs_jax sweep" in text
+    second = _sweep(fake_env, tmp_path)
+    assert second.returncode == 0, second.stderr
+    calls = Path(fake_env["FAKE_CALLS"]).read_text().splitlines()
+    assert ["--resume" in call for call in calls] == [False, True]
+    assert all("trials.seeds=1 --set attention.workers=4" in call for call in calls)
+
+
+def test_gpu_sweep_stopped_at_its_budget_still_packs_what_finished(fake_env, tmp_path):
+    result = _sweep({**fake_env, "FAKE_SLEEP_S": "5"}, tmp_path, BUDGET_S="1")
+    assert result.returncode == 0, result.stderr
+    assert "(exit 124)" in (tmp_path / "out" / "sweep.txt").read_text()
+    with tarfile.open(tmp_path / "out" / "horizon.tar.gz") as tar:
+        assert "horizon/chunks/chunk_00000.csv" in tar.getnames()
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        ({"BUDGET_S": "soon"}, "BUDGET_S = 'soon'"),
+        ({"WORKERS": "0"}, "WORKERS = '0'"),
+        ({"CONFIG": "no_such.toml"}, "CONFIG = 'no_such.toml': no such file"),
+    ],
+)
+def test_gpu_sweep_rejects_bad_input_before_running(fake_env, tmp_path, extra, message):
+    result = _sweep(fake_env, tmp_path, **extra)
+    assert result.returncode == 2
+    assert message in result.stderr
+    assert not Path(fake_env["FAKE_CALLS"]).exists()
 
 
 def test_gpu_shards_rejects_a_pack_that_is_not_0_or_1(fake_env, tmp_path):
