@@ -35,10 +35,7 @@ if [[ "$PACK" != 0 && "$PACK" != 1 ]]; then
   echo "gpu_shards.sh: PACK = '$PACK': must be 0 (no packing) or 1 (pack, the default)" >&2
   exit 2
 fi
-if [ ! -f "$CONFIG" ]; then
-  echo "gpu_shards.sh: CONFIG = '$CONFIG': no such file" >&2
-  exit 2
-fi
+require_config_file gpu_shards.sh
 mkdir -p "$RUN" "$OUT"
 OUT=$(cd "$OUT" && pwd)
 nvidia-smi --query-gpu=name --format=csv,noheader | sed 's/^/card: /' | tee -a "$OUT/shards.txt"

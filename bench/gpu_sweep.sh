@@ -21,10 +21,7 @@ BUDGET_S=${BUDGET_S:-540}
 # shellcheck source=bench/lib.sh
 source "$(dirname "$0")/lib.sh"
 require_positive_ints gpu_sweep.sh WORKERS BUDGET_S
-if [ ! -f "$CONFIG" ]; then
-  echo "gpu_sweep.sh: CONFIG = '$CONFIG': no such file" >&2
-  exit 2
-fi
+require_config_file gpu_sweep.sh
 resume=
 [ -d "$RUN" ] && [ -n "$(ls -A "$RUN")" ] && resume=--resume
 mkdir -p "$RUN" "$OUT"

@@ -14,6 +14,15 @@ require_positive_ints() {
   done
 }
 
+# require_config_file SCRIPT: $CONFIG must name a file, or the calling script exits 2 with a
+# message naming SCRIPT and the value.
+require_config_file() {
+  if [ ! -f "$CONFIG" ]; then
+    echo "$1: CONFIG = '$CONFIG': no such file" >&2
+    exit 2
+  fi
+}
+
 # finished_chunks RUN: how many chunk files a run folder holds, of one process or of shards.
 finished_chunks() {
   find "$1" -path '*/chunks/chunk_*.csv' 2>/dev/null | wc -l

@@ -38,6 +38,7 @@ from avs_jax.world.layout import SIZE_M, colliding_boxes
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import markdown_table  # noqa: E402
+from parts_visited import part_of  # noqa: E402
 
 STEPS = ((0, 1), (1, 0), (1, 1), (1, -1))
 """Half of the 8 neighbour offsets (row, column); the graph is undirected."""
@@ -90,14 +91,6 @@ def nearest_free(free: np.ndarray, xy: np.ndarray, cell_m: float) -> tuple[int, 
     return int(rows[k]), int(cols[k])
 
 
-def part_index(xy: np.ndarray, rooms: np.ndarray) -> int:
-    """Index of the first (x0, y0, x1, y1) rectangle of ``rooms`` that holds (2,) ``xy`` (the
-    report's half-open test), -1 for none."""
-    inside = (xy[0] >= rooms[:, 0]) & (xy[0] < rooms[:, 2])
-    inside &= (xy[1] >= rooms[:, 1]) & (xy[1] < rooms[:, 3])
-    return int(np.argmax(inside)) if inside.any() else -1
-
-
 def reach(layout, clearance: float, cell_m: float) -> dict:
     """Start-to-target measures of one single-target layout: ``straight_m``, ``path_m`` (inf
     where no free path reaches the target) and ``same_part``."""
@@ -108,11 +101,11 @@ def reach(layout, clearance: float, cell_m: float) -> dict:
     lengths = path_lengths(free, nearest_free(free, start, cell_m), cell_m)
     row, col = nearest_free(free, goal, cell_m)
     offset = np.hypot((col + 0.5) * cell_m - goal[0], (row + 0.5) * cell_m - goal[1])
-    rooms = rooms_of(layout).astype(np.float64)
+    start_part, goal_part = part_of(np.stack([start, goal]), rooms_of(layout).astype(np.float64))
     return {
         "straight_m": float(np.hypot(*(goal - start))),
         "path_m": float(lengths[row, col] + offset),
-        "same_part": part_index(start, rooms) == part_index(goal, rooms) >= 0,
+        "same_part": bool(start_part == goal_part >= 0),
     }
 
 

@@ -1,5 +1,6 @@
-"""bench/target_reach.py: its free cells and path lengths against plain loops (a heap
-Dijkstra, a point-to-box distance), and its table on a committed run."""
+"""bench/target_reach.py: its free cells against the layout's own point test
+(``world.layout.is_free_of``), its path lengths against a heap Dijkstra, and its table on a
+committed run."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import numpy as np
 import pytest
 
 from avs_jax.report import load_run
-from avs_jax.world.layout import SIZE_M
+from avs_jax.world.layout import SIZE_M, is_free_of
 
 from .conftest import bench_module, committed_run
 
@@ -58,30 +59,21 @@ def test_a_wall_with_a_gap_makes_the_path_go_round():
     assert np.isinf(target_reach.path_lengths(free, (0, 0), 1.0)[0, 11])
 
 
-def test_free_cells_clear_a_turned_box_as_a_point_loop_does():
+def test_free_cells_clear_a_turned_box_as_the_layout_s_point_test_does():
     boxes = [(np.array([7.3, 12.1]), np.array([1.2, 0.4]), 0.6)]
     free = target_reach.free_cells(boxes, 0.4, 0.5)
     n = round(SIZE_M / 0.5)
     for r in range(0, n, 3):
         for c in range(0, n, 3):
-            x, y = (c + 0.5) * 0.5, (r + 0.5) * 0.5
-            ((centre, half, yaw),) = boxes
-            local = np.array(
-                [
-                    math.cos(yaw) * (x - centre[0]) + math.sin(yaw) * (y - centre[1]),
-                    -math.sin(yaw) * (x - centre[0]) + math.cos(yaw) * (y - centre[1]),
-                ]
-            )
-            gap = np.linalg.norm(np.maximum(np.abs(local) - half, 0.0))
-            inside_map = 0.4 <= x <= SIZE_M - 0.4 and 0.4 <= y <= SIZE_M - 0.4
-            assert free[r, c] == (gap >= 0.4 and inside_map), (r, c)
+            xy = np.array([(c + 0.5) * 0.5, (r + 0.5) * 0.5])
+            assert free[r, c] == is_free_of(xy, 0.4, boxes), (r, c)
 
 
-def test_band_names_and_part_index():
+def test_band_names_and_the_parts_of_start_and_target():
     assert target_reach.band_names([6.0, 10.0]) == ["< 6 m", "6 to 10 m", ">= 10 m"]
     rooms = np.array([[0.0, 0.0, 10.0, 20.0], [10.0, 0.0, 20.0, 20.0]])
-    assert target_reach.part_index(np.array([10.0, 5.0]), rooms) == 1
-    assert target_reach.part_index(np.array([21.0, 5.0]), rooms) == -1
+    parts = target_reach.part_of(np.array([[10.0, 5.0], [21.0, 5.0]]), rooms)
+    np.testing.assert_array_equal(parts, [1, -1])
 
 
 @pytest.fixture(scope="module")
