@@ -7,13 +7,20 @@ target, the shortest free path to it (8-connected cells of ``--cell`` metres who
 clear every colliding box by ``robot.radius_m + nav.inflation_m``, the navigation's lethal
 radius, to the free cell nearest the target, plus that cell's offset), and whether the target
 lies in the start's part of the building (the rectangles the report counts as rooms
-entered). It prints per run the configurations' spread and per method the share of trials
-that found the target in each band of path length, so that two runs on different offices
-can be compared at equal distances:
+entered). It also measures the target's view area: the area of the free cells reachable from
+the start whose centre lies within the detection range [d_min, d_max] of the target and
+from which the segment from the camera (the cell's centre at ``robot.camera_height_m``) to
+the target's centre crosses no other visible geom's bounding box (exact for boxes; spheres, capsules
+and ellipsoids block as their boxes do, so the area errs small). It prints per run the
+configurations' spread, per method the share of trials that found the target in each band
+of path length and of view area, and the rank correlation over configurations of the
+found share with each measure, so that two runs on different offices can be compared at
+equal distances and equal views:
 
     python bench/target_reach.py results/exp1_gpu_turn180_seeds26 results/exp1_gpu_layouts_oos
 
-``--bands`` sets the band edges in metres (default 6 10 14); ``--starts K ...`` keeps only the
+``--bands`` sets the band edges in metres (default 6 10 14), ``--view-bands`` those of the
+view area in square metres (default 3 6 10); ``--starts K ...`` keeps only the
 trials of those start draws (a run over one draw against another's draws). A target no free
 path reaches counts in the last band and is listed. Runs with several targets per trial
 (experiment 2) are refused: their distance is not one number.
@@ -29,12 +36,13 @@ from pathlib import Path
 import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
+from scipy.stats import spearmanr
 
 from avs_jax.config import ConfigError
 from avs_jax.report import load_run
 from avs_jax.world.batch import rooms_of
 from avs_jax.world.families import family_of
-from avs_jax.world.layout import SIZE_M, colliding_boxes
+from avs_jax.world.layout import SIZE_M, colliding_boxes, local_extent, quat_mat
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import markdown_table  # noqa: E402
@@ -91,9 +99,60 @@ def nearest_free(free: np.ndarray, xy: np.ndarray, cell_m: float) -> tuple[int, 
     return int(rows[k]), int(cols[k])
 
 
-def reach(layout, clearance: float, cell_m: float) -> dict:
+def segments_cross_box(
+    origins: np.ndarray, end: np.ndarray, centre: np.ndarray, rotation: np.ndarray, half: np.ndarray
+) -> np.ndarray:
+    """(N,) bool: whether the segment from each of (N, 3) ``origins`` to (3,) ``end`` meets the
+    box of (3,) ``centre``, (3, 3) ``rotation`` (local to world) and (3,) half-sizes ``half``
+    (slab test in the box's frame)."""
+    a = (origins - centre) @ rotation
+    direction = (end - centre) @ rotation - a
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t0 = (-half - a) / direction
+        t1 = (half - a) / direction
+    near, far = np.minimum(t0, t1), np.maximum(t0, t1)
+    parallel = direction == 0
+    inside = np.abs(a) <= half
+    near = np.where(parallel, np.where(inside, -np.inf, np.inf), near)
+    far = np.where(parallel, np.where(inside, np.inf, -np.inf), far)
+    enter = np.maximum(near.max(axis=1), 0.0)
+    leave = np.minimum(far.min(axis=1), 1.0)
+    return enter <= leave
+
+
+def view_area(
+    layout,
+    target: int,
+    reachable: np.ndarray,
+    cell_m: float,
+    ring: tuple[float, float],
+    eye_z: float,
+) -> float:
+    """m² of the (n, n) ``reachable`` cells whose centre is within ``ring`` (d_min, d_max) of
+    target ``target`` in the plane and sees its centre from height ``eye_z`` past every other
+    visible geom in use (:func:`segments_cross_box` on its bounding box; the invisible
+    collision proxies of furniture do not block the camera)."""
+    goal = layout.target_pos[target].astype(np.float64)
+    rows, cols = np.nonzero(reachable)
+    xy = np.stack([(cols + 0.5) * cell_m, (rows + 0.5) * cell_m], axis=1)
+    d = np.hypot(*(xy - goal[:2]).T)
+    near = (d >= ring[0]) & (d <= ring[1])
+    eyes = np.column_stack([xy[near], np.full(int(near.sum()), eye_z)])
+    seen = np.ones(len(eyes), bool)
+    seen_by_camera = layout.geom_rgba[:, 3] > 0
+    for i in np.flatnonzero(layout.active & seen_by_camera & (layout.geom_target != target)):
+        half = local_extent(str(layout.geom_type[i]), layout.geom_size[i].astype(np.float64))
+        rotation = quat_mat(layout.geom_quat[i].astype(np.float64))
+        seen &= ~segments_cross_box(
+            eyes, goal, layout.geom_pos[i].astype(np.float64), rotation, half
+        )
+    return float(seen.sum() * cell_m**2)
+
+
+def reach(layout, clearance: float, cell_m: float, ring: tuple[float, float], eye_z: float) -> dict:
     """Start-to-target measures of one single-target layout: ``straight_m``, ``path_m`` (inf
-    where no free path reaches the target) and ``same_part``."""
+    where no free path reaches the target), ``same_part`` and ``view_m2`` (:func:`view_area`
+    over the cells a free path from the start reaches)."""
     (target,) = np.flatnonzero(layout.target_active)
     start = layout.start[0, :2].astype(np.float64)
     goal = layout.target_pos[target, :2].astype(np.float64)
@@ -106,14 +165,15 @@ def reach(layout, clearance: float, cell_m: float) -> dict:
         "straight_m": float(np.hypot(*(goal - start))),
         "path_m": float(lengths[row, col] + offset),
         "same_part": bool(start_part == goal_part >= 0),
+        "view_m2": view_area(layout, target, np.isfinite(lengths), cell_m, ring, eye_z),
     }
 
 
-def band_names(edges: list[float]) -> list[str]:
-    """Labels of the bands the edges cut the path lengths into."""
-    names = [f"< {edges[0]:g} m"]
-    names += [f"{a:g} to {b:g} m" for a, b in zip(edges, edges[1:])]
-    return names + [f">= {edges[-1]:g} m"]
+def band_names(edges: list[float], unit: str = "m") -> list[str]:
+    """Labels of the bands the edges cut a measure into."""
+    names = [f"< {edges[0]:g} {unit}"]
+    names += [f"{a:g} to {b:g} {unit}" for a, b in zip(edges, edges[1:])]
+    return names + [f">= {edges[-1]:g} {unit}"]
 
 
 def run_measures(run, cell_m: float) -> dict[tuple, dict]:
@@ -121,55 +181,112 @@ def run_measures(run, cell_m: float) -> dict[tuple, dict]:
 
     Raises:
       ValueError: the run's worlds hold more than one target each."""
-    family = family_of(run.config)
-    clearance = run.config.robot.radius_m + run.config.nav.inflation_m
+    config = run.config
+    family = family_of(config)
+    clearance = config.robot.radius_m + config.nav.inflation_m
+    ring = (config.sensor.d_min_m, config.sensor.d_max_m)
     measures = {}
     for key in sorted({_key(r) for r in run.rows}):
-        layout = family.world(run.config, *key)
+        layout = family.world(config, *key)
         targets = int(np.sum(layout.target_active))
         if targets != 1:
             raise ValueError(
                 f"its worlds hold {targets} targets each; only runs of one target a trial "
                 "(experiment 1's) have one start-to-target distance"
             )
-        measures[key] = reach(layout, clearance, cell_m)
+        measures[key] = reach(layout, clearance, cell_m, ring, config.robot.camera_height_m)
     return measures
 
 
-def run_table(name: str, run, measures: dict[tuple, dict], edges: list[float]) -> list[str]:
+def banded(run, measures: dict[tuple, dict], name: str, edges: list[float], unit: str) -> list[str]:
+    """Per method the found share of the trials whose configuration's measure ``name`` falls in
+    each band (a measure of inf in the last)."""
+    bands = band_names(edges, unit)
+    band_of = {k: int(np.searchsorted(edges, m[name], side="right")) for k, m in measures.items()}
+    counts = [sum(b == i for b in band_of.values()) for i in range(len(bands))]
+    rows = [["configurations", str(len(measures)), *map(str, counts)]]
+    for method in run.methods:
+        mine = [r for r in run.rows if r["method"] == method]
+        if mine:
+            cells = [_share([r for r in mine if band_of[_key(r)] == i]) for i in range(len(bands))]
+            rows.append([method, _share(mine), *cells])
+    return markdown_table(["method", "all", *bands], rows)
+
+
+def correlations(run, measures: dict[tuple, dict]) -> list[str]:
+    """Per method Spearman's rank correlation over configurations of the found share with the
+    path length and with the view area (two-sided p), where both vary."""
+    keys = list(measures)
+    rows = []
+    for method in run.methods:
+        found = {k: [] for k in keys}
+        for r in run.rows:
+            if r["method"] == method:
+                found[_key(r)].append(bool(r["found"]))
+        share = np.array([np.mean(found[k]) if found[k] else np.nan for k in keys])
+        cells = [method]
+        for name in ("path_m", "view_m2"):
+            x = np.array([measures[k][name] for k in keys])
+            ok = np.isfinite(share) & np.isfinite(x)
+            if ok.sum() < 3 or np.ptp(share[ok]) == 0 or np.ptp(x[ok]) == 0:
+                cells.append("-")
+                continue
+            rho, p = spearmanr(x[ok], share[ok])
+            cells.append(f"{rho:+.2f} (p = {p:.2g})")
+        rows.append(cells)
+    return markdown_table(["method", "ρ with path length", "ρ with view area"], rows)
+
+
+def run_table(
+    name: str, run, measures: dict[tuple, dict], edges: list[float], view_edges: list[float]
+) -> list[str]:
     """The lines printed for one run: its configurations' spread, then per method the found
-    share in all trials, in those whose target lay in the start's part, and per band."""
+    share in all trials, in those whose target lay in the start's part, per band of path length
+    and of view area, and the rank correlations of the configurations' found shares."""
     paths = np.array([m["path_m"] for m in measures.values()])
     finite = paths[np.isfinite(paths)]
     same = sum(m["same_part"] for m in measures.values())
     straight = np.median([m["straight_m"] for m in measures.values()])
+    views = np.array([m["view_m2"] for m in measures.values()])
     lines = [
         f"## {name}",
         "",
         f"{len(measures)} configurations: start-to-target path {np.median(finite):.1f} m median "
         f"({np.min(finite):.1f} to {np.max(finite):.1f}), straight {straight:.1f} m median; "
-        f"target in the start's part in {same}; no free path in {paths.size - finite.size}",
+        f"target in the start's part in {same}; no free path in {paths.size - finite.size}; "
+        f"view area {np.median(views):.1f} m² median ({np.min(views):.1f} to {np.max(views):.1f}),"
+        f" none in {int(np.sum(views == 0))}",
     ]
     lines += [
         f"- no free path: (layout, target, start) {k}"
         for k, m in measures.items()
         if not np.isfinite(m["path_m"])
     ]
-    bands = band_names(edges)
-    band_of = {
-        k: int(np.searchsorted(edges, m["path_m"], side="right")) for k, m in measures.items()
-    }
-    counts = [sum(b == i for b in band_of.values()) for i in range(len(bands))]
-    head = ["method", "all", "target in the start's part", *bands]
-    rows = [["configurations", str(len(measures)), str(same), *map(str, counts)]]
+    same_rows = [["configurations", str(same)]]
     for method in run.methods:
-        mine = [r for r in run.rows if r["method"] == method]
-        if not mine:
-            continue
-        cells = [_share(mine), _share([r for r in mine if measures[_key(r)]["same_part"]])]
-        cells += [_share([r for r in mine if band_of[_key(r)] == i]) for i in range(len(bands))]
-        rows.append([method, *cells])
-    return [*lines, "", *markdown_table(head, rows), ""]
+        mine = [r for r in run.rows if r["method"] == method and measures[_key(r)]["same_part"]]
+        if any(r["method"] == method for r in run.rows):
+            same_rows.append([method, _share(mine)])
+    return [
+        *lines,
+        "",
+        "By path length:",
+        "",
+        *banded(run, measures, "path_m", edges, "m"),
+        "",
+        "Target in the start's part:",
+        "",
+        *markdown_table(["method", "found"], same_rows),
+        "",
+        "By view area:",
+        "",
+        *banded(run, measures, "view_m2", view_edges, "m²"),
+        "",
+        "Over configurations:",
+        "",
+        *correlations(run, measures),
+        "",
+    ]
 
 
 def _key(row: dict) -> tuple:
@@ -194,14 +311,23 @@ def main(argv: list[str] | None = None) -> int:
         default=[6.0, 10.0, 14.0],
         help="band edges of the path length, metres, increasing",
     )
+    ap.add_argument(
+        "--view-bands",
+        nargs="+",
+        type=float,
+        default=[3.0, 6.0, 10.0],
+        help="band edges of the view area, square metres, increasing",
+    )
     ap.add_argument("--cell", type=float, default=0.1, help="path grid cell, metres")
     ap.add_argument(
         "--starts", nargs="+", type=int, metavar="K", help="only the trials of these start draws"
     )
     args = ap.parse_args(argv)
-    edges = args.bands
-    if any(b <= 0 for b in edges) or any(b >= a for a, b in zip(edges[1:], edges)):
-        ap.error(f"--bands {' '.join(f'{b:g}' for b in edges)}: must be positive and increasing")
+    for option, edges in (("--bands", args.bands), ("--view-bands", args.view_bands)):
+        if any(b <= 0 for b in edges) or any(b >= a for a, b in zip(edges[1:], edges)):
+            ap.error(
+                f"{option} {' '.join(f'{b:g}' for b in edges)}: must be positive and increasing"
+            )
     if args.starts is not None and min(args.starts) < 0:
         ap.error(f"--starts {' '.join(map(str, args.starts))}: start draws are 0 or more")
     if not 0.02 <= args.cell <= 0.5:
@@ -218,7 +344,7 @@ def main(argv: list[str] | None = None) -> int:
         except (ConfigError, ValueError) as err:
             print(f"target_reach.py: {path}: {err}", file=sys.stderr)
             return 2
-        print("\n".join(run_table(str(path), run, measures, edges)))
+        print("\n".join(run_table(str(path), run, measures, args.bands, args.view_bands)))
     return 0
 
 

@@ -6,11 +6,13 @@ from __future__ import annotations
 
 import heapq
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from avs_jax.report import load_run
+from avs_jax.world import layout
 from avs_jax.world.layout import SIZE_M, is_free_of
 
 from .conftest import bench_module, committed_run
@@ -91,14 +93,30 @@ def test_each_path_is_at_least_the_straight_distance(td150):
         assert m["path_m"] >= m["straight_m"] - 0.15  # the cells' half diagonal
 
 
-def test_the_table_counts_every_trial_once(td150, capsys):
+def _section_row(out: str, section: str, method: str) -> list[str]:
+    """The cells of ``method``'s row in the table after the line ``section``."""
+    lines = out.splitlines()
+    start = lines.index(section)
+    for line in lines[start:]:
+        if line.startswith(f"| {method} |"):
+            return [c.strip() for c in line.strip("|").split("|")]
+    raise AssertionError(f"no {method} row after {section!r}")
+
+
+def _trials(cell: str) -> int:
+    return int(cell.split(" of ")[1].split()[0])
+
+
+def test_the_tables_count_every_trial_once(td150, capsys):
     path, run, _ = td150
-    assert target_reach.main([str(path), "--bands", "8", "16"]) == 0
+    assert target_reach.main([str(path), "--bands", "8", "16", "--view-bands", "5"]) == 0
     out = capsys.readouterr().out
-    (row,) = [line for line in out.splitlines() if line.startswith("| TD |")]
-    cells = [c.strip() for c in row.strip("|").split("|")]
-    trials = [int(c.split(" of ")[1].split()[0]) for c in cells[3:]]
-    assert sum(trials) == len(run.rows) == int(cells[1].split(" of ")[1].split()[0])
+    for section, bands in (("By path length:", 3), ("By view area:", 2)):
+        cells = _section_row(out, section, "TD")
+        assert len(cells) == 2 + bands
+        assert sum(_trials(c) for c in cells[2:]) == len(run.rows) == _trials(cells[1])
+    rho = _section_row(out, "Over configurations:", "TD")
+    assert rho[1].startswith(("+", "-")) and "p = " in rho[1]
 
 
 def test_a_run_of_several_targets_a_trial_is_refused(capsys):
@@ -112,15 +130,15 @@ def test_starts_keep_only_those_draws(td150, capsys):
     assert target_reach.main([str(path), "--starts", "1"]) == 0
     out = capsys.readouterr().out
     assert "9 configurations" in out
-    (row,) = [line for line in out.splitlines() if line.startswith("| TD |")]
     want = sum(1 for r in run.rows if int(r["start"]) == 1)
-    assert f" of {want} (" in row.split("|")[2]
+    assert _trials(_section_row(out, "By path length:", "TD")[1]) == want
 
 
 @pytest.mark.parametrize(
     ("args", "message"),
     [
         (["--bands", "10", "6"], "must be positive and increasing"),
+        (["--view-bands", "0"], "--view-bands 0: must be positive"),
         (["--cell", "2"], "--cell 2"),
         (["--starts", "-1"], "start draws are 0 or more"),
     ],
@@ -130,3 +148,100 @@ def test_bad_options_are_refused_before_any_work(args, message, capsys):
         target_reach.main(["no_such_run", *args])
     assert exit_info.value.code == 2
     assert message in capsys.readouterr().err
+
+
+def _box_hit_by_sampling(origins, end, centre, rotation, half, slack):
+    t = np.linspace(0.0, 1.0, 20001)[None, :, None]
+    points = origins[:, None, :] + t * (end - origins)[:, None, :]
+    local = (points - centre) @ rotation
+    return np.all(np.abs(local) <= half + slack, axis=-1).any(axis=1)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_segments_cross_box_agrees_with_dense_sampling(seed):
+    rng = np.random.default_rng(seed)
+    for _ in range(20):
+        centre = rng.uniform(-1, 1, 3)
+        half = rng.uniform(0.1, 0.8, 3)
+        axis = rng.normal(size=3)
+        rotation = layout.quat_mat(layout.axis_quat(axis, rng.uniform(0, np.pi)))
+        origins = rng.uniform(-3, 3, (200, 3))
+        end = rng.uniform(-2, 2, 3)
+        got = target_reach.segments_cross_box(origins, end, centre, rotation, half)
+        inside = _box_hit_by_sampling(origins, end, centre, rotation, half, 0.0)
+        near = _box_hit_by_sampling(origins, end, centre, rotation, half, 1e-3)
+        assert np.all(got[inside]), "a sampled point inside the box, but no crossing"
+        assert np.all(near[got]), "a crossing, but no sampled point near the box"
+        assert 0 < got.sum() < len(got)
+
+
+def test_segments_cross_box_at_the_edges():
+    eye = np.identity(3)
+    half = np.array([1.0, 1.0, 1.0])
+    origins = np.array(
+        [
+            [-3.0, 0.0, 0.0],  # through the middle
+            [-3.0, 1.01, 0.0],  # parallel to a face, just outside
+            [-3.0, 0.99, 0.0],  # parallel to a face, just inside
+            [-3.0, 0.0, 0.0],  # stops short (end below)
+        ]
+    )
+    ends = [np.array([3.0, 0.0, 0.0]), np.array([3.0, 1.01, 0.0]), np.array([3.0, 0.99, 0.0])]
+    ends.append(np.array([-1.05, 0.0, 0.0]))
+    got = [
+        bool(target_reach.segments_cross_box(o[None], e, np.zeros(3), eye, half)[0])
+        for o, e in zip(origins, ends)
+    ]
+    assert got == [True, False, True, False]
+    turned = layout.quat_mat(layout.yaw_quat(np.pi / 4))
+    # from inside the turned square's bounding box, out past its corner region and away
+    corner_path = (np.array([[0.4, 0.4, 0.0]]), np.array([3.0, 3.0, 0.0]))
+    bounding = np.array([0.3 * np.sqrt(2), 0.3 * np.sqrt(2), 1.0])
+    assert target_reach.segments_cross_box(*corner_path, np.zeros(3), eye, bounding)[0]
+    assert not target_reach.segments_cross_box(
+        *corner_path, np.zeros(3), turned, np.array([0.3, 0.3, 1.0])
+    )[0]
+
+
+def _one_wall_layout(wall_alpha: float, wall_top: float):
+    """A stand-in layout: a target at (10, 10, 0.5) and a wall at x = 11 from y = 5 to 15."""
+    return SimpleNamespace(
+        target_pos=np.array([[10.0, 10.0, 0.5]]),
+        active=np.array([True, True]),
+        geom_target=np.array([0, -1]),
+        geom_type=np.array(["sphere", "box"]),
+        geom_pos=np.array([[10.0, 10.0, 0.5], [11.0, 10.0, wall_top / 2]]),
+        geom_size=np.array([[0.1, 0.0, 0.0], [0.05, 5.0, wall_top / 2]]),
+        geom_quat=np.array([[1.0, 0, 0, 0], [1.0, 0, 0, 0]]),
+        geom_rgba=np.array([[1.0, 0, 0, 1], [0.5, 0.5, 0.5, wall_alpha]]),
+    )
+
+
+def test_view_area_is_the_ring_less_what_a_wall_hides():
+    n = round(SIZE_M / 0.05)
+    everywhere = np.ones((n, n), bool)
+    ring = np.pi * (3.0**2 - 0.4**2)
+    clear = target_reach.view_area(_one_wall_layout(1.0, 2.0), 0, everywhere, 0.05, (0.4, 3.0), 0.9)
+    invisible = _one_wall_layout(0.0, 2.0)
+    assert target_reach.view_area(invisible, 0, everywhere, 0.05, (0.4, 3.0), 0.9) == pytest.approx(
+        ring, rel=0.01
+    )
+    # the wall (x from 10.95 to 11.05, far longer than the ring) hides the ring's segment
+    # beyond x = 10.95: every sight line from there crosses it below its top
+    h = 0.95
+    segment = 3.0**2 * np.arccos(h / 3.0) - h * np.sqrt(3.0**2 - h**2)
+    assert clear == pytest.approx(ring - segment, rel=0.01)
+    low = target_reach.view_area(_one_wall_layout(1.0, 0.3), 0, everywhere, 0.05, (0.4, 3.0), 0.9)
+    assert low == pytest.approx(ring, rel=0.01)  # the camera looks over a low wall
+    only_left = everywhere.copy()
+    only_left[:, round(10.0 / 0.05) :] = False
+    left = target_reach.view_area(_one_wall_layout(1.0, 2.0), 0, only_left, 0.05, (0.4, 3.0), 0.9)
+    assert left == pytest.approx(ring / 2, rel=0.01)  # unreachable cells do not count
+
+
+def test_view_area_of_a_committed_run_lies_within_the_ring(td150):
+    _, run, measures = td150
+    ring = np.pi * (run.config.sensor.d_max_m**2 - run.config.sensor.d_min_m**2)
+    views = [m["view_m2"] for m in measures.values()]
+    assert all(0 < v < ring for v in views)
+    assert len(set(views)) > 1
