@@ -1,5 +1,4 @@
-"""How far each trial's target lay from the robot's start, and how often it was found at each
-distance.
+"""How far and how much in view each trial's target lay, and how often it was found so.
 
 Rebuilds every configuration (layout, target, start) of each run given (host only, nothing
 is compiled) and measures, on the true layout, the straight distance from the start to the
@@ -304,20 +303,17 @@ def _share(rows: list[dict]) -> str:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", nargs="+", type=Path, help="run folders")
-    ap.add_argument(
-        "--bands",
-        nargs="+",
-        type=float,
-        default=[6.0, 10.0, 14.0],
-        help="band edges of the path length, metres, increasing",
-    )
-    ap.add_argument(
-        "--view-bands",
-        nargs="+",
-        type=float,
-        default=[3.0, 6.0, 10.0],
-        help="band edges of the view area, square metres, increasing",
-    )
+    for option, default, measure in (
+        ("--bands", [6.0, 10.0, 14.0], "the path length, metres"),
+        ("--view-bands", [3.0, 6.0, 10.0], "the view area, square metres"),
+    ):
+        ap.add_argument(
+            option,
+            nargs="+",
+            type=float,
+            default=default,
+            help=f"band edges of {measure}, increasing",
+        )
     ap.add_argument("--cell", type=float, default=0.1, help="path grid cell, metres")
     ap.add_argument(
         "--starts", nargs="+", type=int, metavar="K", help="only the trials of these start draws"
