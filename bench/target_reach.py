@@ -9,8 +9,8 @@ lies in the start's part of the building (the rectangles the report counts as ro
 entered). It also measures the target's view area: the area of the free cells reachable from
 the start whose centre lies within the detection range [d_min, d_max] of the target and
 from which the segment from the camera (the cell's centre at ``robot.camera_height_m``) to
-the target's centre crosses no other visible geom's bounding box (exact for boxes; spheres, capsules
-and ellipsoids block as their boxes do, so the area errs small). It prints per run the
+the target's centre crosses no other visible geom's bounding box (exact for boxes; spheres,
+capsules and ellipsoids block as their boxes do, so the area errs small). It prints per run the
 configurations' spread, per method the share of trials that found the target in each band
 of path length and of view area, and the rank correlation over configurations of the
 found share with each measure, so that two runs on different offices can be compared at

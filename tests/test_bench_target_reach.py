@@ -245,3 +245,27 @@ def test_view_area_of_a_committed_run_lies_within_the_ring(td150):
     views = [m["view_m2"] for m in measures.values()]
     assert all(0 < v < ring for v in views)
     assert len(set(views)) > 1
+
+
+def test_correlations_rank_the_found_shares_against_each_measure():
+    keys = [(0, t, 0) for t in range(4)]
+    measures = {k: {"path_m": 5.0 + 3 * i, "view_m2": 7.0} for i, k in enumerate(keys)}
+    rows = []
+    for i, (layout_id, target, start) in enumerate(keys):
+        for j in range(4):  # configuration i: 4 - i of 4 found
+            found = j < 4 - i
+            rows.append(
+                {
+                    "method": "TD",
+                    "layout": layout_id,
+                    "target": target,
+                    "start": start,
+                    "found": found,
+                }
+            )
+    run = SimpleNamespace(methods=["TD"], rows=rows)
+    table = target_reach.correlations(run, measures)
+    cells = [c.strip() for c in table[-1].strip("|").split("|")]
+    assert cells[0] == "TD"
+    assert cells[1].startswith("-1.00 (p = ")  # more path, fewer found, in rank order
+    assert cells[2] == "-"  # one view area for all: no rank correlation
