@@ -6,7 +6,8 @@ target, the shortest free path to it (8-connected cells of ``--cell`` metres who
 clear every colliding box by ``robot.radius_m + nav.inflation_m``, the navigation's lethal
 radius, to the free cell nearest the target, plus that cell's offset), and whether the target
 lies in the start's part of the building (the rectangles the report counts as rooms
-entered). It also measures the target's view area: the area of the free cells reachable from
+entered), and how many of those parts the shortest path passes through. It also measures the
+target's view area: the area of the free cells reachable from
 the start whose centre lies within the detection range [d_min, d_max] of the target and
 from which the segment from the camera (the cell's centre at ``robot.camera_height_m``) to
 the target's centre crosses no other visible geom's bounding box (exact for boxes; spheres,
@@ -68,9 +69,13 @@ def free_cells(boxes: list, clearance: float, cell_m: float) -> np.ndarray:
     return free
 
 
-def path_lengths(free: np.ndarray, source: tuple[int, int], cell_m: float) -> np.ndarray:
-    """(n, n) float64 shortest 8-connected path length in metres from cell ``source`` (row,
-    column) through free cells to every cell (inf where none, and at occupied cells)."""
+def shortest_paths(
+    free: np.ndarray, source: tuple[int, int], cell_m: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Shortest 8-connected paths from cell ``source`` (row, column) through free cells:
+    (n, n) float64 lengths in metres (inf where none, and at occupied cells) and (n, n) int
+    predecessors, each cell's flat index before it on its path (negative at the source and
+    where none)."""
     n = free.shape[0]
     index = np.arange(n * n).reshape(n, n)
     rows, cols, weights = [], [], []
@@ -86,8 +91,35 @@ def path_lengths(free: np.ndarray, source: tuple[int, int], cell_m: float) -> np
     graph = coo_matrix(
         (np.concatenate(weights), (np.concatenate(rows), np.concatenate(cols))), shape=(n * n,) * 2
     ).tocsr()
-    lengths = dijkstra(graph, directed=False, indices=int(index[source]))
-    return np.where(free.ravel(), lengths, np.inf).reshape(n, n)
+    lengths, before = dijkstra(
+        graph, directed=False, indices=int(index[source]), return_predecessors=True
+    )
+    lengths = np.where(free.ravel(), lengths, np.inf).reshape(n, n)
+    return lengths, before.reshape(n, n)
+
+
+def path_lengths(free: np.ndarray, source: tuple[int, int], cell_m: float) -> np.ndarray:
+    """(n, n) float64 lengths of :func:`shortest_paths`."""
+    return shortest_paths(free, source, cell_m)[0]
+
+
+def path_cells(before: np.ndarray, goal: tuple[int, int]) -> np.ndarray:
+    """(P, 2) int (row, column) cells of the shortest path that ends at ``goal``, from the
+    source on, out of :func:`shortest_paths`'s predecessors (the goal alone where no path
+    leads to it)."""
+    n = before.shape[1]
+    cells = [goal[0] * n + goal[1]]
+    while before.flat[cells[-1]] >= 0:
+        cells.append(int(before.flat[cells[-1]]))
+    flat = np.array(cells[::-1])
+    return np.stack([flat // n, flat % n], axis=1)
+
+
+def parts_on_path(cells: np.ndarray, rooms: np.ndarray, cell_m: float) -> int:
+    """How many of the (R, 4) parts the (P, 2) path cells' centres pass through, each once."""
+    xy = (cells[:, ::-1] + 0.5) * cell_m
+    parts = part_of(xy.astype(np.float64), rooms)
+    return len(set(parts[parts >= 0].tolist()))
 
 
 def nearest_free(free: np.ndarray, xy: np.ndarray, cell_m: float) -> tuple[int, int]:
@@ -150,20 +182,26 @@ def view_area(
 
 def reach(layout, clearance: float, cell_m: float, ring: tuple[float, float], eye_z: float) -> dict:
     """Start-to-target measures of one single-target layout: ``straight_m``, ``path_m`` (inf
-    where no free path reaches the target), ``same_part`` and ``view_m2`` (:func:`view_area`
-    over the cells a free path from the start reaches)."""
+    where no free path reaches the target), ``same_part``, ``parts`` (the parts of the
+    building the shortest path passes through, inf where there is none) and ``view_m2``
+    (:func:`view_area` over the cells a free path from the start reaches)."""
     (target,) = np.flatnonzero(layout.target_active)
     start = layout.start[0, :2].astype(np.float64)
     goal = layout.target_pos[target, :2].astype(np.float64)
     free = free_cells(colliding_boxes(layout), clearance, cell_m)
-    lengths = path_lengths(free, nearest_free(free, start, cell_m), cell_m)
+    lengths, before = shortest_paths(free, nearest_free(free, start, cell_m), cell_m)
     row, col = nearest_free(free, goal, cell_m)
     offset = np.hypot((col + 0.5) * cell_m - goal[0], (row + 0.5) * cell_m - goal[1])
-    start_part, goal_part = part_of(np.stack([start, goal]), rooms_of(layout).astype(np.float64))
+    rooms = rooms_of(layout).astype(np.float64)
+    start_part, goal_part = part_of(np.stack([start, goal]), rooms)
+    reached = np.isfinite(lengths[row, col])
     return {
         "straight_m": float(np.hypot(*(goal - start))),
         "path_m": float(lengths[row, col] + offset),
         "same_part": bool(start_part == goal_part >= 0),
+        "parts": parts_on_path(path_cells(before, (row, col)), rooms, cell_m)
+        if reached
+        else np.inf,
         "view_m2": view_area(layout, target, np.isfinite(lengths), cell_m, ring, eye_z),
     }
 
@@ -197,10 +235,11 @@ def run_measures(run, cell_m: float) -> dict[tuple, dict]:
     return measures
 
 
-def banded(run, measures: dict[tuple, dict], name: str, edges: list[float], unit: str) -> list[str]:
+def banded(
+    run, measures: dict[tuple, dict], name: str, edges: list[float], bands: list[str]
+) -> list[str]:
     """Per method the found share of the trials whose configuration's measure ``name`` falls in
-    each band (a measure of inf in the last)."""
-    bands = band_names(edges, unit)
+    each band between ``edges`` (a measure of inf in the last), headed ``bands``."""
     band_of = {k: int(np.searchsorted(edges, m[name], side="right")) for k, m in measures.items()}
     counts = [sum(b == i for b in band_of.values()) for i in range(len(bands))]
     rows = [["configurations", str(len(measures)), *map(str, counts)]]
@@ -212,9 +251,16 @@ def banded(run, measures: dict[tuple, dict], name: str, edges: list[float], unit
     return markdown_table(["method", "all", *bands], rows)
 
 
+PART_BANDS = ["1 part", "2 parts", "3 parts", ">= 4 parts"]
+"""The bands of the parts on the shortest path (no path counts in the last)."""
+
+MEASURES = (("path_m", "path length"), ("parts", "parts on the path"), ("view_m2", "view area"))
+"""The per-configuration measures the rank correlations take, with their names."""
+
+
 def correlations(run, measures: dict[tuple, dict]) -> list[str]:
-    """Per method Spearman's rank correlation over configurations of the found share with the
-    path length and with the view area (two-sided p), where both vary."""
+    """Per method Spearman's rank correlation over configurations of the found share with each
+    of :data:`MEASURES` (two-sided p), where both vary."""
     keys = list(measures)
     rows = []
     for method in run.methods:
@@ -224,7 +270,7 @@ def correlations(run, measures: dict[tuple, dict]) -> list[str]:
                 found[_key(r)].append(bool(r["found"]))
         share = np.array([np.mean(found[k]) if found[k] else np.nan for k in keys])
         cells = [method]
-        for name in ("path_m", "view_m2"):
+        for name, _ in MEASURES:
             x = np.array([measures[k][name] for k in keys])
             ok = np.isfinite(share) & np.isfinite(x)
             if ok.sum() < 3 or np.ptp(share[ok]) == 0 or np.ptp(x[ok]) == 0:
@@ -233,7 +279,7 @@ def correlations(run, measures: dict[tuple, dict]) -> list[str]:
             rho, p = spearmanr(x[ok], share[ok])
             cells.append(f"{rho:+.2f} (p = {p:.2g})")
         rows.append(cells)
-    return markdown_table(["method", "ρ with path length", "ρ with view area"], rows)
+    return markdown_table(["method", *(f"ρ with {label}" for _, label in MEASURES)], rows)
 
 
 def run_table(
@@ -271,15 +317,19 @@ def run_table(
         "",
         "By path length:",
         "",
-        *banded(run, measures, "path_m", edges, "m"),
+        *banded(run, measures, "path_m", edges, band_names(edges, "m")),
         "",
         "Target in the start's part:",
         "",
         *markdown_table(["method", "found"], same_rows),
         "",
+        "By parts on the shortest path:",
+        "",
+        *banded(run, measures, "parts", [1.5, 2.5, 3.5], PART_BANDS),
+        "",
         "By view area:",
         "",
-        *banded(run, measures, "view_m2", view_edges, "m²"),
+        *banded(run, measures, "view_m2", view_edges, band_names(view_edges, "m²")),
         "",
         "Over configurations:",
         "",

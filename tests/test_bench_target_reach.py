@@ -249,7 +249,9 @@ def test_view_area_of_a_committed_run_lies_within_the_ring(td150):
 
 def test_correlations_rank_the_found_shares_against_each_measure():
     keys = [(0, t, 0) for t in range(4)]
-    measures = {k: {"path_m": 5.0 + 3 * i, "view_m2": 7.0} for i, k in enumerate(keys)}
+    measures = {
+        k: {"path_m": 5.0 + 3 * i, "parts": 1 + i // 2, "view_m2": 7.0} for i, k in enumerate(keys)
+    }
     rows = []
     for i, (layout_id, target, start) in enumerate(keys):
         for j in range(4):  # configuration i: 4 - i of 4 found
@@ -268,4 +270,40 @@ def test_correlations_rank_the_found_shares_against_each_measure():
     cells = [c.strip() for c in table[-1].strip("|").split("|")]
     assert cells[0] == "TD"
     assert cells[1].startswith("-1.00 (p = ")  # more path, fewer found, in rank order
-    assert cells[2] == "-"  # one view area for all: no rank correlation
+    assert cells[2].startswith("-0.") and "p = " in cells[2]  # the same order, with ties
+    assert cells[3] == "-"  # one view area for all: no rank correlation
+
+
+def test_the_path_cells_step_between_neighbours_and_sum_to_the_length():
+    free = np.ones((20, 20), bool)
+    free[:15, 10] = False
+    lengths, before = target_reach.shortest_paths(free, (0, 0), 1.0)
+    np.testing.assert_array_equal(lengths, target_reach.path_lengths(free, (0, 0), 1.0))
+    cells = target_reach.path_cells(before, (0, 11))
+    assert tuple(cells[0]) == (0, 0) and tuple(cells[-1]) == (0, 11)
+    steps = np.diff(cells, axis=0)
+    assert np.all(np.abs(steps).max(axis=1) == 1)  # 8-neighbours, no cell twice
+    assert all(free[r, c] for r, c in cells)
+    assert np.hypot(*steps.T).sum() == pytest.approx(lengths[0, 11])
+    assert cells[:, 0].max() >= 15  # round the wall's end
+    free[:, 10] = False
+    _, cut = target_reach.shortest_paths(free, (0, 0), 1.0)
+    np.testing.assert_array_equal(target_reach.path_cells(cut, (0, 11)), [[0, 11]])
+
+
+def test_parts_on_path_count_each_part_once():
+    rooms = np.array([[0.0, 0.0, 10.0, 20.0], [10.0, 0.0, 20.0, 20.0]])
+    across = np.array([[5, c] for c in range(5, 15)] + [[5, c] for c in range(14, 4, -1)])
+    assert target_reach.parts_on_path(across, rooms, 1.0) == 2  # there and back: still two
+    assert target_reach.parts_on_path(across[:4], rooms, 1.0) == 1
+    outside = np.array([[5, 25], [5, 26]])  # centres beyond every part
+    assert target_reach.parts_on_path(outside, rooms, 1.0) == 0
+
+
+def test_one_part_on_the_path_means_the_target_is_in_the_start_s_part(td150):
+    _, _, measures = td150
+    parts = [m["parts"] for m in measures.values()]
+    assert all(p >= 1 for p in parts) and max(parts) > 1
+    for m in measures.values():
+        if m["parts"] == 1:
+            assert m["same_part"]
