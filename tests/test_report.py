@@ -416,6 +416,37 @@ def test_figures_are_written(tmp_path, synthetic_config):
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
 
 
+def test_figures_are_written_as_palette_pngs_of_the_figure_size(tmp_path, synthetic_config):
+    pytest.importorskip("matplotlib")
+    from PIL import Image
+
+    from avs_jax import figures
+
+    rows = synthetic_rows(synthetic_config)
+    methods = sorted({r["method"] for r in rows})
+    written = Image.open(figures.actions_distribution(rows, methods, tmp_path / "d.png"))
+    width_in = max(4.0, 1.0 + 0.9 * len(methods))  # actions_distribution's figure size
+    assert written.mode == "P"
+    assert written.size == (round(width_in * 120), round(3.6 * 120))
+
+
+def test_palette_image_stays_close_to_the_full_colour_render():
+    pytest.importorskip("matplotlib")
+    from avs_jax import figures
+
+    fig = figures._figure(5.0, 3.6)
+    ax = fig.add_subplot()
+    for k in range(6):  # overlapping translucent markers: more shades than a palette holds
+        ax.plot(np.arange(50.0), np.sin(np.arange(50.0) / 4 + k), "o-", alpha=0.4)
+    fig.canvas.draw()
+    render = np.asarray(fig.canvas.buffer_rgba())
+    assert (render[..., 3] == 255).all()  # opaque: the dropped alpha carried nothing
+    assert len(np.unique(render[..., :3].reshape(-1, 3), axis=0)) > 256
+    reduced = np.asarray(figures.palette_image(fig).convert("RGB")).astype(np.int64)
+    error = np.abs(reduced - render[..., :3].astype(np.int64))
+    assert error.mean() < 0.5 and error.max() <= 96
+
+
 def test_without_matplotlib_the_tables_are_written_and_figures_skipped(
     tmp_path, synthetic_config, capsys, monkeypatch
 ):
