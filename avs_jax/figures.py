@@ -18,8 +18,13 @@ from __future__ import annotations
 
 import importlib
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+    from PIL.Image import Image as PILImage
 
 HINT = "figures need matplotlib: pip install 'avs-jax[plots]' (or pass --no-figures)"
 
@@ -48,7 +53,7 @@ def _figure(width: float, height: float):
     return fig
 
 
-def palette_image(fig):
+def palette_image(fig: Figure) -> PILImage:
     """``fig`` rendered on the Agg canvas and reduced to a palette image.
 
     Returns:
@@ -64,7 +69,7 @@ def palette_image(fig):
     )
 
 
-def save_png(fig, path: Path) -> Path:
+def save_png(fig: Figure, path: str | Path) -> Path:
     """Writes ``fig`` to ``path`` as a palette PNG (:func:`palette_image`) at its dpi."""
     palette_image(fig).save(path, format="PNG", optimize=True, dpi=(fig.dpi, fig.dpi))
     return Path(path)
