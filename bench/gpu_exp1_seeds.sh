@@ -50,13 +50,7 @@ for (( a = 10#$FIRST; a + 1 <= 10#$LAST; a += 2 )); do
     echo "seeds $a and $((a + 1)): not begun, ${left} s left (MIN_S = $MIN_S)"
     break
   fi
-  begun=$(find "$run" -maxdepth 1 -name 'shard-*-of-*' 2>/dev/null | sed 's/.*-of-//' | sort -u)
-  [ -z "$begun" ] && [ -f "$run/config.toml" ] && begun=1  # one process writes $run itself
-  if [ -n "$begun" ] && [ "$begun" != "$P" ]; then
-    echo "gpu_exp1_seeds.sh: P = $P, but $run was begun with P = $(echo $begun): resume it" \
-      "with that P (shard folders of another P would run its chunks again)" >&2
-    exit 2
-  fi
+  require_same_process_count gpu_exp1_seeds.sh "$run"
   echo "seeds $a and $((a + 1)): running, ${left} s left"
   RUN=$run SEEDS=2 BUDGET_S=$left OUT="$OUT/s$a" bash "$(dirname "$0")/gpu_exp1_shards.sh" \
     --set trials.first_seed="$a" --set trials.start_turn_deg=180 ${chunk_args[@]+"${chunk_args[@]}"}

@@ -28,6 +28,21 @@ finished_chunks() {
   find "$1" -path '*/chunks/chunk_*.csv' 2>/dev/null | wc -l
 }
 
+# require_same_process_count SCRIPT RUN: a RUN begun with another process count than $P (its
+# shard-K-of-N folders, or a config of its own for one process) makes the calling script exit 2
+# with a message naming SCRIPT, P and the count RUN was begun with: shard folders of another P
+# would run its chunks again. A RUN not begun passes.
+require_same_process_count() {
+  local script=$1 run=$2 begun
+  begun=$(find "$run" -maxdepth 1 -name 'shard-*-of-*' 2>/dev/null | sed 's/.*-of-//' | sort -u)
+  [ -z "$begun" ] && [ -f "$run/config.toml" ] && begun=1  # one process writes $run itself
+  if [ -n "$begun" ] && [ "$begun" != "$P" ]; then
+    echo "$script: P = $P, but $run was begun with P = $(echo $begun): resume it" \
+      "with that P (shard folders of another P would run its chunks again)" >&2
+    exit 2
+  fi
+}
+
 # pack_run RUN OUT: RUN (a run or sweep folder) with its finished chunks into
 # OUT/<basename of RUN>.tar.gz, and the checkpoints of the chunks in flight apart into
 # OUT/<basename>.checkpoints.tar.part00, part01, ... of at most 15 MiB each (none where no

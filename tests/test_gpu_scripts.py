@@ -1,5 +1,6 @@
-"""bench/gpu_methods.sh, bench/gpu_shards.sh, bench/gpu_sweep.sh, bench/gpu_exp1_shards.sh and
-bench/gpu_exp1_seeds.sh with stand-ins for `python` and `nvidia-smi`.
+"""bench/gpu_methods.sh, bench/gpu_shards.sh, bench/gpu_sweep.sh, bench/gpu_exp1_shards.sh,
+bench/gpu_exp1_seeds.sh and bench/gpu_exp1_ablations.sh with stand-ins for `python` and
+`nvidia-smi`.
 
 The stand-in `python` writes the run folder that `avs-jax run --out DIR` would (a config, one
 chunk, trials.csv) and logs its arguments, so that the scripts' packing, resuming and input
@@ -382,6 +383,85 @@ def test_gpu_exp1_seeds_rejects_bad_input_before_running(fake_env, tmp_path, ext
     assert result.returncode == 2
     assert message in result.stderr
     assert not Path(fake_env["FAKE_CALLS"]).exists()
+
+
+def _ablations(env: dict[str, str], tmp_path: Path, **extra: str) -> subprocess.CompletedProcess:
+    env = {
+        **env,
+        "ROOT": str(tmp_path / "runs"),
+        "OUT": str(tmp_path / "out"),
+        "BUDGET_S": "100",
+        "AVS_JAX_COMPILE_CACHE": str(tmp_path / "cache"),
+        **extra,
+    }
+    return _bash("gpu_exp1_ablations.sh", env)
+
+
+def _calls(fake_env: dict[str, str]) -> list[str]:
+    calls = Path(fake_env["FAKE_CALLS"])
+    return calls.read_text().splitlines() if calls.exists() else []
+
+
+def test_gpu_exp1_ablations_runs_each_switch_in_its_own_folder(fake_env, tmp_path):
+    """CHUNKS = 1 (one seed in one chunk of 27) lets the stand-in finish each run, so all four
+    run in order, each with its switch, TD only, and each packs into a folder of its own."""
+    result = _ablations(fake_env, tmp_path, SEEDS="1", CHUNK_SIZE="27", P="1")
+    assert result.returncode == 0, result.stderr
+    calls = _calls(fake_env)
+    assert len(calls) == 4
+    switches = [
+        "--set sensor.range_cutoff=false",
+        "--set belief.occlusion_aware=true --set planner.occlusion_aware=true",
+        '--set planner.heuristic_distance="geodesic"',
+        "--set sensor.angle_peak_one=true",
+    ]
+    for call, switch, name in zip(calls, switches, ["nocutoff", "occlusion", "geodesic", "peak1"]):
+        assert switch in call
+        assert f"--out {tmp_path / 'runs' / ('exp1_abl_' + name)} " in call
+        assert '--set trials.methods=["TD"]' in call and "--set trials.seeds=1" in call
+        assert "--set trials.start_turn_deg=180" in call and "trials.chunk_size=27" in call
+        assert (tmp_path / "out" / name / f"exp1_abl_{name}.tar.gz").exists()
+    assert sum("range_cutoff" in c for c in calls) == 1  # each switch in its own run only
+    again = _ablations(fake_env, tmp_path, SEEDS="1", CHUNK_SIZE="27", P="1")
+    assert "nocutoff: finished" in again.stdout and "peak1: finished" in again.stdout
+    assert len(_calls(fake_env)) == 4
+
+
+def test_gpu_exp1_ablations_stops_after_a_run_left_unfinished(fake_env, tmp_path):
+    """TD, 8 seeds in the default chunks of 54: 4 chunks, of which the stand-in's two
+    processes leave 1 (both write the same chunk file): peak1 is not begun."""
+    result = _ablations(fake_env, tmp_path, SEEDS="8", ABLATIONS="geodesic peak1")
+    assert result.returncode == 0, result.stderr
+    calls = _calls(fake_env)
+    assert len(calls) == 2 and all("heuristic_distance" in c for c in calls)  # P = 2
+    assert "geodesic: 1 of 4 chunks after this call; stopping" in result.stdout
+    assert not (tmp_path / "out" / "peak1").exists()
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        ({"ABLATIONS": "nocutoff peak"}, "ABLATIONS holds 'peak': each must be one of"),
+        ({"METHODS": "TD"}, "METHODS = 'TD': must be a JSON list of method names"),
+        ({"METHODS": "[]"}, "METHODS = '[]': must be a JSON list"),
+        ({"FIRST_SEED": "-1"}, "FIRST_SEED = '-1': must be a whole number"),
+        ({"SEEDS": "0"}, "gpu_exp1_ablations.sh: SEEDS = '0': must be an integer >= 1"),
+        ({"CHUNK_SIZE": "x"}, "gpu_exp1_ablations.sh: CHUNK_SIZE = 'x': must be an integer >= 1"),
+    ],
+)
+def test_gpu_exp1_ablations_rejects_bad_input_before_running(fake_env, tmp_path, extra, message):
+    result = _ablations(fake_env, tmp_path, **extra)
+    assert result.returncode == 2
+    assert message in result.stderr
+    assert _calls(fake_env) == []
+
+
+def test_gpu_exp1_ablations_refuses_to_resume_with_another_process_count(fake_env, tmp_path):
+    (tmp_path / "runs" / "exp1_abl_nocutoff" / "shard-0-of-4").mkdir(parents=True)
+    result = _ablations(fake_env, tmp_path)
+    assert result.returncode == 2
+    assert "P = 2, but " in result.stderr and "was begun with P = 4" in result.stderr
+    assert _calls(fake_env) == []
 
 
 def test_gpu_determinism_rejects_an_unknown_mode_before_running(fake_env, tmp_path):
