@@ -59,22 +59,9 @@ fi
 CHUNKS=$(( methods * ((27 * 10#$SEEDS + 10#$CHUNK_SIZE - 1) / 10#$CHUNK_SIZE) ))
 started=$(date +%s)
 for name in $ABLATIONS; do
-  run="$ROOT/exp1_abl_$name"
-  (( $(finished_chunks "$run") >= CHUNKS )) && { echo "$name: finished"; continue; }
-  left=$(( BUDGET_S - ($(date +%s) - started) ))
-  if (( left < MIN_S )); then
-    echo "$name: not begun, ${left} s left (MIN_S = $MIN_S)"
-    break
-  fi
-  require_same_process_count gpu_exp1_ablations.sh "$run"
-  echo "$name: running, ${left} s left"
   # shellcheck disable=SC2046  # the switches are words to split
-  RUN=$run SEEDS=$SEEDS BUDGET_S=$left OUT="$OUT/$name" bash "$(dirname "$0")/gpu_exp1_shards.sh" \
+  run_in_turn gpu_exp1_ablations.sh "$name" "$ROOT/exp1_abl_$name" \
+    env SEEDS="$SEEDS" OUT="$OUT/$name" bash "$(dirname "$0")/gpu_exp1_shards.sh" \
     --set trials.first_seed="$FIRST_SEED" --set trials.start_turn_deg=180 \
-    --set trials.chunk_size="$CHUNK_SIZE" $(switches "$name")
-  done_now=$(finished_chunks "$run")
-  if (( done_now < CHUNKS )); then
-    echo "$name: $done_now of $CHUNKS chunks after this call; stopping"
-    break
-  fi
+    --set trials.chunk_size="$CHUNK_SIZE" $(switches "$name") || break
 done

@@ -43,20 +43,8 @@ if [[ ! "$FIRST" =~ ^[0-9]+$ ]] || (( 10#$LAST < 10#$FIRST + 1 )); then
 fi
 started=$(date +%s)
 for (( a = 10#$FIRST; a + 1 <= 10#$LAST; a += 2 )); do
-  run="$ROOT/exp1_turn_s${a}_$((a + 1))"
-  (( $(finished_chunks "$run") >= CHUNKS )) && { echo "seeds $a and $((a + 1)): finished"; continue; }
-  left=$(( BUDGET_S - ($(date +%s) - started) ))
-  if (( left < MIN_S )); then
-    echo "seeds $a and $((a + 1)): not begun, ${left} s left (MIN_S = $MIN_S)"
-    break
-  fi
-  require_same_process_count gpu_exp1_seeds.sh "$run"
-  echo "seeds $a and $((a + 1)): running, ${left} s left"
-  RUN=$run SEEDS=2 BUDGET_S=$left OUT="$OUT/s$a" bash "$(dirname "$0")/gpu_exp1_shards.sh" \
-    --set trials.first_seed="$a" --set trials.start_turn_deg=180 ${chunk_args[@]+"${chunk_args[@]}"}
-  done_now=$(finished_chunks "$run")
-  if (( done_now < CHUNKS )); then
-    echo "seeds $a and $((a + 1)): $done_now of $CHUNKS chunks after this call; stopping"
-    break
-  fi
+  run_in_turn gpu_exp1_seeds.sh "seeds $a and $((a + 1))" "$ROOT/exp1_turn_s${a}_$((a + 1))" \
+    env SEEDS=2 OUT="$OUT/s$a" bash "$(dirname "$0")/gpu_exp1_shards.sh" \
+    --set trials.first_seed="$a" --set trials.start_turn_deg=180 ${chunk_args[@]+"${chunk_args[@]}"} \
+    || break
 done

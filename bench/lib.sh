@@ -43,6 +43,32 @@ require_same_process_count() {
   fi
 }
 
+# run_in_turn SCRIPT LABEL RUN COMMAND...: one run of a queue that a call goes through within
+# $BUDGET_S seconds of $started (the epoch second the call began): a RUN holding its $CHUNKS
+# chunks is skipped (status 0); with less than $MIN_S seconds left none is begun (status 1);
+# a RUN begun with another $P is refused (require_same_process_count); else COMMAND runs with
+# RUN and BUDGET_S (the seconds left) in its environment, and the status is 1 where RUN still
+# lacks chunks after it (stop the queue there), 0 where it is finished. LABEL names RUN in
+# the lines printed.
+run_in_turn() {
+  local script=$1 label=$2 run=$3 left done_now
+  shift 3
+  (( $(finished_chunks "$run") >= CHUNKS )) && { echo "$label: finished"; return 0; }
+  left=$(( BUDGET_S - ($(date +%s) - started) ))
+  if (( left < MIN_S )); then
+    echo "$label: not begun, ${left} s left (MIN_S = $MIN_S)"
+    return 1
+  fi
+  require_same_process_count "$script" "$run"
+  echo "$label: running, ${left} s left"
+  RUN=$run BUDGET_S=$left "$@"
+  done_now=$(finished_chunks "$run")
+  if (( done_now < CHUNKS )); then
+    echo "$label: $done_now of $CHUNKS chunks after this call; stopping"
+    return 1
+  fi
+}
+
 # pack_run RUN OUT: RUN (a run or sweep folder) with its finished chunks into
 # OUT/<basename of RUN>.tar.gz, and the checkpoints of the chunks in flight apart into
 # OUT/<basename>.checkpoints.tar.part00, part01, ... of at most 15 MiB each (none where no
