@@ -21,7 +21,8 @@ ROOT=${ROOT:-runs/gpu}
 OUT=${OUT:-runs/gpu/out}
 BUDGET_S=${BUDGET_S:-560}
 MIN_S=${MIN_S:-60}
-ABLATIONS=${ABLATIONS:-nocutoff occlusion geodesic peak1}
+KNOWN_ABLATIONS="nocutoff occlusion geodesic peak1"
+ABLATIONS=${ABLATIONS:-$KNOWN_ABLATIONS}
 METHODS=${METHODS:-'["TD"]'}
 SEEDS=${SEEDS:-4}
 FIRST_SEED=${FIRST_SEED:-0}
@@ -46,8 +47,8 @@ switches() {
 }
 for name in $ABLATIONS; do
   if ! switches "$name" > /dev/null; then
-    echo "gpu_exp1_ablations.sh: ABLATIONS holds '$name': each must be one of nocutoff," \
-      "occlusion, geodesic, peak1" >&2
+    echo "gpu_exp1_ablations.sh: ABLATIONS holds '$name': each must be one of" \
+      "${KNOWN_ABLATIONS// /, }" >&2
     exit 2
   fi
 done

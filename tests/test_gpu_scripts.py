@@ -307,10 +307,16 @@ def _seeds(env: dict[str, str], tmp_path: Path, **extra: str) -> subprocess.Comp
     return _bash("gpu_exp1_seeds.sh", env)
 
 
-def _first_seeds(fake_env: dict[str, str]) -> list[str]:
+def _calls(fake_env: dict[str, str]) -> list[str]:
     calls = Path(fake_env["FAKE_CALLS"])
-    lines = calls.read_text().splitlines() if calls.exists() else []
-    return [next(w for w in line.split() if w.startswith("trials.first_seed=")) for line in lines]
+    return calls.read_text().splitlines() if calls.exists() else []
+
+
+def _first_seeds(fake_env: dict[str, str]) -> list[str]:
+    return [
+        next(w for w in line.split() if w.startswith("trials.first_seed="))
+        for line in _calls(fake_env)
+    ]
 
 
 def test_gpu_exp1_seeds_stops_after_a_pair_left_unfinished(fake_env, tmp_path):
@@ -395,11 +401,6 @@ def _ablations(env: dict[str, str], tmp_path: Path, **extra: str) -> subprocess.
         **extra,
     }
     return _bash("gpu_exp1_ablations.sh", env)
-
-
-def _calls(fake_env: dict[str, str]) -> list[str]:
-    calls = Path(fake_env["FAKE_CALLS"])
-    return calls.read_text().splitlines() if calls.exists() else []
 
 
 def test_gpu_exp1_ablations_runs_each_switch_in_its_own_folder(fake_env, tmp_path):
