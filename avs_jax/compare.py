@@ -10,7 +10,10 @@ ran, this gives:
 - the improvement of A over B, ``100 (1 - mean(A) / mean(B))``, in actions and in search
   time, with intervals that resample configurations in pairs;
 - the Wilcoxon signed-rank p-value and the sign-flip permutation p-value of the differences
-  in actions.
+  in actions;
+- how many of the trial pairs each side found (every target), how many only A and only B
+  found, and the exact McNemar p-value of those discordant finds (a switch may change what is
+  found more than how fast: a truncated trial counts its whole budget of actions).
 
 The statistics, seeds and definitions are the report's (:func:`avs_jax.report.paired_comparison`):
 a pair whose B is NOSAL gives the numbers of ``report.md``. With ``--seed-means`` each
@@ -51,14 +54,17 @@ from avs_jax.report import (
     ReportError,
     Run,
     fmt_improvements,
+    fmt_p,
     load_run,
     pair_key,
+    pair_up,
     paired_comparison,
     paired_test_cells,
     scopes_of,
     titled_scopes,
     to_json,
 )
+from avs_jax.statistics import mcnemar_exact_p
 
 DESCRIPTION = (
     "Every pair of a run's methods on the configurations both ran: the mean difference in "
@@ -237,6 +243,33 @@ def common_trials(rows_a: list[dict], rows_b: list[dict]) -> tuple[list[dict], l
     return [r for r in rows_a if pair_key(r) in both], [r for r in rows_b if pair_key(r) in both]
 
 
+def found_pairs(rows_a: list[dict], rows_b: list[dict]) -> dict:
+    """Finds on the trial pairs (same layout, target, start, seed) of two row sets: ``pairs``,
+    ``found_a`` and ``found_b`` (trials whose every target was found), ``only_a`` and
+    ``only_b`` (pairs found by that side alone) and ``mcnemar_p``
+    (:func:`~avs_jax.statistics.mcnemar_exact_p` of the two)."""
+    found_a, found_b = (side[:, 0] > 0 for side in pair_up(rows_a, rows_b, ("found",)))
+    only_a, only_b = int(np.sum(found_a & ~found_b)), int(np.sum(found_b & ~found_a))
+    return {
+        "pairs": int(found_a.size),
+        "found_a": int(np.sum(found_a)),
+        "found_b": int(np.sum(found_b)),
+        "only_a": only_a,
+        "only_b": only_b,
+        "mcnemar_p": mcnemar_exact_p(only_a, only_b),
+    }
+
+
+def found_cell(found: dict) -> str:
+    """``found A \\ B (A only \\ B only), p`` of :func:`found_pairs`."""
+    if found["pairs"] == 0:
+        return "-"
+    return (
+        f"{found['found_a']} \\ {found['found_b']} ({found['only_a']} \\ {found['only_b']}), "
+        f"p = {fmt_p(found['mcnemar_p'])}"
+    )
+
+
 def pair_labels(scope: str, a: str, b: str) -> tuple[str, ...]:
     """The labels that seed a pair's statistics (:func:`avs_jax.statistics.rng_for`): those
     of the report's pair with NOSAL for ``b`` = NOSAL, so that both give the same numbers."""
@@ -278,10 +311,11 @@ def build_comparison(
         pairs = []
         for a, run_a, b, run_b, labels in sides:
             rows_a, rows_b = method_rows(run_a, a, targets), method_rows(run_b, b, targets)
+            found = found_pairs(rows_a, rows_b)
             if by_seed_means:
                 rows_a, rows_b = (seed_means(r) for r in common_trials(rows_a, rows_b))
             vs = paired_comparison(rows_a, rows_b, labels, n_boot, seed, n_perm)
-            pairs.append({"method": a, "against": b, **vs})
+            pairs.append({"method": a, "against": b, **vs, "found": found})
         scopes.append({"scope": scope, "targets": targets, "pairs": pairs})
     out: dict = {"run": str(run.path)}
     if against is not None:
@@ -345,13 +379,15 @@ def to_markdown(comparison: dict) -> str:
             f"## {title}",
             "",
             "| A | B | pairs | A − B in actions: mean [95 % CI] | Wilcoxon p | sign-flip p "
-            "| improvement of A over B (%): actions \\ time [95 % CI] |",
-            "| --- | --- | --- | --- | --- | --- | --- |",
+            "| improvement of A over B (%): actions \\ time [95 % CI] "
+            "| found A \\ B of trial pairs (A only \\ B only), exact McNemar p |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- |",
         ]
         for pair in scope["pairs"]:
             cells = " | ".join(paired_test_cells(pair))
             lines.append(
-                f"| {pair['method']} | {pair['against']} | {cells} | {fmt_improvements(pair)} |"
+                f"| {pair['method']} | {pair['against']} | {cells} | {fmt_improvements(pair)} "
+                f"| {found_cell(pair['found'])} |"
             )
     return "\n".join(lines) + "\n"
 

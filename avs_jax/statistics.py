@@ -1,8 +1,9 @@
 """The statistics of ``avs-jax report``, in float64 numpy: descriptive summaries, seeded
 percentile bootstrap intervals (plain and paired), and two paired tests against zero, the
 Wilcoxon signed-rank test (normal approximation with the tie correction, zeros dropped) and
-a sign-flip permutation test (exact for few pairs, seeded Monte Carlo otherwise), and a
-two-sample permutation test of a difference of means (seeded Monte Carlo)."""
+a sign-flip permutation test (exact for few pairs, seeded Monte Carlo otherwise), an exact
+McNemar test of paired yes/no outcomes, and a two-sample permutation test of a difference of
+means (seeded Monte Carlo)."""
 
 from __future__ import annotations
 
@@ -155,6 +156,21 @@ def sign_flip_p(
         signs = rng.choice(np.array([-1.0, 1.0]), size=(k, n))
         count += int(np.sum(np.abs(signs @ d) >= observed - tol))
     return (1 + count) / (1 + n_perm), False
+
+
+def mcnemar_exact_p(only_a: int, only_b: int) -> float:
+    """Two-sided exact McNemar p-value of paired yes/no outcomes (e.g. target found).
+
+    ``only_a`` pairs have the outcome in A alone, ``only_b`` in B alone; concordant pairs carry
+    no information. Under the null each of the ``n = only_a + only_b`` discordant pairs falls
+    either way with probability 1/2, so ``p = min(1, 2 P(X <= min(only_a, only_b)))`` for
+    ``X ~ Binomial(n, 1/2)``, summed exactly in integers. 1.0 without discordant pairs.
+    """
+    if only_a < 0 or only_b < 0:
+        raise ValueError(f"discordant counts must be >= 0, got {only_a} and {only_b}")
+    n = only_a + only_b
+    tail = sum(math.comb(n, k) for k in range(min(only_a, only_b) + 1))
+    return min(1.0, 2 * tail / 2**n)
 
 
 def two_sample_permutation_p(

@@ -8,7 +8,7 @@ import json
 import numpy as np
 import pytest
 
-from avs_jax import compare, report
+from avs_jax import compare, report, statistics
 from avs_jax.config import load_config
 
 from .test_report import SYNTHETIC, paired, synthetic_rows, write_run
@@ -241,10 +241,25 @@ def test_a_run_against_another_pairs_each_method_with_itself(ablated_dir, run_di
         assert pair["actions"]["improvement_pct"] == pytest.approx(
             100.0 * (1.0 - mean_a / mean_b), rel=1e-12
         )
+        found_a, found_b = (by_key(rows, method, "found") for rows in (mine, theirs))
+        only_a = sum(bool(found_a[k]) and not found_b[k] for k in keys)
+        only_b = sum(bool(found_b[k]) and not found_a[k] for k in keys)
+        assert pair["found"] == {
+            "pairs": 24,
+            "found_a": int(sum(found_a[k] for k in keys)),
+            "found_b": int(sum(found_b[k] for k in keys)),
+            "only_a": only_a,
+            "only_b": only_b,
+            "mcnemar_p": statistics.mcnemar_exact_p(only_a, only_b),
+        }
+        assert only_a + only_b > 0  # the synthetic rows do disagree, so the counts are tested
     assert compare.main([str(ablated_dir), "--against", str(run_dir)]) == 0
     text = capsys.readouterr().out
     assert "differ in: sensor.angle_peak_one = true (A) against false (B)." in text
     assert "| TD | TD | 24 |" in text and "| NOSAL | NOSAL | 12 |" in text
+    td = pairs_of(ours, "all targets")[("TD", "TD")]["found"]
+    cell = f"| {td['found_a']} \\ {td['found_b']} ({td['only_a']} \\ {td['only_b']}), p = "
+    assert cell in text
 
 
 def test_a_run_against_itself_differs_in_nothing(run_dir, capsys):

@@ -321,6 +321,25 @@ def test_sign_flip_exact_and_monte_carlo():
     assert mc[0][0] == pytest.approx(0.25, abs=0.03) and mc[0][0] != mc[2][0]
 
 
+@pytest.mark.parametrize("only_a, only_b", [(0, 0), (1, 0), (3, 3), (14, 3), (0, 7), (2, 9)])
+def test_mcnemar_is_the_share_of_discordant_patterns_at_least_as_uneven(only_a, only_b):
+    # Each discordant pair falls to A or B with probability 1/2: enumerate all 2^n ways.
+    n = only_a + only_b
+    to_a = ((np.arange(2**n)[:, None] >> np.arange(n)[None, :]) & 1).sum(axis=1)
+    uneven = np.abs(2 * to_a - n)
+    expected = float(np.mean(uneven >= abs(only_a - only_b)))
+    assert statistics.mcnemar_exact_p(only_a, only_b) == pytest.approx(expected, rel=1e-12)
+
+
+def test_mcnemar_by_hand_and_its_refusal():
+    # 14 against 3 of 17: 2 (1 + 17 + 136 + 680) / 2^17.
+    assert statistics.mcnemar_exact_p(14, 3) == 2 * 834 / 2**17
+    assert statistics.mcnemar_exact_p(3, 14) == statistics.mcnemar_exact_p(14, 3)
+    assert 0.0 < statistics.mcnemar_exact_p(600, 500) < 0.01  # large n: no float overflow
+    with pytest.raises(ValueError, match="got -1 and 2"):
+        statistics.mcnemar_exact_p(-1, 2)
+
+
 # ----------------------------------------------------------------------------- (c) refusals
 
 
