@@ -38,6 +38,7 @@ SUBCOMMANDS = {
     "scene": ("avs_jax.scene_tools", "draw a scene family's layout or print its statistics"),
     "report": ("avs_jax.report", "tables, statistics and figures of a finished run"),
     "compare": ("avs_jax.compare", "paired tests of a run's methods, or against another run's"),
+    "contrast": ("avs_jax.contrast", "whether a switch's effect differs between two settings"),
     "power": ("avs_jax.power", "how often compare's tests would reach a level with more seeds"),
     "merge": ("avs_jax.merge", "join runs of one config, made method by method, into one run"),
     "bench": ("avs_jax.profiling", "profile a search step or run the planner study"),

@@ -129,11 +129,12 @@ two runs (its office, target, start pose and heading, and PRNG key): runs compar
 ``--against`` must agree in them."""
 
 
-def config_changes(run: Run, other: Run) -> list[dict]:
+def config_changes(run: Run, other: Run, named: str | None = None) -> list[dict]:
     """``{"value": "section.key", "run": ..., "against": ...}`` for every config value in
     which ``run`` and ``other`` differ, the trials' ranges and batching
     (:data:`~avs_jax.merge.MERGEABLE`) aside. Raises ReportError where they differ in a
-    ``scene`` value or one of :data:`CONFIGURATION_VALUES`."""
+    ``scene`` value or one of :data:`CONFIGURATION_VALUES`; its message starts with
+    ``named`` (default ``--against OTHER``)."""
     a, b = to_dict(run.config), to_dict(other.config)
     changes = [
         {"value": f"{section}.{key}", "run": a[section][key], "against": b[section].get(key)}
@@ -149,7 +150,7 @@ def config_changes(run: Run, other: Run) -> list[dict]:
     ]
     if fixed:
         raise ReportError(
-            f"--against {other.path}: its {', '.join(fixed)} "
+            f"{named or f'--against {other.path}'}: its {', '.join(fixed)} "
             f"{'differs' if len(fixed) == 1 else 'differ'} from {run.path}'s, so "
             "their trials are not the same configurations; runs compared so must agree in "
             f"every scene value and in {', '.join(CONFIGURATION_VALUES)}"
@@ -192,14 +193,15 @@ def only_seeds(run: Run, seeds: range) -> Run:
     none is, naming the seeds the run holds."""
     kept = [r for r in run.rows if r["seed"] in seeds]
     if not kept:
+        held = seed_spans(sorted({r["seed"] for r in run.rows}))
         raise ReportError(
             f"{run.path} has no finished trial of seed{'s' * (len(seeds) > 1)} "
-            f"{_spans(list(seeds))} (its seeds: {_spans(sorted({r['seed'] for r in run.rows}))})"
+            f"{seed_spans(list(seeds))} (its seeds: {held})"
         )
     return dataclasses.replace(run, rows=kept)
 
 
-def _spans(values: list[int]) -> str:
+def seed_spans(values: list[int]) -> str:
     """Sorted whole numbers as runs of consecutive ones: ``"0 to 11, 14"``; ``"none"``."""
     spans: list[list[int]] = []
     for v in values:
@@ -362,7 +364,9 @@ def to_markdown(comparison: dict) -> str:
         who = f"each method of {comparison['run']} (A) with the same method of {against} (B)"
     if "seeds" in comparison:
         first, last = comparison["seeds"]
-        paired += f", of seed{'s' * (first != last)} {_spans(list(range(first, last + 1)))} only"
+        paired += (
+            f", of seed{'s' * (first != last)} {seed_spans(list(range(first, last + 1)))} only"
+        )
     lines = [
         f"# Paired comparisons: {title}",
         "",

@@ -344,5 +344,5 @@ def test_a_bad_seed_range_is_refused(run_dir, capsys, value, message):
 
 
 def test_seeds_are_named_in_spans_of_consecutive_ones():
-    assert compare._spans([0, 1, 2, 5, 7, 8]) == "0 to 2, 5, 7 to 8"
-    assert compare._spans([3]) == "3" and compare._spans([]) == "none"
+    assert compare.seed_spans([0, 1, 2, 5, 7, 8]) == "0 to 2, 5, 7 to 8"
+    assert compare.seed_spans([3]) == "3" and compare.seed_spans([]) == "none"

@@ -1,0 +1,355 @@
+"""``avs-jax contrast A B C D``: whether a switch changes a method as much in one setting as
+in another.
+
+``avs-jax compare A --against B`` measures a switch (A with it, B without) in one setting;
+run again as ``C --against D`` in another setting (another camera, planner, card or
+budget), the two effects may differ. Both pairs run the same trials, so the difference of
+the two effects can be paired trial by trial: for each method that all four runs finished
+and each configuration ``(layout, target, start, seed)`` all four ran,
+
+    contrast = (A − B) − (C − D)   in actions,
+
+and this gives, per scope (all targets, then each target):
+
+- the mean effect ``A − B`` and ``C − D`` on those configurations, and the mean contrast,
+  each with a percentile bootstrap interval that resamples configurations;
+- the Wilcoxon signed-rank and sign-flip permutation p-values of the contrasts against 0;
+- how many of those trials each run found (every target), and the mean contrast in finds,
+  ``(found A − found B) − (found C − found D)`` with found 1 or 0, with its interval and
+  sign-flip p.
+
+The four runs must be the same trials: A and B, C and D, and A and C must agree in every
+``scene`` value and in :data:`~avs_jax.compare.CONFIGURATION_VALUES`; every other config value
+in which they differ is listed (the switch, the setting and any other). ``--seed-means``
+averages each run's trials over the seeds of a configuration first, over the seeds all four
+ran. Printed as markdown or as JSON with ``--json``; nothing is written.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+import numpy as np
+
+from avs_jax.compare import (
+    config_changes,
+    finished_methods,
+    method_rows,
+    only_seeds,
+    parse_seeds,
+    seed_means,
+    seed_spans,
+)
+from avs_jax.config import ConfigError
+from avs_jax.report import (
+    ReportError,
+    Run,
+    fmt_ci,
+    fmt_num,
+    fmt_p,
+    load_run,
+    pair_key,
+    scopes_of,
+    titled_scopes,
+    to_json,
+)
+from avs_jax.statistics import (
+    bootstrap_indices,
+    percentile_interval,
+    rng_for,
+    sign_flip_p,
+    wilcoxon_signed_rank,
+)
+
+DESCRIPTION = (
+    "The difference of two paired effects, (A - B) - (C - D), trial by trial on the "
+    "configurations all four runs ran: whether a switch (A with it, B without) changes a "
+    "method as much as in another setting (C with it, D without), with 95 % bootstrap "
+    "intervals and the paired Wilcoxon and sign-flip tests (printed; nothing is written)."
+)
+"""The ``--help`` text."""
+
+SIDES = ("A", "B", "C", "D")
+"""The four runs' names, in the order of the command line."""
+
+
+def common_keys(row_sets: list[list[dict]]) -> list[tuple]:
+    """The sorted (layout, target, start, seed) keys that every one of ``row_sets`` holds."""
+    keys = set.intersection(*({pair_key(r) for r in rows} for rows in row_sets))
+    return sorted(keys)
+
+
+def values_on(rows: list[dict], keys: list[tuple], column: str) -> np.ndarray:
+    """``column`` of ``rows`` on ``keys`` (each held once): float64, shape (len(keys),)."""
+    by_key = {pair_key(r): r for r in rows}
+    return np.array([float(by_key[k][column]) for k in keys], np.float64)
+
+
+def resampled_means(columns: np.ndarray, rng: np.random.Generator, n_boot: int) -> dict:
+    """Means of each column of ``columns`` (float64, shape (pairs, q)) with percentile
+    bootstrap intervals, every column resampled with the same configurations (rows):
+    ``[{"mean", "ci"}] * q``."""
+    pairs, q = columns.shape
+    if pairs == 0:
+        return [{"mean": math.nan, "ci": [math.nan, math.nan]} for _ in range(q)]
+    boot = columns[bootstrap_indices(pairs, rng, n_boot)].mean(axis=1)
+    return [
+        {"mean": float(columns[:, j].mean()), "ci": list(percentile_interval(boot[:, j]))}
+        for j in range(q)
+    ]
+
+
+def contrast_block(
+    row_sets: list[list[dict]],
+    labels: tuple[str, ...],
+    n_boot: int,
+    seed: int,
+    n_perm: int,
+    by_seed_means: bool = False,
+) -> dict:
+    """The contrast of one method in one scope. ``row_sets``: the method's rows of A, B, C
+    and D; ``labels`` seed the bootstrap and sign flips (:func:`~avs_jax.statistics.rng_for`).
+    With ``by_seed_means`` each set is first cut to the trials all four ran and averaged over
+    the seeds of each configuration (:func:`~avs_jax.compare.seed_means`)."""
+    keys = common_keys(row_sets)
+    found = [values_on(rows, keys, "found") > 0 for rows in row_sets]
+    if by_seed_means:
+        kept = set(keys)
+        row_sets = [seed_means([r for r in rows if pair_key(r) in kept]) for rows in row_sets]
+        keys = common_keys(row_sets)
+    a, b, c, d = (values_on(rows, keys, "actions") for rows in row_sets)
+    contrast = (a - b) - (c - d)
+    columns = np.stack([a - b, c - d, contrast], axis=1)
+    effect_ab, effect_cd, mean_contrast = resampled_means(
+        columns, rng_for(seed, "contrast", *labels), n_boot
+    )
+    out: dict = {"pairs": len(keys), "effect_ab": effect_ab, "effect_cd": effect_cd}
+    out["contrast"] = mean_contrast
+    p_flip, exact = sign_flip_p(contrast, rng_for(seed, "contrast sign-flip", *labels), n_perm)
+    out["contrast"].update(
+        wilcoxon=wilcoxon_signed_rank(contrast), sign_flip_p=p_flip, sign_flip_exact=exact
+    )
+    fa, fb, fc, fd = (f.astype(np.float64) for f in found)
+    finds = (fa - fb) - (fc - fd)
+    p_found, exact_found = sign_flip_p(finds, rng_for(seed, "finds sign-flip", *labels), n_perm)
+    out["found"] = {
+        "trials": int(fa.size),
+        **{side: int(f.sum()) for side, f in zip(SIDES, found)},
+        "contrast": resampled_means(finds[:, None], rng_for(seed, "finds", *labels), n_boot)[0],
+        "sign_flip_p": p_found,
+        "sign_flip_exact": exact_found,
+    }
+    return out
+
+
+def shared_methods(runs: list[Run], asked: list[str] | None) -> list[str]:
+    """The methods with finished trials in all of ``runs``, in the first run's order, or
+    ``asked`` (each checked to be one of those, named once). Raises ReportError."""
+    held = [set(finished_methods(r)) for r in runs]
+    common = [m for m in finished_methods(runs[0]) if all(m in h for h in held)]
+    if asked is None:
+        if not common:
+            each = "; ".join(
+                f"{r.path}: {', '.join(sorted(h)) or 'none'}" for r, h in zip(runs, held)
+            )
+            raise ReportError(
+                f"the four runs have no method with finished trials in all of them ({each})"
+            )
+        return common
+    unknown = [m for m in asked if m not in common]
+    if unknown:
+        raise ReportError(
+            f"--methods: {', '.join(unknown)} not finished in all four runs; all four hold "
+            f"{', '.join(common) or 'no method'}"
+        )
+    if len(set(asked)) != len(asked):
+        raise ReportError(f"--methods: {' '.join(asked)} names a method twice")
+    return list(asked)
+
+
+def build_contrast(
+    runs: list[Run],
+    methods: list[str],
+    n_boot: int = 2000,
+    seed: int = 0,
+    n_perm: int = 10_000,
+    by_seed_means: bool = False,
+    seeds: range | None = None,
+) -> dict:
+    """The contrast of every one of ``methods`` in every scope, JSON-ready, for ``runs`` =
+    [A, B, C, D], with the config values in which A and B, C and D, and A and C differ
+    (:func:`~avs_jax.compare.config_changes`, which raises first for runs whose trials are
+    not the same). ``seeds`` keeps only those seeds' trials
+    (:func:`~avs_jax.compare.only_seeds`)."""
+    a, b, c, d = runs
+    differences = {
+        "A against B": config_changes(a, b, f"B = {b.path}"),
+        "C against D": config_changes(c, d, f"D = {d.path}"),
+        "A against C": config_changes(a, c, f"C = {c.path}"),
+    }
+    if seeds is not None:
+        runs = [only_seeds(r, seeds) for r in runs]
+    scopes = []
+    for scope, targets in scopes_of(runs[0].config):
+        blocks = []
+        for m in methods:
+            row_sets = [method_rows(r, m, targets) for r in runs]
+            block = contrast_block(row_sets, (scope, m), n_boot, seed, n_perm, by_seed_means)
+            blocks.append({"method": m, **block})
+        scopes.append({"scope": scope, "targets": targets, "methods": blocks})
+    out: dict = {"runs": {side: str(r.path) for side, r in zip(SIDES, runs)}}
+    if seeds is not None:
+        out["seeds"] = [seeds[0], seeds[-1]]
+    return {
+        **out,
+        "differences": differences,
+        "methods": methods,
+        "bootstrap": {"resamples": n_boot, "seed": seed},
+        "sign_flip_permutations": n_perm,
+        "paired_on": "seed means of configurations" if by_seed_means else "trials",
+        "scopes": scopes,
+    }
+
+
+def _changes_line(pair: str, changes: list[dict]) -> str:
+    first, second = pair.split(" against ")
+    if not changes:
+        return f"- {pair}: no value but the trials' ranges and batching."
+    listed = "; ".join(
+        f"{c['value']} = {json.dumps(c['run'])} ({first}) against {json.dumps(c['against'])} "
+        f"({second})"
+        for c in changes
+    )
+    return f"- {pair}: {listed}."
+
+
+def _mean_cell(block: dict, digits: int = 2) -> str:
+    return f"{fmt_num(block['mean'], digits)} {fmt_ci(block['ci'], digits)}"
+
+
+def _flip(p: float, exact: bool) -> str:
+    return fmt_p(p) + (" (exact)" if exact else "")
+
+
+def to_markdown(contrast: dict) -> str:
+    """The contrast as markdown: the four runs, their config differences, one table per
+    scope (headed as the report's, :func:`~avs_jax.report.titled_scopes`)."""
+    boot = contrast["bootstrap"]
+    if contrast["paired_on"] == "seed means of configurations":
+        paired = (
+            "the configurations (layout, target, start) all four ran, each run's trials "
+            "averaged over the seeds of a configuration first"
+        )
+    else:
+        paired = "the configurations (layout, target, start, seed) all four ran"
+    if "seeds" in contrast:
+        first, last = contrast["seeds"]
+        paired += (
+            f", of seed{'s' * (first != last)} {seed_spans(list(range(first, last + 1)))} only"
+        )
+    runs = contrast["runs"]
+    lines = [
+        "# Contrast of two effects: (A − B) − (C − D)",
+        "",
+        *[f"- {side}: {runs[side]}" for side in SIDES],
+        "",
+        f"Each row pairs the four runs of one method on {paired}. Effects are differences in "
+        "actions; the contrast is their difference, configuration by configuration (below 0: "
+        "the switch lowers the actions more in the first setting). Finds: trials whose every "
+        "target was found. Intervals: 95 % percentile bootstrap, "
+        f"{boot['resamples']} resamples, seed {boot['seed']}, configurations resampled.",
+        "",
+        "The configs differ in:",
+        "",
+        *[_changes_line(pair, changes) for pair, changes in contrast["differences"].items()],
+    ]
+    for title, scope in titled_scopes(contrast["scopes"]):
+        lines += [
+            "",
+            f"## {title}",
+            "",
+            "| method | pairs | A − B: mean [95 % CI] | C − D: mean [95 % CI] "
+            "| (A − B) − (C − D): mean [95 % CI] | Wilcoxon p | sign-flip p "
+            "| found A \\ B \\ C \\ D | finds (A − B) − (C − D): mean [95 % CI], sign-flip p |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        ]
+        for m in scope["methods"]:
+            c, f = m["contrast"], m["found"]
+            wilcoxon = fmt_p(c["wilcoxon"]["p"]) if c["wilcoxon"]["n"] else "- (all 0)"
+            counts = " \\ ".join(str(f[side]) for side in SIDES)
+            lines.append(
+                f"| {m['method']} | {m['pairs']} | {_mean_cell(m['effect_ab'])} "
+                f"| {_mean_cell(m['effect_cd'])} | {_mean_cell(c)} | {wilcoxon} "
+                f"| {_flip(c['sign_flip_p'], c['sign_flip_exact'])} | {counts} "
+                f"| {_mean_cell(f['contrast'], 3)}, "
+                f"p = {_flip(f['sign_flip_p'], f['sign_flip_exact'])} |"
+            )
+    return "\n".join(lines) + "\n"
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="avs-jax contrast", description=DESCRIPTION)
+    for side, role in zip(
+        SIDES,
+        (
+            "the first setting with the switch",
+            "the first setting without it",
+            "the second setting with the switch",
+            "the second setting without it",
+        ),
+    ):
+        p.add_argument(f"run_{side.lower()}", metavar=side, help=f"run folder: {role}")
+    p.add_argument(
+        "--methods",
+        nargs="+",
+        default=None,
+        metavar="METHOD",
+        help="the methods to contrast (default: those all four runs finished)",
+    )
+    p.add_argument("--bootstrap", type=int, default=2000, help="bootstrap resamples")
+    p.add_argument("--permutations", type=int, default=10_000, help="sign-flip patterns drawn")
+    p.add_argument("--seed", type=int, default=0, help="seed of the bootstrap and permutations")
+    p.add_argument(
+        "--seed-means",
+        action="store_true",
+        help="pair configurations (layout, target, start), each run's trials averaged over "
+        "their seeds first, instead of trials",
+    )
+    p.add_argument(
+        "--seeds",
+        default=None,
+        metavar="FIRST-LAST",
+        help="only the trials of these seeds (e.g. 0-3, or one seed: 2), in all four runs",
+    )
+    p.add_argument("--json", action="store_true", help="print JSON instead of markdown")
+    return p
+
+
+def main(argv: list[str]) -> int:
+    """``avs-jax contrast A B C D [--methods M ...] [--seeds F-L] [--seed-means]
+    [--bootstrap N] [--permutations N] [--seed S] [--json]``; returns 0, or 2 with one
+    ``avs-jax contrast: error: ...`` line on stderr."""
+    from avs_jax.cli import error_line
+
+    args = _parser().parse_args(argv)
+    try:
+        if args.bootstrap < 1 or args.permutations < 1:
+            raise ReportError("--bootstrap and --permutations must be >= 1")
+        seeds = None if args.seeds is None else parse_seeds(args.seeds)
+        runs = [load_run(getattr(args, f"run_{side.lower()}")) for side in SIDES]
+        cut = runs if seeds is None else [only_seeds(r, seeds) for r in runs]
+        methods = shared_methods(cut, args.methods)
+        stats = (args.bootstrap, args.seed, args.permutations, args.seed_means)
+        contrast = build_contrast(runs, methods, *stats, seeds=seeds)
+    except (ConfigError, OSError) as e:
+        print(error_line("contrast", e), file=sys.stderr)
+        return 2
+    print(to_json(contrast) if args.json else to_markdown(contrast), end="")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
