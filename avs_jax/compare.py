@@ -419,24 +419,38 @@ def _parser() -> argparse.ArgumentParser:
         help="pair each method with the same method of this run (an ablation: the runs "
         "differ in a switch, not in their trials) instead of with the run's other methods",
     )
+    add_pairing_options(p, "each method's", "in both runs with --against")
+    return p
+
+
+def add_pairing_options(p: argparse.ArgumentParser, whose: str, where: str) -> None:
+    """``--bootstrap``, ``--permutations``, ``--seed``, ``--seed-means``, ``--seeds`` and
+    ``--json`` of the commands that pair trials (compare, contrast); ``whose`` trials are
+    averaged by ``--seed-means``, and ``where`` ends ``--seeds``' help."""
     p.add_argument("--bootstrap", type=int, default=2000, help="bootstrap resamples")
     p.add_argument("--permutations", type=int, default=10_000, help="sign-flip patterns drawn")
     p.add_argument("--seed", type=int, default=0, help="seed of the bootstrap and permutations")
     p.add_argument(
         "--seed-means",
         action="store_true",
-        help="pair configurations (layout, target, start), each method's trials averaged "
+        help=f"pair configurations (layout, target, start), {whose} trials averaged "
         "over their seeds first, instead of trials",
     )
     p.add_argument(
         "--seeds",
         default=None,
         metavar="FIRST-LAST",
-        help="only the trials of these seeds (e.g. 8-11, or one seed: 8), in both runs with "
-        "--against",
+        help=f"only the trials of these seeds (e.g. 8-11, or one seed: 8), {where}",
     )
     p.add_argument("--json", action="store_true", help="print JSON instead of markdown")
-    return p
+
+
+def pairing_seeds(args: argparse.Namespace) -> range | None:
+    """The checked ``--seeds`` of :func:`add_pairing_options` (None without it). Raises
+    ReportError for ``--bootstrap`` or ``--permutations`` below 1 or a bad range."""
+    if args.bootstrap < 1 or args.permutations < 1:
+        raise ReportError("--bootstrap and --permutations must be >= 1")
+    return None if args.seeds is None else parse_seeds(args.seeds)
 
 
 def main(argv: list[str]) -> int:
@@ -447,9 +461,7 @@ def main(argv: list[str]) -> int:
 
     args = _parser().parse_args(argv)
     try:
-        if args.bootstrap < 1 or args.permutations < 1:
-            raise ReportError("--bootstrap and --permutations must be >= 1")
-        seeds = None if args.seeds is None else parse_seeds(args.seeds)
+        seeds = pairing_seeds(args)
         run = load_run(args.run_dir)
         other = None if args.against is None else load_run(args.against)
         if seeds is not None:  # first, so that the methods are those with trials of the seeds

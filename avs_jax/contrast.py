@@ -35,11 +35,12 @@ import sys
 import numpy as np
 
 from avs_jax.compare import (
+    add_pairing_options,
     config_changes,
     finished_methods,
     method_rows,
     only_seeds,
-    parse_seeds,
+    pairing_seeds,
     seed_means,
     seed_spans,
 )
@@ -309,22 +310,7 @@ def _parser() -> argparse.ArgumentParser:
         metavar="METHOD",
         help="the methods to contrast (default: those all four runs finished)",
     )
-    p.add_argument("--bootstrap", type=int, default=2000, help="bootstrap resamples")
-    p.add_argument("--permutations", type=int, default=10_000, help="sign-flip patterns drawn")
-    p.add_argument("--seed", type=int, default=0, help="seed of the bootstrap and permutations")
-    p.add_argument(
-        "--seed-means",
-        action="store_true",
-        help="pair configurations (layout, target, start), each run's trials averaged over "
-        "their seeds first, instead of trials",
-    )
-    p.add_argument(
-        "--seeds",
-        default=None,
-        metavar="FIRST-LAST",
-        help="only the trials of these seeds (e.g. 0-3, or one seed: 2), in all four runs",
-    )
-    p.add_argument("--json", action="store_true", help="print JSON instead of markdown")
+    add_pairing_options(p, "each run's", "in all four runs")
     return p
 
 
@@ -336,9 +322,7 @@ def main(argv: list[str]) -> int:
 
     args = _parser().parse_args(argv)
     try:
-        if args.bootstrap < 1 or args.permutations < 1:
-            raise ReportError("--bootstrap and --permutations must be >= 1")
-        seeds = None if args.seeds is None else parse_seeds(args.seeds)
+        seeds = pairing_seeds(args)
         runs = [load_run(getattr(args, f"run_{side.lower()}")) for side in SIDES]
         cut = runs if seeds is None else [only_seeds(r, seeds) for r in runs]
         methods = shared_methods(cut, args.methods)
