@@ -89,7 +89,7 @@ def values_on(rows: list[dict], keys: list[tuple], column: str) -> np.ndarray:
     return np.array([float(by_key[k][column]) for k in keys], np.float64)
 
 
-def resampled_means(columns: np.ndarray, rng: np.random.Generator, n_boot: int) -> dict:
+def resampled_means(columns: np.ndarray, rng: np.random.Generator, n_boot: int) -> list[dict]:
     """Means of each column of ``columns`` (float64, shape (pairs, q)) with percentile
     bootstrap intervals, every column resampled with the same configurations (rows):
     ``[{"mean", "ci"}] * q``."""
@@ -231,7 +231,9 @@ def _mean_cell(block: dict, digits: int = 2) -> str:
     return f"{fmt_num(block['mean'], digits)} {fmt_ci(block['ci'], digits)}"
 
 
-def _flip(p: float, exact: bool) -> str:
+def _flip(p: float | None, exact: bool) -> str:
+    if p is None or not math.isfinite(p):
+        return "-"
     return fmt_p(p) + (" (exact)" if exact else "")
 
 
@@ -279,7 +281,9 @@ def to_markdown(contrast: dict) -> str:
         ]
         for m in scope["methods"]:
             c, f = m["contrast"], m["found"]
-            wilcoxon = fmt_p(c["wilcoxon"]["p"]) if c["wilcoxon"]["n"] else "- (all 0)"
+            wilcoxon = fmt_p(c["wilcoxon"]["p"]) if c["wilcoxon"]["n"] else "-"
+            if m["pairs"] and not c["wilcoxon"]["n"]:
+                wilcoxon = "- (all 0)"
             counts = " \\ ".join(str(f[side]) for side in SIDES)
             lines.append(
                 f"| {m['method']} | {m['pairs']} | {_mean_cell(m['effect_ab'])} "

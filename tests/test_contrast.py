@@ -170,3 +170,16 @@ def test_runs_of_other_trials_are_refused(four, tmp_path, capsys):
     folder = write_run(tmp_path / "bu", bu, synthetic_rows(bu))
     assert contrast.main([str(four["A"]), str(four["B"]), str(four["C"]), str(folder)]) == 2
     assert "no method with finished trials in all of them" in capsys.readouterr().err
+
+
+def test_runs_without_a_common_trial_give_empty_rows(four, tmp_path, capsys):
+    later = config_of("trials.first_seed=2")
+    folder = write_run(tmp_path / "later", later, synthetic_rows(later))
+    argv = [str(four["A"]), str(four["B"]), str(four["C"]), str(folder)]
+    block = block_of(contrast_json(capsys, *argv), "all targets", "TD")
+    assert block["pairs"] == 0 and block["found"]["trials"] == 0
+    assert block["contrast"]["mean"] is None and block["contrast"]["wilcoxon"]["n"] == 0
+    assert contrast.main(argv) == 0
+    assert "| TD | 0 | - [-, -] | - [-, -] | - [-, -] | - | - | 0 \\ 0 \\ 0 \\ 0 |" in (
+        capsys.readouterr().out
+    )
