@@ -88,7 +88,7 @@ def finished_methods(run: Run) -> list[str]:
     return [m for m in run.methods if any(r["method"] == m for r in run.rows)]
 
 
-def _asked_methods(asked: list[str], present: list[str], where: str) -> list[str]:
+def asked_methods(asked: list[str], present: list[str], where: str) -> list[str]:
     """``asked``, each checked to be one of ``present`` and named once; ``where`` ends the
     message for one that is not. Raises ReportError."""
     unknown = [m for m in asked if m not in present]
@@ -107,7 +107,7 @@ def chosen_methods(run: Run, asked: list[str] | None, command: str = "compare") 
     methods = present
     if asked is not None:
         held = ", ".join(present) or "no method"
-        methods = _asked_methods(
+        methods = asked_methods(
             asked, present, f"not in {run.path}, whose finished trials are of {held}"
         )
     if len(methods) < 2:
@@ -166,7 +166,7 @@ def shared_methods(run: Run, other: Run, asked: list[str] | None) -> list[str]:
     both = [m for m in mine if m in theirs]
     if asked is not None:
         where = f"not finished in both {run.path} and {other.path}; both hold"
-        return _asked_methods(asked, both, f"{where} {', '.join(both) or 'no method'}")
+        return asked_methods(asked, both, f"{where} {', '.join(both) or 'no method'}")
     if not both:
         raise ReportError(
             f"{run.path} ({', '.join(mine) or 'no method'}) and {other.path} "
@@ -334,15 +334,26 @@ def build_comparison(
     }
 
 
+def listed_changes(changes: list[dict], first: str = "A", second: str = "B") -> str:
+    """:func:`config_changes` as ``value = X (first) against Y (second); ...``."""
+    return "; ".join(
+        f"{c['value']} = {json.dumps(c['run'])} ({first}) against {json.dumps(c['against'])} "
+        f"({second})"
+        for c in changes
+    )
+
+
+def seeds_clause(seeds: list[int]) -> str:
+    """``", of seeds 8 to 11 only"`` for the ``[first, last]`` seeds of a comparison."""
+    first, last = seeds
+    return f", of seed{'s' * (first != last)} {seed_spans(list(range(first, last + 1)))} only"
+
+
 def _changes_line(comparison: dict) -> str:
     changes = comparison["differences"]
     if not changes:
         return "The two runs' configs differ in no value but the trials' ranges and batching."
-    listed = "; ".join(
-        f"{c['value']} = {json.dumps(c['run'])} (A) against {json.dumps(c['against'])} (B)"
-        for c in changes
-    )
-    return f"The two runs' configs differ in: {listed}."
+    return f"The two runs' configs differ in: {listed_changes(changes)}."
 
 
 def to_markdown(comparison: dict) -> str:
@@ -363,10 +374,7 @@ def to_markdown(comparison: dict) -> str:
         title = f"{comparison['run']} (A) against {against} (B)"
         who = f"each method of {comparison['run']} (A) with the same method of {against} (B)"
     if "seeds" in comparison:
-        first, last = comparison["seeds"]
-        paired += (
-            f", of seed{'s' * (first != last)} {seed_spans(list(range(first, last + 1)))} only"
-        )
+        paired += seeds_clause(comparison["seeds"])
     lines = [
         f"# Paired comparisons: {title}",
         "",

@@ -28,7 +28,6 @@ ran. Printed as markdown or as JSON with ``--json``; nothing is written.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 
@@ -36,13 +35,15 @@ import numpy as np
 
 from avs_jax.compare import (
     add_pairing_options,
+    asked_methods,
     config_changes,
     finished_methods,
+    listed_changes,
     method_rows,
     only_seeds,
     pairing_seeds,
     seed_means,
-    seed_spans,
+    seeds_clause,
 )
 from avs_jax.config import ConfigError
 from avs_jax.report import (
@@ -151,24 +152,15 @@ def shared_methods(runs: list[Run], asked: list[str] | None) -> list[str]:
     ``asked`` (each checked to be one of those, named once). Raises ReportError."""
     held = [set(finished_methods(r)) for r in runs]
     common = [m for m in finished_methods(runs[0]) if all(m in h for h in held)]
-    if asked is None:
-        if not common:
-            each = "; ".join(
-                f"{r.path}: {', '.join(sorted(h)) or 'none'}" for r, h in zip(runs, held)
-            )
-            raise ReportError(
-                f"the four runs have no method with finished trials in all of them ({each})"
-            )
-        return common
-    unknown = [m for m in asked if m not in common]
-    if unknown:
+    if asked is not None:
+        where = f"not finished in all four runs; all four hold {', '.join(common) or 'no method'}"
+        return asked_methods(asked, common, where)
+    if not common:
+        each = "; ".join(f"{r.path}: {', '.join(sorted(h)) or 'none'}" for r, h in zip(runs, held))
         raise ReportError(
-            f"--methods: {', '.join(unknown)} not finished in all four runs; all four hold "
-            f"{', '.join(common) or 'no method'}"
+            f"the four runs have no method with finished trials in all of them ({each})"
         )
-    if len(set(asked)) != len(asked):
-        raise ReportError(f"--methods: {' '.join(asked)} names a method twice")
-    return list(asked)
+    return common
 
 
 def build_contrast(
@@ -216,15 +208,9 @@ def build_contrast(
 
 
 def _changes_line(pair: str, changes: list[dict]) -> str:
-    first, second = pair.split(" against ")
     if not changes:
         return f"- {pair}: no value but the trials' ranges and batching."
-    listed = "; ".join(
-        f"{c['value']} = {json.dumps(c['run'])} ({first}) against {json.dumps(c['against'])} "
-        f"({second})"
-        for c in changes
-    )
-    return f"- {pair}: {listed}."
+    return f"- {pair}: {listed_changes(changes, *pair.split(' against '))}."
 
 
 def _mean_cell(block: dict, digits: int = 2) -> str:
@@ -249,10 +235,7 @@ def to_markdown(contrast: dict) -> str:
     else:
         paired = "the configurations (layout, target, start, seed) all four ran"
     if "seeds" in contrast:
-        first, last = contrast["seeds"]
-        paired += (
-            f", of seed{'s' * (first != last)} {seed_spans(list(range(first, last + 1)))} only"
-        )
+        paired += seeds_clause(contrast["seeds"])
     runs = contrast["runs"]
     lines = [
         "# Contrast of two effects: (A − B) − (C − D)",
