@@ -4,7 +4,7 @@ modules (see :data:`SUBCOMMANDS`).
 
 Every input error, of every subcommand, ends the command with one line on stderr,
 ``avs-jax COMMAND: error: MESSAGE``, and exit status 2, before any folder or file is made
-(:func:`error_line`).
+(:func:`avs_jax.command_errors.error_line`).
 """
 
 from __future__ import annotations
@@ -14,13 +14,13 @@ import contextlib
 import importlib
 import io
 import math
-import re
 import shlex
 import sys
 import time
 from pathlib import Path
 
 from avs_jax import compile_cache
+from avs_jax.command_errors import USER_ERRORS, failed
 from avs_jax.config import Config, ConfigError, config_files, dump_toml, load_config
 from avs_jax.usage import add_overrides_option
 
@@ -51,9 +51,6 @@ COMPILING = ("run", "replay", "ica", "scene", "bench", "sweep")
 """Subcommands that compile JAX programs, with the persistent compilation cache
 (:mod:`avs_jax.compile_cache`)."""
 
-USER_ERRORS = (ConfigError, OSError)
-"""Errors that are the input's fault (a bad value, file or folder): one line and exit 2."""
-
 WARP_NOISE = ("Failed to import warp:", "Failed to import mujoco_warp:")
 """The starts of the lines ``mujoco.mjx`` prints on stdout at import when the optional Warp
 backend is not installed. avs_jax never uses Warp; on stdout these lines would end up in
@@ -79,20 +76,6 @@ def import_mjx_quietly(module: str = "mujoco.mjx") -> None:
         for line in captured.getvalue().splitlines(keepends=True):
             if not line.startswith(WARP_NOISE):
                 sys.stdout.write(line)
-
-
-def error_line(command: str, error: BaseException) -> str:
-    """``avs-jax COMMAND: error: MESSAGE`` on one line: newlines in the message become
-    spaces, a message that starts with ``COMMAND:`` loses it (no doubled prefix), and an
-    OSError reads ``FILE: REASON``."""
-    if isinstance(error, OSError) and error.strerror:
-        message = f"{error.filename}: {error.strerror}" if error.filename else error.strerror
-    else:
-        message = str(error)
-    message = re.sub(r"\s*\n\s*", " ", message.strip())
-    if message.startswith(f"{command}:"):
-        message = message[len(command) + 1 :].lstrip()
-    return f"avs-jax {command}: error: {message}"
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -297,8 +280,7 @@ def main(argv: list[str] | None = None) -> int:
             return _show(args)
         return _run(args)
     except USER_ERRORS as e:
-        print(error_line(command, e), file=sys.stderr)
-        return 2
+        return failed(command, e)
     except KeyboardInterrupt:
         kept = {"run": "chunks", "sweep": "chunks and variants"}
         done = (

@@ -45,7 +45,8 @@ import sys
 
 import numpy as np
 
-from avs_jax.config import ConfigError, to_dict
+from avs_jax.command_errors import print_result
+from avs_jax.config import to_dict
 from avs_jax.merge import MERGEABLE
 from avs_jax.report import (
     BASELINE,
@@ -53,6 +54,7 @@ from avs_jax.report import (
     QUANTITIES,
     ReportError,
     Run,
+    check_resampling,
     fmt_improvements,
     fmt_p,
     load_run,
@@ -456,8 +458,7 @@ def add_pairing_options(p: argparse.ArgumentParser, whose: str, where: str) -> N
 def pairing_seeds(args: argparse.Namespace) -> range | None:
     """The checked ``--seeds`` of :func:`add_pairing_options` (None without it). Raises
     ReportError for ``--bootstrap`` or ``--permutations`` below 1 or a bad range."""
-    if args.bootstrap < 1 or args.permutations < 1:
-        raise ReportError("--bootstrap and --permutations must be >= 1")
+    check_resampling(args.bootstrap, args.permutations)
     return None if args.seeds is None else parse_seeds(args.seeds)
 
 
@@ -465,27 +466,25 @@ def main(argv: list[str]) -> int:
     """``avs-jax compare DIR [--against OTHER] [--methods M ...] [--bootstrap N]
     [--permutations N] [--seed S] [--seed-means] [--json]``; returns 0, or 2 with one
     ``avs-jax compare: error: ...`` line on stderr."""
-    from avs_jax.cli import error_line
-
     args = _parser().parse_args(argv)
-    try:
-        seeds = pairing_seeds(args)
-        run = load_run(args.run_dir)
-        other = None if args.against is None else load_run(args.against)
-        if seeds is not None:  # first, so that the methods are those with trials of the seeds
-            run = only_seeds(run, seeds)
-            other = None if other is None else only_seeds(other, seeds)
-        if other is None:
-            methods = chosen_methods(run, args.methods)
-        else:
-            methods = shared_methods(run, other, args.methods)
-        stats = (args.bootstrap, args.seed, args.permutations, args.seed_means)
-        comparison = build_comparison(run, methods, *stats, against=other, seeds=seeds)
-    except (ConfigError, OSError) as e:
-        print(error_line("compare", e), file=sys.stderr)
-        return 2
-    print(to_json(comparison) if args.json else to_markdown(comparison), end="")
-    return 0
+    render = to_json if args.json else to_markdown
+    return print_result("compare", lambda: _comparison(args), render)
+
+
+def _comparison(args: argparse.Namespace) -> dict:
+    """The comparison :func:`main`'s parsed ``args`` ask for (:func:`build_comparison`)."""
+    seeds = pairing_seeds(args)
+    run = load_run(args.run_dir)
+    other = None if args.against is None else load_run(args.against)
+    if seeds is not None:  # first, so that the methods are those with trials of the seeds
+        run = only_seeds(run, seeds)
+        other = None if other is None else only_seeds(other, seeds)
+    if other is None:
+        methods = chosen_methods(run, args.methods)
+    else:
+        methods = shared_methods(run, other, args.methods)
+    stats = (args.bootstrap, args.seed, args.permutations, args.seed_means)
+    return build_comparison(run, methods, *stats, against=other, seeds=seeds)
 
 
 if __name__ == "__main__":

@@ -33,6 +33,7 @@ import sys
 
 import numpy as np
 
+from avs_jax.command_errors import print_result
 from avs_jax.compare import (
     add_pairing_options,
     asked_methods,
@@ -45,7 +46,6 @@ from avs_jax.compare import (
     seed_means,
     seeds_clause,
 )
-from avs_jax.config import ConfigError
 from avs_jax.report import (
     ReportError,
     Run,
@@ -305,21 +305,19 @@ def main(argv: list[str]) -> int:
     """``avs-jax contrast A B C D [--methods M ...] [--seeds F-L] [--seed-means]
     [--bootstrap N] [--permutations N] [--seed S] [--json]``; returns 0, or 2 with one
     ``avs-jax contrast: error: ...`` line on stderr."""
-    from avs_jax.cli import error_line
-
     args = _parser().parse_args(argv)
-    try:
-        seeds = pairing_seeds(args)
-        runs = [load_run(getattr(args, f"run_{side.lower()}")) for side in SIDES]
-        cut = runs if seeds is None else [only_seeds(r, seeds) for r in runs]
-        methods = shared_methods(cut, args.methods)
-        stats = (args.bootstrap, args.seed, args.permutations, args.seed_means)
-        contrast = build_contrast(runs, methods, *stats, seeds=seeds)
-    except (ConfigError, OSError) as e:
-        print(error_line("contrast", e), file=sys.stderr)
-        return 2
-    print(to_json(contrast) if args.json else to_markdown(contrast), end="")
-    return 0
+    render = to_json if args.json else to_markdown
+    return print_result("contrast", lambda: _contrast(args), render)
+
+
+def _contrast(args: argparse.Namespace) -> dict:
+    """The contrast :func:`main`'s parsed ``args`` ask for (:func:`build_contrast`)."""
+    seeds = pairing_seeds(args)
+    runs = [load_run(getattr(args, f"run_{side.lower()}")) for side in SIDES]
+    cut = runs if seeds is None else [only_seeds(r, seeds) for r in runs]
+    methods = shared_methods(cut, args.methods)
+    stats = (args.bootstrap, args.seed, args.permutations, args.seed_means)
+    return build_contrast(runs, methods, *stats, seeds=seeds)
 
 
 if __name__ == "__main__":

@@ -43,12 +43,12 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import NamedTuple
 
 from avs_jax import provenance
+from avs_jax.command_errors import USER_ERRORS, failed
 from avs_jax.config import Config, ConfigError, dump_toml, to_dict
 from avs_jax.experiments import (
     CSV_FIELDS,
@@ -345,14 +345,11 @@ def main(argv: list[str]) -> int:
     """``avs-jax merge RUN_DIR... --out DIR [--methods M...]``; returns 0, or 2 with one
     ``avs-jax merge: error: ...`` line on stderr (nothing written) for runs that cannot be
     merged."""
-    from avs_jax.cli import error_line
-
     args = _parser().parse_args(argv)
     try:
         merged = merge_runs(args.out, args.run_dirs, args.methods)
-    except (ConfigError, OSError) as e:
-        print(error_line("merge", e), file=sys.stderr)
-        return 2
+    except USER_ERRORS as e:
+        return failed("merge", e)
     methods = sorted({r["method"] for r in merged.rows})
     print(f"{len(merged.rows)} trials of {', '.join(methods)} in {Path(args.out) / 'trials.csv'}")
     envs = provenance.environments(merged.provenance)

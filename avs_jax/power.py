@@ -46,8 +46,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from avs_jax.command_errors import print_result
 from avs_jax.compare import add_run_and_methods, chosen_methods, method_pairs, method_rows
-from avs_jax.config import ConfigError
 from avs_jax.report import (
     CONFIGURATION_KEY,
     ReportError,
@@ -474,30 +474,28 @@ def main(argv: list[str]) -> int:
     [--resamples N] [--alpha A] [--seed S] [--mean-difference D ...] [--configurations C ...]
     [--json]``; returns 0,
     or 2 with one ``avs-jax power: error: ...`` line on stderr."""
-    from avs_jax.cli import error_line
-
     args = _parser().parse_args(argv)
-    try:
-        check_options(args)
-        run = load_run(args.run_dir)
-        methods = chosen_methods(run, args.methods, command="power")
-        check_resamplable(run, methods)
-        counts = args.seeds_per_configuration or default_seed_counts(run)
-        result = build_power(
-            run,
-            methods,
-            counts,
-            args.resamples,
-            args.alpha,
-            args.seed,
-            args.mean_difference,
-            args.configurations,
-        )
-    except (ConfigError, OSError) as e:
-        print(error_line("power", e), file=sys.stderr)
-        return 2
-    print(to_json(result) if args.json else to_markdown(result), end="")
-    return 0
+    render = to_json if args.json else to_markdown
+    return print_result("power", lambda: _power(args), render)
+
+
+def _power(args: argparse.Namespace) -> dict:
+    """The power study :func:`main`'s parsed ``args`` ask for (:func:`build_power`)."""
+    check_options(args)
+    run = load_run(args.run_dir)
+    methods = chosen_methods(run, args.methods, command="power")
+    check_resamplable(run, methods)
+    counts = args.seeds_per_configuration or default_seed_counts(run)
+    return build_power(
+        run,
+        methods,
+        counts,
+        args.resamples,
+        args.alpha,
+        args.seed,
+        args.mean_difference,
+        args.configurations,
+    )
 
 
 if __name__ == "__main__":

@@ -39,6 +39,7 @@ import jax.numpy as jnp
 import numpy as np
 from mujoco import mjx
 
+from avs_jax.command_errors import failed
 from avs_jax.config import Config, ConfigError, Params, Static, load_config, static_of
 from avs_jax.methods import METHOD_NAMES, method_named
 from avs_jax.navigation.costmap import Costmap, cell_of, inflate
@@ -432,8 +433,7 @@ def step_main(argv: list[str]) -> int:
         check_step_args(args)
         config = load_config(args.config, args.overrides)
     except (UsageError, ConfigError) as e:
-        print(f"avs-jax bench step: error: {e}", file=sys.stderr)
-        return 2
+        return failed("bench step", e)
     result = profile_step(config, args.method, args.worlds, args.repeats, args.cycles, args.trace)
     print(step_table(result))
     if args.trace:

@@ -43,6 +43,7 @@ from pathlib import Path
 import numpy as np
 
 from avs_jax import provenance
+from avs_jax.command_errors import USER_ERRORS, failed
 from avs_jax.config import Config, ConfigError, load_config
 from avs_jax.experiments import ID_FIELDS, expected_trials, read_rows, trial_grid
 from avs_jax.figures import MatplotlibMissingError, require_matplotlib, write_figures
@@ -725,16 +726,19 @@ FIGURES_SKIPPED = (
 """The one note printed (on stderr) when the figures are asked for without matplotlib."""
 
 
+def check_resampling(bootstrap: int, permutations: int) -> None:
+    """Raise ReportError unless ``--bootstrap`` and ``--permutations`` are both >= 1."""
+    if bootstrap < 1 or permutations < 1:
+        raise ReportError("--bootstrap and --permutations must be >= 1")
+
+
 def main(argv: list[str]) -> int:
     """``avs-jax report DIR [--bootstrap N] [--permutations N] [--seed S] [--no-figures]``;
     returns the exit code: 0, or 2 with one ``avs-jax report: error: ...`` line on stderr
     (nothing written) for a folder that cannot be reported on."""
-    from avs_jax.cli import error_line
-
     args = _parser().parse_args(argv)
     try:
-        if args.bootstrap < 1 or args.permutations < 1:
-            raise ReportError("--bootstrap and --permutations must be >= 1")
+        check_resampling(args.bootstrap, args.permutations)
         run = load_run(args.run_dir)
         report = build_report(run, args.bootstrap, args.seed, args.permutations)
         text = to_markdown(report)
@@ -753,9 +757,8 @@ def main(argv: list[str]) -> int:
                     curves = reach_curves(run.trace, run.methods_by_trial)
                 out = run.path / "figures"
                 figures = write_figures(report, run.rows, out, args.seed, curves)
-    except (ConfigError, OSError) as e:
-        print(error_line("report", e), file=sys.stderr)
-        return 2
+    except USER_ERRORS as e:
+        return failed("report", e)
     print(text, end="")
     written = ["report.md", "report.csv", "report.json"] + [
         str(f.relative_to(run.path)) for f in figures

@@ -40,6 +40,7 @@ from mujoco import mjx
 
 from avs_jax.attention.backprojection import backproject
 from avs_jax.attention.templates import target_histogram
+from avs_jax.command_errors import failed
 from avs_jax.config import Config, ConfigError, Static, load_config, static_of
 from avs_jax.sensing.camera import render
 from avs_jax.sensing.opengl import GLCamera, GLUnavailableError
@@ -523,8 +524,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return run_show(args) if args.action == "show" else run_stats(args)
     except (UsageError, ConfigError) as e:
-        print(f"{PROG}: error: {e}", file=sys.stderr)
-        return 2
+        return failed("scene", e)
 
 
 if __name__ == "__main__":

@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from avs_jax import cli, experiments
-from avs_jax.config import MAX_SEED, MAX_TRIALS, dump_toml, load_config
+from avs_jax import cli, command_errors, experiments
+from avs_jax.config import MAX_SEED, MAX_TRIALS, ConfigError, dump_toml, load_config
 from avs_jax.experiments import rows_to_csv
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -391,9 +391,36 @@ def test_import_mjx_quietly_keeps_other_lines(tmp_path, monkeypatch, capsys):
 
 
 def test_error_line():
-    assert cli.error_line("report", ValueError("report: x\n  y")) == "avs-jax report: error: x y"
+    error_line = command_errors.error_line
+    assert error_line("report", ValueError("report: x\n  y")) == "avs-jax report: error: x y"
     err = FileNotFoundError(2, "No such file or directory", "a/b")
-    assert cli.error_line("run", err) == "avs-jax run: error: a/b: No such file or directory"
+    assert error_line("run", err) == "avs-jax run: error: a/b: No such file or directory"
+
+
+def test_print_result_prints_the_rendered_result_or_one_error_line(capsys):
+    render = lambda result: f"<{result}>"  # noqa: E731
+    assert command_errors.print_result("compare", lambda: 7, render) == 0
+    assert capsys.readouterr() == ("<7>", "")
+
+    def bad_input():
+        raise ConfigError("compare: trials.seeds = -1:\n must be >= 1")
+
+    assert command_errors.print_result("compare", bad_input, render) == 2
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert err == "avs-jax compare: error: trials.seeds = -1: must be >= 1\n"
+
+    def missing_file():
+        raise FileNotFoundError(2, "No such file or directory", "runs/x")
+
+    assert command_errors.print_result("power", missing_file, render) == 2
+    assert capsys.readouterr().err == "avs-jax power: error: runs/x: No such file or directory\n"
+
+    def a_bug():
+        raise KeyError("not the input's fault")
+
+    with pytest.raises(KeyError):  # only the input's errors become an exit status
+        command_errors.print_result("compare", a_bug, render)
 
 
 def test_a_grid_other_than_the_worlds_size_is_refused(workdir, capsys):
@@ -434,3 +461,19 @@ def test_an_occlusion_aware_planner_needs_the_map_and_a_reach_within_it(
 def test_a_reachability_aware_planner_needs_the_map(workdir, capsys):
     msg = fails(capsys, run_args("planner.reachability_aware=true", "nav.enabled=false"))
     assert msg.startswith("planner.reachability_aware") and "nav.enabled = false" in msg
+
+
+@pytest.mark.parametrize(
+    ("argv", "command", "expected"),
+    [
+        (["ica", "show", "--out", "b.png", "--basis", "none.npz"], "ica", "basis file 'none.npz'"),
+        (["scene", "stats", "nosuch"], "scene", "FAMILY 'nosuch': unknown"),
+        (["scene", "show", "office", "--out", "x.txt"], "scene", "--out 'x.txt': not a .png file"),
+        (["bench", "step", "smoke.toml", "--worlds", "0"], "bench step", "--worlds = 0"),
+        (["bench", "planner-study", "--restarts", "0"], "bench planner-study", "--restarts"),
+    ],
+)
+def test_the_subcommands_with_their_own_main_give_the_same_error_line(
+    workdir, capsys, argv, command, expected
+):
+    assert fails(capsys, argv, command=command).startswith(expected)

@@ -48,6 +48,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from avs_jax.command_errors import failed
 from avs_jax.config import Config, Static, load_config, static_of, to_dict
 from avs_jax.usage import add_overrides_option
 
@@ -625,8 +626,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         else:
             _show(args)
     except ValueError as e:  # includes ConfigError
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+        return failed("ica", e)
     return 0
 
 

@@ -22,6 +22,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from avs_jax.command_errors import failed
 from avs_jax.config import Config, ConfigError, load_config, params_of, static_of
 from avs_jax.planner import lattice_plans
 from avs_jax.study import decisions as dc
@@ -422,8 +423,7 @@ def study_main(argv: list[str]) -> int:
         check_study_options(options)
         config = load_config(args.config, args.overrides)
     except (UsageError, ConfigError, TypeError) as e:
-        print(f"avs-jax bench planner-study: error: {e}", file=sys.stderr)
-        return 2
+        return failed("bench planner-study", e)
     result = run_study(config, options, progress=True)
     command = "avs-jax bench planner-study " + " ".join(argv)
     print(study_markdown(result, command))
