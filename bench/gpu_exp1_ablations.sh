@@ -13,7 +13,10 @@
 # its run stops. Each run of this call packs into $OUT/<name>/ (bench/gpu_unpack.sh joins it).
 # METHODS (default '["TD"]'), SEEDS (default 4) from FIRST_SEED (default 0), P processes
 # (default 2) of CHUNK_SIZE worlds (default 54); a run's chunks: methods x ceil(27 SEEDS /
-# CHUNK_SIZE), one method a chunk. Each pairs trial by trial with the 40-seed run:
+# CHUNK_SIZE), one method a chunk. Methods other than TD alone name their folders too, so
+# that each method list has runs of its own: METHODS='["NOSAL","BU+TD"]' runs nocutoff in
+# $ROOT/exp1_abl_nocutoff_nosal_butd and packs it into $OUT/nocutoff_nosal_butd/. Each
+# pairs trial by trial with the 40-seed run:
 #   BUDGET_S=560 OUT=$OUT bash bench/gpu_exp1_ablations.sh
 #   avs-jax compare runs/gpu/exp1_abl_nocutoff --against results/exp1_gpu_turn180_seeds40
 set -uo pipefail
@@ -52,17 +55,19 @@ for name in $ABLATIONS; do
     exit 2
   fi
 done
-if ! methods=$(python3 -c 'import json, sys; m = json.loads(sys.argv[1]); assert isinstance(m, list) and m and all(isinstance(x, str) for x in m); print(len(m))' "$METHODS" 2> /dev/null); then
+# The methods' count, and the folder suffix of a method list other than TD's ("_nosal_butd").
+if ! parsed=$(python3 -c 'import json, re, sys; m = json.loads(sys.argv[1]); assert isinstance(m, list) and m and all(isinstance(x, str) for x in m); print(len(m), "" if m == ["TD"] else "".join("_" + re.sub("[^a-z0-9]", "", x.lower()) for x in m))' "$METHODS" 2> /dev/null); then
   echo "gpu_exp1_ablations.sh: METHODS = '$METHODS': must be a JSON list of method names," \
     "e.g. '[\"TD\"]'" >&2
   exit 2
 fi
+read -r methods suffix <<< "$parsed"
 CHUNKS=$(( methods * ((27 * 10#$SEEDS + 10#$CHUNK_SIZE - 1) / 10#$CHUNK_SIZE) ))
 started=$(date +%s)
 for name in $ABLATIONS; do
   # shellcheck disable=SC2046  # the switches are words to split
-  run_in_turn gpu_exp1_ablations.sh "$name" "$ROOT/exp1_abl_$name" \
-    env SEEDS="$SEEDS" OUT="$OUT/$name" bash "$(dirname "$0")/gpu_exp1_shards.sh" \
+  run_in_turn gpu_exp1_ablations.sh "$name$suffix" "$ROOT/exp1_abl_$name$suffix" \
+    env SEEDS="$SEEDS" OUT="$OUT/$name$suffix" bash "$(dirname "$0")/gpu_exp1_shards.sh" \
     --set trials.first_seed="$FIRST_SEED" --set trials.start_turn_deg=180 \
     --set trials.chunk_size="$CHUNK_SIZE" $(switches "$name") || break
 done

@@ -428,6 +428,25 @@ def test_gpu_exp1_ablations_runs_each_switch_in_its_own_folder(fake_env, tmp_pat
     assert len(_calls(fake_env)) == 4
 
 
+def test_gpu_exp1_ablations_names_the_folders_of_other_methods(fake_env, tmp_path):
+    """A run of NOSAL and BU+BU*TD gets folders of its own beside TD's finished one, which it
+    neither resumes nor counts as its own."""
+    done = tmp_path / "runs" / "exp1_abl_nocutoff" / "shard-0-of-1" / "chunks"
+    done.mkdir(parents=True)
+    (done / "chunk_00000.csv").write_text("trial_id\n")
+    methods = '["NOSAL","BU+BU*TD"]'
+    extra = {"SEEDS": "1", "CHUNK_SIZE": "27", "P": "1", "ABLATIONS": "nocutoff"}
+    result = _ablations(fake_env, tmp_path, METHODS=methods, **extra)
+    assert result.returncode == 0, result.stderr
+    assert "nocutoff_nosal_bubutd: running" in result.stdout
+    (call,) = _calls(fake_env)
+    assert f"--out {tmp_path / 'runs' / 'exp1_abl_nocutoff_nosal_bubutd'} " in call
+    assert f"--set trials.methods={methods}" in call
+    pack = tmp_path / "out" / "nocutoff_nosal_bubutd" / "exp1_abl_nocutoff_nosal_bubutd.tar.gz"
+    assert pack.exists()
+    assert "nocutoff: finished" in _ablations(fake_env, tmp_path, **extra).stdout  # TD's
+
+
 def test_gpu_exp1_ablations_stops_after_a_run_left_unfinished(fake_env, tmp_path):
     """TD, 8 seeds in the default chunks of 54: 4 chunks, of which the stand-in's two
     processes leave 1 (both write the same chunk file): peak1 is not begun."""
