@@ -727,9 +727,11 @@ FIGURES_SKIPPED = (
 
 
 def check_resampling(bootstrap: int, permutations: int) -> None:
-    """Raise ReportError unless ``--bootstrap`` and ``--permutations`` are both >= 1."""
-    if bootstrap < 1 or permutations < 1:
-        raise ReportError("--bootstrap and --permutations must be >= 1")
+    """Raise ReportError, naming the option and its value, unless ``--bootstrap`` and
+    ``--permutations`` are both >= 1."""
+    for option, value in (("--bootstrap", bootstrap), ("--permutations", permutations)):
+        if value < 1:
+            raise ReportError(f"{option} = {value}: must be >= 1 (resamples drawn)")
 
 
 def main(argv: list[str]) -> int:

@@ -208,6 +208,12 @@ def test_replay_errors_have_one_prefix(workdir, capsys):
     assert msg == "empty holds no run (no config.toml)"
 
 
+def test_a_report_refuses_no_resamples_naming_the_option(workdir, capsys):
+    (workdir / "empty").mkdir()
+    msg = fails(capsys, ["report", "empty", "--permutations", "0"])
+    assert msg == "--permutations = 0: must be >= 1 (resamples drawn)"
+
+
 def test_a_report_without_matplotlib_writes_the_tables(tmp_path, monkeypatch, capsys):
     config = load_config("paper.toml", ["trials.layouts=1", "trials.starts=2"])
     run = tmp_path / "run"

@@ -134,7 +134,8 @@ def test_a_run_of_one_target_has_one_table_named_for_it(tmp_path, capsys):
         (["--methods", "TD", "FOO"], "--methods: FOO not in"),
         (["--methods", "TD", "TD"], "names a method twice"),
         (["--methods", "TD"], "compare needs two methods with finished trials, found TD"),
-        (["--bootstrap", "0"], "--bootstrap and --permutations must be >= 1"),
+        (["--bootstrap", "0"], "--bootstrap = 0: must be >= 1"),
+        (["--permutations", "-3"], "--permutations = -3: must be >= 1"),
     ],
 )
 def test_refusals(run_dir, capsys, extra, message):
