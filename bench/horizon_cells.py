@@ -9,9 +9,17 @@ folders themselves), takes N and E from each run's config (``planner.horizon``,
   stalls summed over the trials, and how many trials entered 1, 2, 3, 4, ... parts;
 - per (N, E), all methods together: trials found, mean actions, mean simulated search time.
 
+With ``--against N,E`` a third table pairs each method's every other cell with its cell
+(N, E), trial by trial on the (layout, target, start, seed) both ran and on the
+configurations' seed means, as ``avs-jax compare CELL --against REFERENCE [--seed-means]``
+pairs two cells' run folders (the same bootstrap labels, so the same numbers): A − B in
+actions with its 95 % interval and Wilcoxon p on each pairing, and the finds with the exact
+McNemar p. A cell's seeds that repeat one another (a fixed start and heading) make its trial
+pairs overstate the evidence; the configuration means do not.
+
 A (method, N, E, trial) that two folders both hold is an error, as is a folder without runs.
 Nothing is simulated or compiled. Usage: ``python bench/horizon_cells.py FOLDER [FOLDER ...]
-[--seeds FIRST LAST]``.
+[--seeds FIRST LAST] [--against N,E]``.
 """
 
 from __future__ import annotations
@@ -27,8 +35,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from common import add_seeds_option, in_seeds, markdown_table, seeds_of  # noqa: E402
 
+from avs_jax.compare import common_trials, found_cell, found_pairs, seed_means  # noqa: E402
 from avs_jax.config import ConfigError  # noqa: E402
-from avs_jax.report import load_run  # noqa: E402
+from avs_jax.report import fmt_ci, fmt_num, fmt_p, load_run, paired_comparison  # noqa: E402
 
 Cell = tuple[int, int]
 """(N planned, E executed)."""
@@ -150,12 +159,100 @@ def to_markdown(cells: dict[tuple[str, Cell], list[dict]], method_order: list[st
     return "\n".join(lines)
 
 
+def parse_cell(text: str) -> Cell:
+    """``"3,2"`` -> (3, 2); raises ValueError naming the text otherwise."""
+    parts = text.split(",")
+    if len(parts) != 2 or not all(p.strip().isdigit() for p in parts):
+        raise ValueError(f"--against = {text!r}: must be N,E, two whole numbers, e.g. 3,2")
+    return int(parts[0]), int(parts[1])
+
+
+def against_cell(
+    cells: dict[tuple[str, Cell], list[dict]],
+    reference: Cell,
+    n_boot: int = 2000,
+    seed: int = 0,
+    n_perm: int = 10_000,
+) -> list[dict]:
+    """Each (method, cell) but ``reference`` against the same method's ``reference`` cell:
+    ``method``, ``cell``, ``trials`` and ``means`` (:func:`avs_jax.report.paired_comparison`
+    on trial pairs and on the configurations' seed means of the trials both hold) and
+    ``found`` (:func:`avs_jax.compare.found_pairs`). Methods without the reference cell are
+    left out. The bootstrap labels are those of ``avs-jax compare --against``."""
+    out = []
+    for (method, cell), rows in sorted(cells.items()):
+        base = cells.get((method, reference))
+        if cell == reference or base is None:
+            continue
+        labels = ("all targets", method, "against run")
+        trials = paired_comparison(rows, base, labels, n_boot, seed, n_perm)
+        means_a, means_b = (seed_means(r) for r in common_trials(rows, base))
+        means = paired_comparison(means_a, means_b, labels, n_boot, seed, n_perm)
+        out.append(
+            {
+                "method": method,
+                "cell": cell,
+                "trials": trials,
+                "means": means,
+                "found": found_pairs(rows, base),
+            }
+        )
+    return out
+
+
+def against_markdown(pairs: list[dict], reference: Cell, method_order: list[str]) -> str:
+    """:func:`against_cell`'s pairs as one table, methods in ``method_order``."""
+    order = {m: i for i, m in enumerate(method_order)}
+
+    def difference(side: dict) -> list[str]:
+        test = side["paired_test"]
+        if test is None:
+            return [str(side["pairs"]), "-", "-"]
+        return [
+            str(side["pairs"]),
+            f"{fmt_num(test['mean_difference'], 2)} {fmt_ci(test['ci'], 2)}",
+            fmt_p(test["wilcoxon"]["p"]),
+        ]
+
+    rows = [
+        [p["method"], f"{p['cell'][0]}, {p['cell'][1]}"]
+        + difference(p["trials"])
+        + difference(p["means"])
+        + [found_cell(p["found"])]
+        for p in sorted(pairs, key=lambda p: (order.get(p["method"], len(order)), p["cell"]))
+    ]
+    n, e = reference
+    head = [
+        "method",
+        "N, E (A)",
+        "trial pairs",
+        f"A − ({n}, {e}) in actions [95 % CI]",
+        "Wilcoxon p",
+        "configurations",
+        "on seed means [95 % CI]",
+        "Wilcoxon p",
+        "found A \\ B (A only \\ B only), exact p",
+    ]
+    return "\n".join(markdown_table(head, rows))
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folders", nargs="+", help="sweep folders or run folders")
     add_seeds_option(parser)
+    parser.add_argument(
+        "--against",
+        metavar="N,E",
+        help="pair every other cell of each method with its cell (N, E), e.g. 3,2",
+    )
     args = parser.parse_args(argv)
     seeds = seeds_of(args, parser)
+    reference = None
+    if args.against is not None:
+        try:
+            reference = parse_cell(args.against)
+        except ValueError as e:
+            parser.exit(2, f"horizon_cells: {e}\n")
     try:
         cells = collect(args.folders, seeds)
     except ConfigError as e:
@@ -168,6 +265,14 @@ def main(argv: list[str] | None = None) -> int:
         key=lambda m: paper_order.index(m) if m in paper_order else len(paper_order),
     )
     print(to_markdown(cells, methods))
+    if reference is not None:
+        if not any(cell == reference for _, cell in cells):
+            ran = ", ".join(f"{n},{e}" for n, e in sorted({c for _, c in cells}))
+            parser.exit(
+                2, f"horizon_cells: --against = {args.against}: no run of that cell; ran {ran}\n"
+            )
+        print()
+        print(against_markdown(against_cell(cells, reference), reference, methods))
     return 0
 
 

@@ -6,7 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from avs_jax.compare import build_comparison
 from avs_jax.config import ConfigError
+from avs_jax.report import load_run
 
 from .conftest import RESULTS, bench_module, committed_run
 
@@ -110,6 +112,48 @@ def test_horizon_cells_refuses_a_trial_held_twice_and_an_empty_folder(tmp_path):
         horizon_cells.collect([folder, folder / "horizon=3_execute=2"])
     with pytest.raises(ConfigError, match="no run folder"):
         horizon_cells.collect([tmp_path])
+
+
+def test_horizon_cells_against_a_cell_gives_the_numbers_of_compare():
+    """--against 3,2 on the full-size study: every pair is what ``avs-jax compare CELL
+    --against (3, 2) [--seed-means]`` gives for the two run folders, and the seed means pair
+    the 9 configurations."""
+    study = committed_run("exp0_horizon_gpu_td")
+    cells = horizon_cells.collect([study])
+    pairs = horizon_cells.against_cell(cells, (3, 2), n_boot=200, n_perm=500)
+    assert [p["cell"] for p in pairs] == [(2, 1), (2, 2), (3, 1), (3, 3), (4, 1), (4, 2), (4, 3)]
+    reference = load_run(study / "horizon=3_execute=2")
+    for p, means_only in ((pairs[0], False), (pairs[3], True)):
+        n, e = p["cell"]
+        run = load_run(study / f"horizon={n}_execute={e}")
+        compared = build_comparison(
+            run, ["TD"], n_boot=200, n_perm=500, by_seed_means=means_only, against=reference
+        )
+        expected = compared["scopes"][0]["pairs"][0]
+        side = p["means"] if means_only else p["trials"]
+        assert side["pairs"] == (9 if means_only else 27)
+        assert side["paired_test"] == expected["paired_test"]
+        assert p["found"] == expected["found"]
+    # On seed means the Wilcoxon p is larger than on the 27 trial pairs, whose seeds repeat.
+    n3e3 = pairs[3]
+    assert n3e3["trials"]["paired_test"]["wilcoxon"]["p"] < 0.01
+    assert n3e3["means"]["paired_test"]["wilcoxon"]["p"] > 0.05
+
+
+def test_horizon_cells_against_refuses_a_bad_or_missing_cell(capsys):
+    with pytest.raises(ValueError, match="--against = '3': must be N,E"):
+        horizon_cells.parse_cell("3")
+    assert horizon_cells.parse_cell("4, 2") == (4, 2)
+    study = committed_run("exp0_horizon_gpu_td")
+    with pytest.raises(SystemExit) as stop:
+        horizon_cells.main([str(study), "--against", "4,4"])
+    assert stop.value.code == 2
+    err = capsys.readouterr().err
+    assert "--against = 4,4: no run of that cell" in err and "3,3" in err
+    with pytest.raises(SystemExit) as stop:
+        horizon_cells.main([str(study), "--against", "x,2"])
+    assert stop.value.code == 2
+    assert "must be N,E" in capsys.readouterr().err
 
 
 seed_replicates = bench_module("seed_replicates")
