@@ -264,13 +264,13 @@ def main(argv: list[str] | None = None) -> int:
         dict.fromkeys(method for method, _ in cells),
         key=lambda m: paper_order.index(m) if m in paper_order else len(paper_order),
     )
+    if reference is not None and not any(cell == reference for _, cell in cells):
+        ran = ", ".join(f"{n},{e}" for n, e in sorted({c for _, c in cells}))
+        parser.exit(
+            2, f"horizon_cells: --against = {args.against}: no run of that cell; ran {ran}\n"
+        )
     print(to_markdown(cells, methods))
     if reference is not None:
-        if not any(cell == reference for _, cell in cells):
-            ran = ", ".join(f"{n},{e}" for n, e in sorted({c for _, c in cells}))
-            parser.exit(
-                2, f"horizon_cells: --against = {args.against}: no run of that cell; ran {ran}\n"
-            )
         print()
         print(against_markdown(against_cell(cells, reference), reference, methods))
     return 0

@@ -148,8 +148,9 @@ def test_horizon_cells_against_refuses_a_bad_or_missing_cell(capsys):
     with pytest.raises(SystemExit) as stop:
         horizon_cells.main([str(study), "--against", "4,4"])
     assert stop.value.code == 2
-    err = capsys.readouterr().err
+    out, err = capsys.readouterr()
     assert "--against = 4,4: no run of that cell" in err and "3,3" in err
+    assert out == "", "nothing is printed before the refusal"
     with pytest.raises(SystemExit) as stop:
         horizon_cells.main([str(study), "--against", "x,2"])
     assert stop.value.code == 2
