@@ -37,7 +37,7 @@ from common import add_seeds_option, in_seeds, markdown_table, seeds_of  # noqa:
 
 from avs_jax.compare import common_trials, found_cell, found_pairs, seed_means  # noqa: E402
 from avs_jax.config import ConfigError  # noqa: E402
-from avs_jax.report import fmt_ci, fmt_num, fmt_p, load_run, paired_comparison  # noqa: E402
+from avs_jax.report import load_run, paired_comparison, paired_test_cells  # noqa: E402
 
 Cell = tuple[int, int]
 """(N planned, E executed)."""
@@ -204,20 +204,10 @@ def against_markdown(pairs: list[dict], reference: Cell, method_order: list[str]
     """:func:`against_cell`'s pairs as one table, methods in ``method_order``."""
     order = {m: i for i, m in enumerate(method_order)}
 
-    def difference(side: dict) -> list[str]:
-        test = side["paired_test"]
-        if test is None:
-            return [str(side["pairs"]), "-", "-"]
-        return [
-            str(side["pairs"]),
-            f"{fmt_num(test['mean_difference'], 2)} {fmt_ci(test['ci'], 2)}",
-            fmt_p(test["wilcoxon"]["p"]),
-        ]
-
     rows = [
         [p["method"], f"{p['cell'][0]}, {p['cell'][1]}"]
-        + difference(p["trials"])
-        + difference(p["means"])
+        + list(paired_test_cells(p["trials"])[:3])
+        + list(paired_test_cells(p["means"])[:3])
         + [found_cell(p["found"])]
         for p in sorted(pairs, key=lambda p: (order.get(p["method"], len(order)), p["cell"]))
     ]
