@@ -23,6 +23,11 @@ The four runs must be the same trials: A and B, C and D, and A and C must agree 
 in which they differ is listed (the switch, the setting and any other). ``--seed-means``
 averages each run's trials over the seeds of a configuration first, over the seeds all four
 ran. Printed as markdown or as JSON with ``--json``; nothing is written.
+
+``--cd-methods`` takes C's and D's method of each row from another list, one for each of
+``--methods``: with C = A and D = B, ``avs-jax contrast A B A B --methods BU --cd-methods
+TD`` gives ``(A − B) of BU − (A − B) of TD``, whether the switch changes BU more than TD,
+which is the change the switch makes in the gap between the two methods (``BU − TD``).
 """
 
 from __future__ import annotations
@@ -147,13 +152,17 @@ def contrast_block(
     return out
 
 
-def shared_methods(runs: list[Run], asked: list[str] | None) -> list[str]:
-    """The methods with finished trials in all of ``runs``, in the first run's order, or
-    ``asked`` (each checked to be one of those, named once). Raises ReportError."""
+def shared_methods(
+    runs: list[Run], asked: list[str] | None, which: str = "all four runs"
+) -> list[str]:
+    """The methods with finished trials in all of ``runs`` (named by ``which`` in messages),
+    in the first run's order, or ``asked`` (each checked to be one of those, named once).
+    Raises ReportError."""
     held = [set(finished_methods(r)) for r in runs]
     common = [m for m in finished_methods(runs[0]) if all(m in h for h in held)]
     if asked is not None:
-        where = f"not finished in all four runs; all four hold {', '.join(common) or 'no method'}"
+        hold = "both hold" if len(runs) == 2 else "all four hold"
+        where = f"not finished in {which}; {hold} {', '.join(common) or 'no method'}"
         return asked_methods(asked, common, where)
     if not common:
         each = "; ".join(f"{r.path}: {', '.join(sorted(h)) or 'none'}" for r, h in zip(runs, held))
@@ -161,6 +170,24 @@ def shared_methods(runs: list[Run], asked: list[str] | None) -> list[str]:
             f"the four runs have no method with finished trials in all of them ({each})"
         )
     return common
+
+
+def cd_methods_of(runs: list[Run], methods: list[str], asked: list[str]) -> list[str]:
+    """``asked``, C's and D's method for each of ``methods`` (A's and B's), each checked to
+    have finished trials in C and D. Raises ReportError."""
+    if len(asked) != len(methods):
+        raise ReportError(
+            f"--cd-methods: {' '.join(asked)} names {len(asked)} method(s) for the "
+            f"{len(methods)} of --methods ({' '.join(methods)}); give one for each"
+        )
+    held = [m for m in finished_methods(runs[2]) if m in set(finished_methods(runs[3]))]
+    unknown = sorted({m for m in asked if m not in held})
+    if unknown:
+        raise ReportError(
+            f"--cd-methods: {', '.join(unknown)} not finished in both C and D; both hold "
+            f"{', '.join(held) or 'no method'}"
+        )
+    return list(asked)
 
 
 def build_contrast(
@@ -171,12 +198,15 @@ def build_contrast(
     n_perm: int = 10_000,
     by_seed_means: bool = False,
     seeds: range | None = None,
+    cd_methods: list[str] | None = None,
 ) -> dict:
     """The contrast of every one of ``methods`` in every scope, JSON-ready, for ``runs`` =
     [A, B, C, D], with the config values in which A and B, C and D, and A and C differ
     (:func:`~avs_jax.compare.config_changes`, which raises first for runs whose trials are
     not the same). ``seeds`` keeps only those seeds' trials
-    (:func:`~avs_jax.compare.only_seeds`)."""
+    (:func:`~avs_jax.compare.only_seeds`). ``cd_methods`` (one for each of ``methods``)
+    takes C's and D's rows of each block from that method instead; each block then names it
+    as ``cd_method``."""
     a, b, c, d = runs
     differences = {
         "A against B": config_changes(a, b, f"B = {b.path}"),
@@ -188,14 +218,19 @@ def build_contrast(
     scopes = []
     for scope, targets in scopes_of(runs[0].config):
         blocks = []
-        for m in methods:
-            row_sets = [method_rows(r, m, targets) for r in runs]
-            block = contrast_block(row_sets, (scope, m), n_boot, seed, n_perm, by_seed_means)
-            blocks.append({"method": m, **block})
+        for m, m_cd in zip(methods, cd_methods or methods):
+            row_sets = [method_rows(r, m, targets) for r in runs[:2]]
+            row_sets += [method_rows(r, m_cd, targets) for r in runs[2:]]
+            labels = (scope, m) if cd_methods is None else (scope, m, m_cd)
+            block = contrast_block(row_sets, labels, n_boot, seed, n_perm, by_seed_means)
+            named = {"method": m} if cd_methods is None else {"method": m, "cd_method": m_cd}
+            blocks.append({**named, **block})
         scopes.append({"scope": scope, "targets": targets, "methods": blocks})
     out: dict = {"runs": {side: str(r.path) for side, r in zip(SIDES, runs)}}
     if seeds is not None:
         out["seeds"] = [seeds[0], seeds[-1]]
+    if cd_methods is not None:
+        out["cd_methods"] = cd_methods
     return {
         **out,
         "differences": differences,
@@ -237,14 +272,18 @@ def to_markdown(contrast: dict) -> str:
     if "seeds" in contrast:
         paired += seeds_clause(contrast["seeds"])
     runs = contrast["runs"]
+    rows_of, below = "one method", "in the first setting"
+    if "cd_methods" in contrast:
+        rows_of = "a method of A and B (the first named) with one of C and D (the second)"
+        below = "for the first-named method"
     lines = [
         "# Contrast of two effects: (A − B) − (C − D)",
         "",
         *[f"- {side}: {runs[side]}" for side in SIDES],
         "",
-        f"Each row pairs the four runs of one method on {paired}. Effects are differences in "
+        f"Each row pairs the four runs of {rows_of} on {paired}. Effects are differences in "
         "actions; the contrast is their difference, configuration by configuration (below 0: "
-        "the switch lowers the actions more in the first setting). Finds: trials whose every "
+        f"the switch lowers the actions more {below}). Finds: trials whose every "
         "target was found. Intervals: 95 % percentile bootstrap, "
         f"{boot['resamples']} resamples, seed {boot['seed']}, configurations resampled.",
         "",
@@ -268,8 +307,9 @@ def to_markdown(contrast: dict) -> str:
             if m["pairs"] and not c["wilcoxon"]["n"]:
                 wilcoxon = "- (all 0)"
             counts = " \\ ".join(str(f[side]) for side in SIDES)
+            name = m["method"] + (f" \\ {m['cd_method']}" if "cd_method" in m else "")
             lines.append(
-                f"| {m['method']} | {m['pairs']} | {_mean_cell(m['effect_ab'])} "
+                f"| {name} | {m['pairs']} | {_mean_cell(m['effect_ab'])} "
                 f"| {_mean_cell(m['effect_cd'])} | {_mean_cell(c)} | {wilcoxon} "
                 f"| {_flip(c['sign_flip_p'], c['sign_flip_exact'])} | {counts} "
                 f"| {_mean_cell(f['contrast'], 3)}, "
@@ -297,14 +337,22 @@ def _parser() -> argparse.ArgumentParser:
         metavar="METHOD",
         help="the methods to contrast (default: those all four runs finished)",
     )
+    p.add_argument(
+        "--cd-methods",
+        nargs="+",
+        default=None,
+        metavar="METHOD",
+        help="C's and D's method for each of --methods, in order (default: the same): with "
+        "C = A and D = B, whether the switch changes one method more than another",
+    )
     add_pairing_options(p, "each run's", "in all four runs")
     return p
 
 
 def main(argv: list[str]) -> int:
-    """``avs-jax contrast A B C D [--methods M ...] [--seeds F-L] [--seed-means]
-    [--bootstrap N] [--permutations N] [--seed S] [--json]``; returns 0, or 2 with one
-    ``avs-jax contrast: error: ...`` line on stderr."""
+    """``avs-jax contrast A B C D [--methods M ...] [--cd-methods M ...] [--seeds F-L]
+    [--seed-means] [--bootstrap N] [--permutations N] [--seed S] [--json]``; returns 0, or 2
+    with one ``avs-jax contrast: error: ...`` line on stderr."""
     args = _parser().parse_args(argv)
     render = to_json if args.json else to_markdown
     return print_result("contrast", lambda: _contrast(args), render)
@@ -315,9 +363,15 @@ def _contrast(args: argparse.Namespace) -> dict:
     seeds = pairing_seeds(args)
     runs = [load_run(getattr(args, f"run_{side.lower()}")) for side in SIDES]
     cut = runs if seeds is None else [only_seeds(r, seeds) for r in runs]
-    methods = shared_methods(cut, args.methods)
+    if args.cd_methods is None:
+        methods, cd_methods = shared_methods(cut, args.methods), None
+    elif args.methods is None:
+        raise ReportError("--cd-methods needs --methods: one method of C and D for each")
+    else:
+        methods = shared_methods(cut[:2], args.methods, "A and B")
+        cd_methods = cd_methods_of(cut, methods, args.cd_methods)
     stats = (args.bootstrap, args.seed, args.permutations, args.seed_means)
-    return build_contrast(runs, methods, *stats, seeds=seeds)
+    return build_contrast(runs, methods, *stats, seeds=seeds, cd_methods=cd_methods)
 
 
 if __name__ == "__main__":

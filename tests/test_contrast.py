@@ -184,3 +184,55 @@ def test_runs_without_a_common_trial_give_empty_rows(four, tmp_path, capsys):
     assert "| TD | 0 | - [-, -] | - [-, -] | - [-, -] | - | - | 0 \\ 0 \\ 0 \\ 0 |" in (
         capsys.readouterr().out
     )
+
+
+def test_cd_methods_contrast_a_switch_on_two_methods(four, capsys):
+    result = contrast_json(
+        capsys, *(str(four[s]) for s in "ABAB"), "--methods", "TD", "--cd-methods", "NOSAL"
+    )
+    assert result["methods"] == ["TD"] and result["cd_methods"] == ["NOSAL"]
+    block = block_of(result, "all targets", "TD")
+    assert block["cd_method"] == "NOSAL"
+    a_td, b_td, a_nosal, b_nosal = (
+        by_key(four[s], m, "actions")
+        for s, m in (("A", "TD"), ("B", "TD"), ("A", "NOSAL"), ("B", "NOSAL"))
+    )
+    keys = sorted(a_td)
+    gap_with, gap_without = (
+        np.array([x[k] - y[k] for k in keys]) for x, y in ((a_td, a_nosal), (b_td, b_nosal))
+    )
+    e = np.array([(a_td[k] - b_td[k]) - (a_nosal[k] - b_nosal[k]) for k in keys])
+    assert block["pairs"] == e.size == 24
+    assert block["contrast"]["mean"] == pytest.approx(e.mean(), rel=1e-12)
+    # the contrast is the switch's change of the gap TD - NOSAL, and it is not 0 here
+    assert e == pytest.approx(gap_with - gap_without, abs=1e-12) and np.any(e != 0)
+    assert (
+        contrast.main([*(str(four[s]) for s in "ABAB"), "--methods", "TD", "--cd-methods", "NOSAL"])
+        == 0
+    )
+    assert "| TD \\ NOSAL | 24 |" in capsys.readouterr().out
+
+
+def test_cd_methods_equal_to_methods_give_the_plain_contrast(four, capsys):
+    plain = contrast_json(capsys, *(str(four[s]) for s in "ABCD"), "--methods", "TD")
+    same = contrast_json(
+        capsys, *(str(four[s]) for s in "ABCD"), "--methods", "TD", "--cd-methods", "TD"
+    )
+    assert block_of(same, "all targets", "TD")["contrast"]["mean"] == pytest.approx(
+        block_of(plain, "all targets", "TD")["contrast"]["mean"], rel=1e-12
+    )
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--cd-methods", "TD"], "--cd-methods needs --methods"),
+        (["--methods", "TD", "--cd-methods", "TD", "NOSAL"], "names 2 method(s) for the 1"),
+        (["--methods", "TD", "--cd-methods", "PRIOR"], "--cd-methods: PRIOR not finished"),
+        (["--methods", "PRIOR", "--cd-methods", "TD"], "PRIOR not finished in A and B"),
+    ],
+)
+def test_cd_methods_refusals(four, capsys, extra, message):
+    assert contrast.main([*(str(four[s]) for s in "ABCD"), *extra]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and message in captured.err
