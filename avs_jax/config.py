@@ -107,12 +107,21 @@ class CameraConfig:
     quota_sphere: int = _f(8, static="quota_sphere", ge=0)
 
 
+DETECTION_ANGLE_PEAKS = ("model", "as_written", "one")
+"""The angle models ``detection.angle_peak`` may give the ground-truth draw: the robot's own
+(``sensor.angle_peak_one``), the one as written (peak ≈ 0.503) or the peak-1 one."""
+
+
 @dataclass(frozen=True)
 class DetectionConfig:
     """Ground-truth detection: visible pixels, range and a Bernoulli draw."""
 
     min_target_pixels: int = _f(20, traced="min_target_pixels", ge=1)
     stochastic: bool = _f(True, static="stochastic_detection")
+    # the angle model of the draw's p_dmax · D · A: "model" (the robot's, as DESIGN has it),
+    # or "as_written" / "one" whatever the robot's model is, so the world's detector and the
+    # robot's model of it can differ (avs_jax.sensing.detection.detect)
+    angle_peak: str = _f("model", static="detection_angle_peak", choices=DETECTION_ANGLE_PEAKS)
 
 
 SALIENCY_SUMS = ("auto", "scatter", "matmul")

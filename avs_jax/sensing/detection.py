@@ -3,7 +3,9 @@
 A target counts as detected at an observation when (a) at least ``min_target_pixels`` of
 its pixels are visible in the segmentation image, (b) its distance from the camera is in
 [d_min, d_max], and (c) a Bernoulli draw with probability p_dmax · D · A succeeds (or
-always, with deterministic detection).
+always, with deterministic detection). The draw's angle model A is the robot's own
+(``sensor.angle_peak_one``) unless ``detection.angle_peak`` fixes it, so that the world's
+detector can differ from the robot's model of it.
 """
 
 from __future__ import annotations
@@ -19,6 +21,13 @@ def target_pixels(geom: jax.Array, geom_target: jax.Array, n_targets: int) -> ja
     """(T,) int32 visible pixel count per target from an (H, W) int32 geom-id image."""
     owner = jnp.where(geom >= 0, geom_target[jnp.maximum(geom, 0)], -1)
     return jnp.sum(owner.reshape(-1, 1) == jnp.arange(n_targets), axis=0).astype(jnp.int32)
+
+
+def draw_peak_one(static: Static) -> bool:
+    """Whether the ground-truth draw uses the peak-1 angle model (``detection.angle_peak``)."""
+    if static.detection_angle_peak == "model":
+        return static.angle_peak_one
+    return static.detection_angle_peak == "one"
 
 
 def detect(
@@ -54,7 +63,7 @@ def detect(
             params.alpha,
             params.beta,
             params.p_dmax,
-            static.angle_peak_one,
+            draw_peak_one(static),
         )
         draw = jax.random.uniform(key, (n_targets,)) < p
     else:
