@@ -121,7 +121,16 @@ def test_horizon_cells_against_a_cell_gives_the_numbers_of_compare():
     study = committed_run("exp0_horizon_gpu_td")
     cells = horizon_cells.collect([study])
     pairs = horizon_cells.against_cell(cells, (3, 2), n_boot=200, n_perm=500)
-    assert [p["cell"] for p in pairs] == [(2, 1), (2, 2), (3, 1), (3, 3), (4, 1), (4, 2), (4, 3)]
+    assert [p["cell"] for p in pairs] == [
+        (2, 1),
+        (2, 2),
+        (3, 1),
+        (3, 3),
+        (4, 1),
+        (4, 2),
+        (4, 3),
+        (4, 4),
+    ]
     reference = load_run(study / "horizon=3_execute=2")
     for p, means_only in ((pairs[0], False), (pairs[3], True)):
         n, e = p["cell"]
@@ -146,10 +155,10 @@ def test_horizon_cells_against_refuses_a_bad_or_missing_cell(capsys):
     assert horizon_cells.parse_cell("4, 2") == (4, 2)
     study = committed_run("exp0_horizon_gpu_td")
     with pytest.raises(SystemExit) as stop:
-        horizon_cells.main([str(study), "--against", "4,4"])
+        horizon_cells.main([str(study), "--against", "5,1"])
     assert stop.value.code == 2
     out, err = capsys.readouterr()
-    assert "--against = 4,4: no run of that cell" in err and "3,3" in err
+    assert "--against = 5,1: no run of that cell" in err and "3,3" in err
     assert out == "", "nothing is printed before the refusal"
     with pytest.raises(SystemExit) as stop:
         horizon_cells.main([str(study), "--against", "x,2"])

@@ -10,6 +10,7 @@ checks run in a second, without a GPU or a search.
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import tarfile
 from pathlib import Path
@@ -370,7 +371,10 @@ def test_gpu_exp1_seeds_refuses_to_resume_a_pair_with_another_process_count(fake
 def test_gpu_exp1_seeds_begins_no_pair_with_too_little_time_left(fake_env, tmp_path):
     result = _seeds(fake_env, tmp_path, BUDGET_S="30", MIN_S="60")
     assert result.returncode == 0, result.stderr
-    assert "seeds 12 and 13: not begun, 30 s left (MIN_S = 60)" in result.stdout
+    # The script counts from its own start, so a loaded machine may have let a second pass.
+    left = re.search(r"seeds 12 and 13: not begun, (\d+) s left \(MIN_S = 60\)", result.stdout)
+    assert left is not None, result.stdout
+    assert 0 < int(left.group(1)) <= 30
     assert _first_seeds(fake_env) == []
 
 
