@@ -107,9 +107,10 @@ class CameraConfig:
     quota_sphere: int = _f(8, static="quota_sphere", ge=0)
 
 
-DETECTION_ANGLE_PEAKS = ("model", "as_written", "one")
-"""The angle models ``detection.angle_peak`` may give the ground-truth draw: the robot's own
-(``sensor.angle_peak_one``), the one as written (peak ≈ 0.503) or the peak-1 one."""
+ANGLE_PEAKS = ("model", "as_written", "one")
+"""The angle models ``detection.angle_peak`` may give the ground-truth draw and
+``planner.angle_peak`` J: the robot's own (``sensor.angle_peak_one``, which the negative
+update always uses), the one as written (peak ≈ 0.503) or the peak-1 one."""
 
 
 @dataclass(frozen=True)
@@ -121,7 +122,7 @@ class DetectionConfig:
     # the angle model of the draw's p_dmax · D · A: "model" (the robot's, as DESIGN has it),
     # or "as_written" / "one" whatever the robot's model is, so the world's detector and the
     # robot's model of it can differ (avs_jax.sensing.detection.detect)
-    angle_peak: str = _f("model", static="detection_angle_peak", choices=DETECTION_ANGLE_PEAKS)
+    angle_peak: str = _f("model", static="detection_angle_peak", choices=ANGLE_PEAKS)
 
 
 SALIENCY_SUMS = ("auto", "scatter", "matmul")
@@ -191,6 +192,9 @@ class PlannerConfig:
     occlusion_aware: bool = _f(False, static="planner_occlusion")
     # J's goal cost is 1 at poses the navigation stack cannot reach from the robot
     reachability_aware: bool = _f(False, static="planner_reachability")
+    # J's angle model: "model" (the robot's, sensor.angle_peak_one, as the update's), or
+    # "as_written" / "one" whatever the update uses (avs_jax.planner.utility_terms)
+    angle_peak: str = _f("model", static="planner_angle_peak", choices=ANGLE_PEAKS)
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,8 @@ forward. A plan is (N, 2) float32. The utility of a plan from pose s_0 (paper eq
 minus smooth penalties for poses in the inflated navigation map's obstacles and near or
 outside the map edge. With ``planner.occlusion_aware`` a pose's detection of a cell is
 scaled by the cell's visibility from it over the navigation map
-(:mod:`avs_jax.navigation.visibility`): P(D̄) = 1 - v · (1 - P(D̄)).
+(:mod:`avs_jax.navigation.visibility`): P(D̄) = 1 - v · (1 - P(D̄)). J's angle model is the
+robot's (``sensor.angle_peak_one``) unless ``planner.angle_peak`` fixes it.
 
 The planner, :func:`plan_optax`, maximises J with autodiff gradients and optax (Adam, SGD
 with momentum or L-BFGS, see :data:`OPTIMIZERS`): K restarts (one warm, the others seeded by
@@ -31,7 +32,7 @@ import optax
 from avs_jax.config import Params, Static
 from avs_jax.grids import bilinear
 from avs_jax.navigation.visibility import ViewTable, visible_from
-from avs_jax.sensing.model import non_detection
+from avs_jax.sensing.model import non_detection, peak_one_of
 
 
 class PlanProblem(NamedTuple):
@@ -131,9 +132,10 @@ def utility_terms(
     beta = params.beta if beta is None else beta
     poses = rollout(problem.pose, actions)
     cutoff = "smooth" if static.range_cutoff else "off"
-    pnd = jax.vmap(
-        lambda s: non_detection(s, problem.centres, params, static.angle_peak_one, beta, cutoff)
-    )(poses)
+    peak_one = peak_one_of(static.planner_angle_peak, static.angle_peak_one)
+    pnd = jax.vmap(lambda s: non_detection(s, problem.centres, params, peak_one, beta, cutoff))(
+        poses
+    )
     if problem.view is not None:
         seen = jax.vmap(lambda s: visible_from(problem.view, s[:2]))(poses)
         pnd = 1.0 - seen * (1.0 - pnd)

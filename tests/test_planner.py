@@ -223,3 +223,57 @@ def test_a_reachability_aware_plan_stays_out_of_a_closed_pen():
 
     assert in_pen(blind).all()
     assert not in_pen(aware).any()
+
+
+def detection_gain_reference(actions, prob, params, peak_one):
+    """Σ b (1 - Π_i (1 - p_dmax · D · A)) over a plan's poses, float64, no range cut-off."""
+    from scipy.special import gammaln
+
+    x, y, phi = (float(v) for v in prob.pose)
+    c = np.asarray(prob.centres, np.float64)
+    miss = np.ones(len(c))
+    alpha, beta = float(params.alpha), float(params.beta)
+    for turn, step in np.asarray(actions, np.float64):
+        phi += turn
+        x, y = x + step * np.cos(phi), y + step * np.sin(phi)
+        d = np.hypot(c[:, 0] - x, c[:, 1] - y)
+        theta = np.angle(np.exp(1j * (np.arctan2(c[:, 1] - y, c[:, 0] - x) - phi)))
+        a = np.exp(-(np.minimum(np.abs(theta) / alpha, 2.0) ** beta))
+        if not peak_one:
+            a *= beta / (2 * alpha * np.exp(gammaln(1 / beta)))
+        d_term = np.exp(-float(params.sigma) * d**2 / float(params.d_max) ** 2)
+        p = np.where(d < float(params.d_min), 0.0, float(params.p_dmax) * d_term * a)
+        miss *= 1.0 - p
+    return float(np.sum(np.asarray(prob.belief, np.float64) * (1.0 - miss)))
+
+
+@pytest.mark.parametrize(
+    ("robot_peak_one", "in_j", "j_is_peak_one"),
+    [
+        (False, "model", False),
+        (True, "model", True),
+        (True, "as_written", False),
+        (False, "one", True),
+    ],
+)
+def test_j_follows_planner_angle_peak(robot_peak_one, in_j, j_is_peak_one):
+    """J's detection gain is the float64 Σ b (1 - Π P(D̄)) with the angle model that
+    ``planner.angle_peak`` picks, whatever the robot's model is (the belief update keeps that
+    one: ``sensor.angle_peak_one``)."""
+    config = load_config(
+        "paper.toml",
+        [
+            f"sensor.angle_peak_one={str(robot_peak_one).lower()}",
+            f'planner.angle_peak="{in_j}"',
+            "sensor.range_cutoff=false",
+        ],
+    )
+    static, params = static_of(config), params_of(config)
+    assert static.angle_peak_one is robot_peak_one
+    prob = random_problem(5)
+    actions = jnp.array([[0.4, 1.0], [-1.2, 0.8], [2.0, 0.5]], jnp.float32)
+    gain = float(pl.utility_terms(actions, prob, params, static).detection_gain)
+    expected = detection_gain_reference(actions, prob, params, j_is_peak_one)
+    other = detection_gain_reference(actions, prob, params, not j_is_peak_one)
+    assert abs(expected - other) > 0.2 * expected  # the two angle models are told apart
+    np.testing.assert_allclose(gain, expected, rtol=1e-4)

@@ -14,7 +14,7 @@ import jax
 import jax.numpy as jnp
 
 from avs_jax.config import Params, Static
-from avs_jax.sensing.model import detection_probability
+from avs_jax.sensing.model import detection_probability, peak_one_of
 
 
 def target_pixels(geom: jax.Array, geom_target: jax.Array, n_targets: int) -> jax.Array:
@@ -25,9 +25,7 @@ def target_pixels(geom: jax.Array, geom_target: jax.Array, n_targets: int) -> ja
 
 def draw_peak_one(static: Static) -> bool:
     """Whether the ground-truth draw uses the peak-1 angle model (``detection.angle_peak``)."""
-    if static.detection_angle_peak == "model":
-        return static.angle_peak_one
-    return static.detection_angle_peak == "one"
+    return peak_one_of(static.detection_angle_peak, static.angle_peak_one)
 
 
 def detect(

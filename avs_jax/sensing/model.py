@@ -43,6 +43,14 @@ def angle_model(
     return beta / (2.0 * alpha * jnp.exp(gammaln(1.0 / beta))) * shape
 
 
+def peak_one_of(choice: str, model_peak_one: bool) -> bool:
+    """Whether a part whose angle model is ``choice`` (one of ``config.ANGLE_PEAKS``: "model",
+    "as_written", "one") uses the peak-1 form, given the robot's model ``model_peak_one``."""
+    if choice == "model":
+        return model_peak_one
+    return choice == "one"
+
+
 def detection_probability(
     pose: jax.Array,
     points: jax.Array,
