@@ -21,6 +21,14 @@ compile_cache.enable()
 one persistent compilation cache of their own, never the user's: a program the suite compiled
 once loads in later processes."""
 
+ANGLE_PEAK_PAIRINGS = [
+    (False, "model", False),
+    (True, "model", True),
+    (True, "as_written", False),
+    (False, "one", True),
+]
+"""(sensor.angle_peak_one, a part's angle_peak choice, whether that part is peak 1)."""
+
 TINY = [
     "camera.width=24",
     "camera.height=18",

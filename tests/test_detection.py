@@ -14,6 +14,8 @@ import pytest
 from avs_jax.config import load_config, params_of, static_of
 from avs_jax.sensing.detection import detect, draw_peak_one
 
+from .conftest import ANGLE_PEAK_PAIRINGS
+
 KEYS = 400
 POSE = np.array([1.0, 2.0, 0.3], np.float32)
 # three targets in view (in range, within the field of view) and one behind the camera
@@ -63,12 +65,7 @@ def detection_rates(cfg) -> tuple[np.ndarray, np.ndarray]:
 
 @pytest.mark.parametrize(
     ("robot_peak_one", "draw", "draw_is_peak_one"),
-    [
-        (False, "model", False),
-        (True, "model", True),
-        (True, "as_written", False),
-        (False, "one", True),
-    ],
+    ANGLE_PEAK_PAIRINGS,
 )
 def test_the_draw_follows_its_angle_model(robot_peak_one, draw, draw_is_peak_one):
     cfg = load_config(

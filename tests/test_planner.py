@@ -14,6 +14,8 @@ from avs_jax import planner as pl
 from avs_jax import study
 from avs_jax.config import load_config, params_of, static_of
 
+from .conftest import ANGLE_PEAK_PAIRINGS
+
 CONFIG = load_config("paper.toml", ["planner.restarts=16", "planner.iterations=100"])
 STATIC = static_of(CONFIG)
 PARAMS = params_of(CONFIG)
@@ -249,12 +251,7 @@ def detection_gain_reference(actions, prob, params, peak_one):
 
 @pytest.mark.parametrize(
     ("robot_peak_one", "in_j", "j_is_peak_one"),
-    [
-        (False, "model", False),
-        (True, "model", True),
-        (True, "as_written", False),
-        (False, "one", True),
-    ],
+    ANGLE_PEAK_PAIRINGS,
 )
 def test_j_follows_planner_angle_peak(robot_peak_one, in_j, j_is_peak_one):
     """J's detection gain is the float64 Σ b (1 - Π P(D̄)) with the angle model that
