@@ -4,10 +4,12 @@ compile once and every test module reuses them."""
 from __future__ import annotations
 
 import importlib.util
+import math
 import os
 import tempfile
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from avs_jax import compile_cache
@@ -20,6 +22,22 @@ compile_cache.enable()
 """The tests (every xdist worker of one run), and the ``avs-jax`` commands they start, share
 one persistent compilation cache of their own, never the user's: a program the suite compiled
 once loads in later processes."""
+
+
+def reference_non_detection(
+    pose, pts, peak_one=False, sigma=0.4, d_max=3.0, d_min=0.4, alpha=1.0, beta=100.0, p_dmax=0.9
+):
+    """P(D̄ | s, τ) = 1 - p_dmax · D · A in numpy float64 for (n, 2) points ``pts`` from the
+    pose (x, y, φ), 1 closer than d_min, no range cut-off."""
+    d = np.hypot(pts[:, 0] - pose[0], pts[:, 1] - pose[1])
+    theta = np.arctan2(pts[:, 1] - pose[1], pts[:, 0] - pose[0]) - pose[2]
+    theta = (theta + np.pi) % (2 * np.pi) - np.pi
+    D = np.exp(-sigma * d**2 / d_max**2)
+    with np.errstate(over="ignore"):
+        shape = np.exp(-((np.abs(theta) / alpha) ** beta))
+    A = shape if peak_one else beta / (2 * alpha * math.gamma(1 / beta)) * shape
+    return np.where(d < d_min, 1.0, 1.0 - p_dmax * D * A)
+
 
 ANGLE_PEAK_PAIRINGS = [
     (False, "model", False),

@@ -4,8 +4,6 @@ p_dmax · D · A, with the draw's angle model the robot's own or fixed by
 
 from __future__ import annotations
 
-import math
-
 import jax
 import jax.numpy as jnp
 import numpy as np
@@ -14,7 +12,7 @@ import pytest
 from avs_jax.config import load_config, params_of, static_of
 from avs_jax.sensing.detection import detect, draw_peak_one
 
-from .conftest import ANGLE_PEAK_PAIRINGS
+from .conftest import ANGLE_PEAK_PAIRINGS, reference_non_detection
 
 KEYS = 400
 POSE = np.array([1.0, 2.0, 0.3], np.float32)
@@ -38,13 +36,12 @@ def segmentation() -> tuple[np.ndarray, np.ndarray]:
 def p_reference(cfg, peak_one: bool) -> np.ndarray:
     """p_dmax · D · A per target in float64, 0 outside [d_min, d_max]."""
     s = cfg.sensor
-    delta = TARGETS[:, :2].astype(np.float64) - POSE[:2]
-    d = np.hypot(delta[:, 0], delta[:, 1])
-    theta = np.angle(np.exp(1j * (np.arctan2(delta[:, 1], delta[:, 0]) - POSE[2])))
-    shape = np.exp(-(np.minimum(np.abs(theta) / s.alpha_rad, 2.0) ** s.beta))
-    scale = 1.0 if peak_one else s.beta / (2 * s.alpha_rad * math.gamma(1 / s.beta))
-    p = s.p_dmax * np.exp(-s.sigma * d**2 / s.d_max_m**2) * scale * shape
-    return np.where((d >= s.d_min_m) & (d <= s.d_max_m), p, 0.0)
+    points, pose = TARGETS[:, :2].astype(np.float64), POSE.astype(np.float64)
+    p = 1.0 - reference_non_detection(
+        pose, points, peak_one, s.sigma, s.d_max_m, s.d_min_m, s.alpha_rad, s.beta, s.p_dmax
+    )
+    d = np.hypot(points[:, 0] - pose[0], points[:, 1] - pose[1])
+    return np.where(d <= s.d_max_m, p, 0.0)
 
 
 def detection_rates(cfg) -> tuple[np.ndarray, np.ndarray]:

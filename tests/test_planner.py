@@ -14,7 +14,7 @@ from avs_jax import planner as pl
 from avs_jax import study
 from avs_jax.config import load_config, params_of, static_of
 
-from .conftest import ANGLE_PEAK_PAIRINGS
+from .conftest import ANGLE_PEAK_PAIRINGS, reference_non_detection
 
 CONFIG = load_config("paper.toml", ["planner.restarts=16", "planner.iterations=100"])
 STATIC = static_of(CONFIG)
@@ -228,24 +228,16 @@ def test_a_reachability_aware_plan_stays_out_of_a_closed_pen():
 
 
 def detection_gain_reference(actions, prob, params, peak_one):
-    """Σ b (1 - Π_i (1 - p_dmax · D · A)) over a plan's poses, float64, no range cut-off."""
-    from scipy.special import gammaln
-
+    """Σ b (1 - Π_i P(D̄ | s_i)) over a plan's poses, float64, no range cut-off."""
+    model = {k: float(getattr(params, k)) for k in ("sigma", "d_max", "d_min", "alpha", "beta")}
+    model["p_dmax"] = float(params.p_dmax)
     x, y, phi = (float(v) for v in prob.pose)
     c = np.asarray(prob.centres, np.float64)
     miss = np.ones(len(c))
-    alpha, beta = float(params.alpha), float(params.beta)
     for turn, step in np.asarray(actions, np.float64):
         phi += turn
         x, y = x + step * np.cos(phi), y + step * np.sin(phi)
-        d = np.hypot(c[:, 0] - x, c[:, 1] - y)
-        theta = np.angle(np.exp(1j * (np.arctan2(c[:, 1] - y, c[:, 0] - x) - phi)))
-        a = np.exp(-(np.minimum(np.abs(theta) / alpha, 2.0) ** beta))
-        if not peak_one:
-            a *= beta / (2 * alpha * np.exp(gammaln(1 / beta)))
-        d_term = np.exp(-float(params.sigma) * d**2 / float(params.d_max) ** 2)
-        p = np.where(d < float(params.d_min), 0.0, float(params.p_dmax) * d_term * a)
-        miss *= 1.0 - p
+        miss *= reference_non_detection((x, y, phi), c, peak_one, **model)
     return float(np.sum(np.asarray(prob.belief, np.float64) * (1.0 - miss)))
 
 

@@ -11,21 +11,10 @@ from avs_jax import belief as bel
 from avs_jax.config import Config, params_of
 from avs_jax.sensing.model import angle_model, non_detection
 
+from .conftest import reference_non_detection
+
 P = params_of(Config())
 CENTRES = np.asarray(bel.cell_centres(20, 1.0), np.float64)
-
-
-def reference_non_detection(
-    pose, pts, peak_one=False, sigma=0.4, d_max=3.0, d_min=0.4, alpha=1.0, beta=100.0, p_dmax=0.9
-):
-    d = np.hypot(pts[:, 0] - pose[0], pts[:, 1] - pose[1])
-    theta = np.arctan2(pts[:, 1] - pose[1], pts[:, 0] - pose[0]) - pose[2]
-    theta = (theta + np.pi) % (2 * np.pi) - np.pi
-    D = np.exp(-sigma * d**2 / d_max**2)
-    with np.errstate(over="ignore"):
-        shape = np.exp(-((np.abs(theta) / alpha) ** beta))
-    A = shape if peak_one else beta / (2 * alpha * math.gamma(1 / beta)) * shape
-    return np.where(d < d_min, 1.0, 1.0 - p_dmax * D * A)
 
 
 @pytest.mark.parametrize("peak_one", [False, True])
