@@ -152,17 +152,15 @@ def contrast_block(
     return out
 
 
-def shared_methods(
-    runs: list[Run], asked: list[str] | None, which: str = "all four runs"
-) -> list[str]:
-    """The methods with finished trials in all of ``runs`` (named by ``which`` in messages),
-    in the first run's order, or ``asked`` (each checked to be one of those, named once).
+def shared_methods(runs: list[Run], asked: list[str] | None) -> list[str]:
+    """The methods with finished trials in all of ``runs`` (A, B, C and D, or A and B), in
+    the first run's order, or ``asked`` (each checked to be one of those, named once).
     Raises ReportError."""
     held = [set(finished_methods(r)) for r in runs]
     common = [m for m in finished_methods(runs[0]) if all(m in h for h in held)]
     if asked is not None:
-        hold = "both hold" if len(runs) == 2 else "all four hold"
-        where = f"not finished in {which}; {hold} {', '.join(common) or 'no method'}"
+        which, hold = ("A and B", "both") if len(runs) == 2 else ("all four runs", "all four")
+        where = f"not finished in {which}; {hold} hold {', '.join(common) or 'no method'}"
         return asked_methods(asked, common, where)
     if not common:
         each = "; ".join(f"{r.path}: {', '.join(sorted(h)) or 'none'}" for r, h in zip(runs, held))
@@ -368,7 +366,7 @@ def _contrast(args: argparse.Namespace) -> dict:
     elif args.methods is None:
         raise ReportError("--cd-methods needs --methods: one method of C and D for each")
     else:
-        methods = shared_methods(cut[:2], args.methods, "A and B")
+        methods = shared_methods(cut[:2], args.methods)
         cd_methods = cd_methods_of(cut, methods, args.cd_methods)
     stats = (args.bootstrap, args.seed, args.permutations, args.seed_means)
     return build_contrast(runs, methods, *stats, seeds=seeds, cd_methods=cd_methods)
